@@ -1,0 +1,103 @@
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "controller/kinematic_chain.h"
+#include "controller/reference.h"
+#include "controller/sigma_estimator.h"
+#include "controller/task.h"
+#include "controller/wdls.h"
+
+namespace augtask {
+
+/// Outcome of one tick (KDL-style: kOk, a warning, or a failure).
+enum class TickStatus : int8_t {
+  kOk = 0,        ///< far from singularities: λ = 0, w = 1
+  kDegraded = 1,  ///< damping active (σ̂ < ε): task errors are expected along weak directions
+  kFailed = -1,   ///< non-finite input or a failed solve: δq = 0, nothing may move
+};
+
+/// Everything the tick computes, sized at construction.
+struct TickResult {
+  VectorQ dq;         ///< δq, joint increment for this tick (rad or m)
+  VectorX x_desired;  ///< x_d per task row
+  VectorX x_actual;   ///< x per task row (orientation rows: see AugmentedTask)
+  VectorX error;      ///< e per task row (orientation rows: components of log(R_WD R_WEᵀ))
+  double sigma_hat = 0.0;  ///< σ̂_n, estimate of the smallest singular value of J (unweighted)
+  double lambda = 0.0;     ///< damping factor λ, eq. (19)
+  double w = 1.0;          ///< constraint weight w, eq. (20)
+  TickStatus status = TickStatus::kFailed;
+};
+
+/// Parameters of the solver.
+struct SolverParams {
+  ScheduleParams schedule;     ///< ε, λ_max, w_min
+  /// K (1/s) of the closed-loop increment δx = ẋ_d δt + K e δt, one entry per task row
+  /// (a diagonal gain: a constraint whose reference leaves the reachable set, as in §4.1, wants
+  /// a lower K than the end-effector rows, since K e δt / λ is the step a large error forces
+  /// through the damped directions). Each entry ≥ 0 with K δt < 1.
+  std::vector<double> gain;
+  double period = 0.001;       ///< δt (s), the tick period
+  int estimator_sweeps = 1;    ///< Jacobi sweeps per tick in the σ̂ estimator (fixed work)
+};
+
+/// One fixed-time tick of the augmented-task controller: forward kinematics, Jacobian, task
+/// errors, σ̂ (incremental), λ and w (eqs. 19–20), and the weighted damped least-squares step
+/// (eq. 12, in WdlsSolver).
+///
+/// Which σ̂: the estimate is of the smallest singular value of the UNWEIGHTED augmented
+/// Jacobian J = [J_E; J_C] (W = I). The paper's σ_i are those of J̃ = W J, but w is itself
+/// computed from σ̂ (eq. 20); estimating σ of J̃ would feed w back into its own input (lower w
+/// → lower σ̃ → lower w), making the schedule depend on history rather than on the configuration.
+/// With W = I, λ and w are continuous functions of q alone, and σ_n(J) → 0 at exactly the
+/// kinematic and artificial singularities of §2 that the schedules are meant to detect. Where
+/// the schedules are inactive (σ̂ ≥ ε) w = 1 and J̃ = J, so the two definitions coincide there.
+class AugmentedTaskSolver {
+ public:
+  /// @throws std::invalid_argument if the task does not fit the chain or parameters are out of
+  ///   range (ε ≤ 0, λ_max < 0, w_min ∉ (0, 1], a gain not one per row, K < 0, K δt ≥ 1,
+  ///   δt ≤ 0, sweeps < 1).
+  AugmentedTaskSolver(KinematicChain chain, AugmentedTask task, SolverParams params);
+
+  int num_joints() const { return chain_.num_joints(); }
+  int num_rows() const { return task_.num_rows(); }
+  const KinematicChain& chain() const { return chain_; }
+  const AugmentedTask& task() const { return task_; }
+  const SolverParams& params() const { return params_; }
+
+  /// Starts (or restarts) at configuration q: exact SVD for the σ̂ estimator and, if
+  /// `set_orientation_origin`, R_W0 ← R_WE(q). Writes the task values at q into `x0`
+  /// (size rows) so that a Reference can start there. Allocates nothing.
+  void Reset(const Eigen::Ref<const VectorQ>& q, bool set_orientation_origin,
+             VectorX* x0) noexcept;
+
+  /// The tick. From joint positions q (size n) and a reference sample, computes δq and the
+  /// diagnostics into `out` (sized by MakeResult()). noexcept, allocation-free, same work for
+  /// every q. Returns out->status.
+  TickStatus Tick(const Eigen::Ref<const VectorQ>& q, const ReferenceSample& ref,
+                  TickResult* out) noexcept;
+
+  /// A TickResult sized for this solver (call once, at set-up).
+  TickResult MakeResult() const;
+
+  /// The augmented Jacobian of the last Tick or Reset (rows×n).
+  const MatrixJ& jacobian() const { return J_; }
+
+ private:
+  void CalcTaskValues(const Eigen::Isometry3d& X_WE, const Eigen::Ref<const VectorQ>& q,
+                      VectorX* x) const noexcept;
+
+  KinematicChain chain_;
+  AugmentedTask task_;
+  SolverParams params_;
+  SigmaEstimator estimator_;
+  WdlsSolver wdls_;
+  Eigen::Matrix3d R_W0_ = Eigen::Matrix3d::Identity();
+  Jacobian6 J_WE_;
+  MatrixJ J_;
+  VectorX gain_;  // K per row
+  VectorX dx_;
+};
+
+}  // namespace augtask

@@ -1,0 +1,165 @@
+#include "controller/kinematic_chain.h"
+
+#include <sys/stat.h>
+
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+#include <urdf_parser/urdf_parser.h>
+
+namespace augtask {
+namespace {
+
+[[noreturn]] void Fail(const std::string& source, const std::string& what) {
+  throw std::runtime_error(source + ": " + what);
+}
+
+Eigen::Isometry3d ToIsometry(const urdf::Pose& pose) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() = Eigen::Vector3d(pose.position.x, pose.position.y, pose.position.z);
+  const Eigen::Quaterniond quat(pose.rotation.w, pose.rotation.x, pose.rotation.y,
+                                pose.rotation.z);
+  X.linear() = quat.normalized().toRotationMatrix();
+  return X;
+}
+
+}  // namespace
+
+KinematicChain KinematicChain::FromUrdfFile(const std::string& urdf_path,
+                                            const std::string& base_link,
+                                            const std::string& tip_link) {
+  struct stat info {};
+  if (stat(urdf_path.c_str(), &info) == 0 && S_ISDIR(info.st_mode)) {
+    Fail(urdf_path, "is a directory, not a URDF file");
+  }
+  std::ifstream file(urdf_path);
+  if (!file) Fail(urdf_path, "cannot open the URDF file for reading");
+  std::stringstream text;
+  text << file.rdbuf();
+  if (file.bad()) Fail(urdf_path, "cannot read the URDF file (is it a directory?)");
+  return FromUrdfString(text.str(), base_link, tip_link, urdf_path);
+}
+
+KinematicChain KinematicChain::FromUrdfString(const std::string& urdf_xml,
+                                              const std::string& base_link,
+                                              const std::string& tip_link,
+                                              const std::string& source_name) {
+  if (urdf_xml.empty()) Fail(source_name, "the URDF is empty");
+  const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(urdf_xml);
+  if (!model) Fail(source_name, "urdfdom could not parse the URDF (malformed XML or model)");
+
+  if (!model->getLink(base_link)) Fail(source_name, "base link '" + base_link + "' not found");
+  urdf::LinkConstSharedPtr link = model->getLink(tip_link);
+  if (!link) Fail(source_name, "tip link '" + tip_link + "' not found");
+
+  // Walk from the tip up to the base, collecting the joints on the path (tip first).
+  std::vector<urdf::JointConstSharedPtr> path;
+  while (link->name != base_link) {
+    const urdf::JointConstSharedPtr joint = link->parent_joint;
+    if (!joint) {
+      Fail(source_name, "no path from base link '" + base_link + "' to tip link '" + tip_link +
+                            "': '" + base_link + "' is not an ancestor of '" + tip_link + "'");
+    }
+    path.push_back(joint);
+    link = model->getLink(joint->parent_link_name);
+    if (!link) Fail(source_name, "joint '" + joint->name + "' has a missing parent link");
+  }
+
+  KinematicChain chain;
+  Eigen::Isometry3d X_pending = Eigen::Isometry3d::Identity();  // fixed offsets since last joint
+  for (auto it = path.rbegin(); it != path.rend(); ++it) {
+    const urdf::Joint& joint = **it;
+    const Eigen::Isometry3d X_origin = ToIsometry(joint.parent_to_joint_origin_transform);
+    if (joint.type == urdf::Joint::FIXED) {
+      X_pending = X_pending * X_origin;
+      continue;
+    }
+    const bool revolute =
+        joint.type == urdf::Joint::REVOLUTE || joint.type == urdf::Joint::CONTINUOUS;
+    if (!revolute && joint.type != urdf::Joint::PRISMATIC) {
+      Fail(source_name, "joint '" + joint.name +
+                            "' has an unsupported type (only revolute, continuous, prismatic "
+                            "and fixed joints can be in the chain)");
+    }
+    if (chain.n_ == kMaxJoints) {
+      Fail(source_name, "the chain from '" + base_link + "' to '" + tip_link + "' has more than " +
+                            std::to_string(kMaxJoints) + " movable joints");
+    }
+    Segment& segment = chain.segments_[chain.n_];
+    segment.X_PJ = X_pending * X_origin;
+    segment.type = revolute ? JointType::kRevolute : JointType::kPrismatic;
+    const Eigen::Vector3d axis(joint.axis.x, joint.axis.y, joint.axis.z);
+    if (!(axis.norm() > 1e-9)) Fail(source_name, "joint '" + joint.name + "' has a zero axis");
+    segment.axis_J = axis.normalized();
+
+    JointLimits& limits = chain.limits_[chain.n_];
+    constexpr double kInf = std::numeric_limits<double>::infinity();
+    limits = {-kInf, kInf, kInf};
+    if (joint.limits) {
+      if (joint.type != urdf::Joint::CONTINUOUS) {
+        limits.lower = joint.limits->lower;
+        limits.upper = joint.limits->upper;
+      }
+      if (joint.limits->velocity > 0.0) limits.velocity = joint.limits->velocity;
+    }
+    chain.joint_names_.push_back(joint.name);
+    X_pending = Eigen::Isometry3d::Identity();
+    ++chain.n_;
+  }
+  if (chain.n_ == 0) Fail(source_name, "the chain from '" + base_link + "' to '" + tip_link +
+                                           "' has no movable joint");
+  chain.X_LE_ = X_pending;
+  return chain;
+}
+
+void KinematicChain::CalcPose(const Eigen::Ref<const VectorQ>& q,
+                              Eigen::Isometry3d* X_WE) const noexcept {
+  Eigen::Isometry3d X_WL = Eigen::Isometry3d::Identity();
+  for (int i = 0; i < n_; ++i) {
+    const Segment& s = segments_[i];
+    X_WL = X_WL * s.X_PJ;
+    if (s.type == JointType::kRevolute) {
+      X_WL.linear() = X_WL.linear() * Eigen::AngleAxisd(q[i], s.axis_J).toRotationMatrix();
+    } else {
+      X_WL.translation() += X_WL.linear() * (s.axis_J * q[i]);
+    }
+  }
+  *X_WE = X_WL * X_LE_;
+}
+
+void KinematicChain::CalcPoseAndJacobian(const Eigen::Ref<const VectorQ>& q,
+                                         Eigen::Isometry3d* X_WE,
+                                         Jacobian6* J_WE) const noexcept {
+  // Forward pass: joint axes z_Wi and joint origins p_WJi in W.
+  std::array<Eigen::Vector3d, kMaxJoints> z_W;
+  std::array<Eigen::Vector3d, kMaxJoints> p_WJ;
+  Eigen::Isometry3d X_WL = Eigen::Isometry3d::Identity();
+  for (int i = 0; i < n_; ++i) {
+    const Segment& s = segments_[i];
+    X_WL = X_WL * s.X_PJ;
+    z_W[i] = X_WL.linear() * s.axis_J;
+    p_WJ[i] = X_WL.translation();
+    if (s.type == JointType::kRevolute) {
+      X_WL.linear() = X_WL.linear() * Eigen::AngleAxisd(q[i], s.axis_J).toRotationMatrix();
+    } else {
+      X_WL.translation() += z_W[i] * q[i];
+    }
+  }
+  *X_WE = X_WL * X_LE_;
+
+  // Columns: revolute [z × (p_WE − p_WJ); z], prismatic [z; 0].
+  const Eigen::Vector3d p_WE = X_WE->translation();
+  for (int i = 0; i < n_; ++i) {
+    if (segments_[i].type == JointType::kRevolute) {
+      J_WE->col(i).head<3>() = z_W[i].cross(p_WE - p_WJ[i]);
+      J_WE->col(i).tail<3>() = z_W[i];
+    } else {
+      J_WE->col(i).head<3>() = z_W[i];
+      J_WE->col(i).tail<3>().setZero();
+    }
+  }
+}
+
+}  // namespace augtask

@@ -1,0 +1,78 @@
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "controller/notation.h"
+
+namespace augtask {
+
+/// Kind of a movable joint. URDF `continuous` joints are revolute without position limits.
+enum class JointType { kRevolute, kPrismatic };
+
+/// Limits of one joint from the URDF (SI units; unbounded joints have ±infinity).
+struct JointLimits {
+  double lower = 0.0;     ///< rad or m
+  double upper = 0.0;     ///< rad or m
+  double velocity = 0.0;  ///< rad/s or m/s; +infinity when the URDF gives none
+};
+
+/// The serial chain between a base link and a tip link of a URDF, with forward kinematics and
+/// the geometric Jacobian in the base (world) frame W.
+///
+/// Fixed joints are folded into the next movable joint's origin (or into the tip offset), so the
+/// chain stores one segment per movable joint. All storage is fixed-size: after construction no
+/// member function allocates, and the kinematics functions are `noexcept`.
+class KinematicChain {
+ public:
+  /// Loads `urdf_path` with urdfdom and extracts the chain from `base_link` to `tip_link`.
+  /// @throws std::runtime_error naming the file and the problem: the file is unreadable or
+  ///   does not parse, a link is missing, the base is not an ancestor of the tip, a joint on
+  ///   the path is neither revolute, continuous, prismatic nor fixed, or the chain has more
+  ///   than kMaxJoints movable joints.
+  static KinematicChain FromUrdfFile(const std::string& urdf_path, const std::string& base_link,
+                                     const std::string& tip_link);
+
+  /// As FromUrdfFile, from the XML text; `source_name` names it in error messages.
+  static KinematicChain FromUrdfString(const std::string& urdf_xml, const std::string& base_link,
+                                       const std::string& tip_link,
+                                       const std::string& source_name);
+
+  /// Number of movable joints n.
+  int num_joints() const { return n_; }
+  /// Names of the movable joints, base to tip (size n).
+  const std::vector<std::string>& joint_names() const { return joint_names_; }
+  /// Limits of movable joint i (0-based, base to tip).
+  const JointLimits& limits(int i) const { return limits_[i]; }
+  /// Type of movable joint i.
+  JointType joint_type(int i) const { return segments_[i].type; }
+
+  /// Forward kinematics: pose X_WE of the tip frame in the base frame.
+  /// @param q  joint positions, size n (rad or m).
+  void CalcPose(const Eigen::Ref<const VectorQ>& q, Eigen::Isometry3d* X_WE) const noexcept;
+
+  /// Forward kinematics and the 6×n geometric Jacobian J_WE (linear rows first, in W).
+  /// @param q     joint positions, size n.
+  /// @param X_WE  output pose of the tip.
+  /// @param J_WE  output, must already be 6×n (it is not resized here).
+  void CalcPoseAndJacobian(const Eigen::Ref<const VectorQ>& q, Eigen::Isometry3d* X_WE,
+                           Jacobian6* J_WE) const noexcept;
+
+ private:
+  struct Segment {
+    Eigen::Isometry3d X_PJ = Eigen::Isometry3d::Identity();  // previous joint's child → this joint
+    Eigen::Vector3d axis_J = Eigen::Vector3d::UnitZ();       // unit axis in the joint frame
+    JointType type = JointType::kRevolute;
+  };
+
+  KinematicChain() = default;
+
+  int n_ = 0;
+  std::array<Segment, kMaxJoints> segments_{};
+  std::array<JointLimits, kMaxJoints> limits_{};
+  Eigen::Isometry3d X_LE_ = Eigen::Isometry3d::Identity();  // last joint's child → tip
+  std::vector<std::string> joint_names_;
+};
+
+}  // namespace augtask

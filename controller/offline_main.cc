@@ -1,0 +1,37 @@
+// augtask-offline: the ideal kinematic run of a scenario (no plant, no network) to CSV.
+#include <cstdio>
+#include <exception>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "controller/ideal_run.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "augtask-offline: run a scenario's ideal kinematic simulation in-process "
+      "(q += dq at the scenario's period, no plant, no LCM) and write the run CSV."};
+  std::string scenario_path;
+  std::string csv_path;
+  bool quiet = false;
+  app.add_option("--scenario", scenario_path, "scenario YAML file")->required();
+  app.add_option("--csv", csv_path, "output CSV file (default: <scenario name>_ideal.csv)");
+  app.add_flag("--quiet", quiet, "no progress lines");
+  CLI11_PARSE(app, argc, argv);
+
+  try {
+    const augtask::Scenario scenario = augtask::LoadScenario(scenario_path);
+    if (csv_path.empty()) csv_path = scenario.name + "_ideal.csv";
+    const auto records = augtask::RunIdeal(scenario, [&](double t) {
+      if (!quiet) std::fprintf(stderr, "augtask-offline: %s t = %.1f / %.1f s\n",
+                               scenario.name.c_str(), t, scenario.duration);
+    });
+    augtask::WriteRunCsv(scenario, records, csv_path);
+    std::printf("augtask-offline: %s: %zu ticks -> %s\n", scenario.name.c_str(), records.size(),
+                csv_path.c_str());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "augtask-offline: error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

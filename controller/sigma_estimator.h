@@ -1,0 +1,65 @@
+#pragma once
+
+#include "controller/notation.h"
+
+namespace augtask {
+
+/// Incremental estimate of the smallest singular value σ_n of a rows×n matrix J that changes
+/// slowly from tick to tick (the paper's σ̂_n, after its ref. [14], Maciejewski & Klein).
+///
+/// Method (one-sided Jacobi, Hestenes): keep an orthonormal n×n matrix V from the previous tick;
+/// form B = J V; apply a fixed number of cyclic sweeps of plane rotations to the columns of B
+/// (and the same rotations to V) that orthogonalise each pair of columns. When B's columns are
+/// mutually orthogonal, their norms are the singular values of J and V holds the right singular
+/// vectors. Because J moves little in one tick, V from the last tick is nearly right and one
+/// sweep brings the columns back to orthogonality to high accuracy (Jacobi converges
+/// quadratically).
+///
+/// The estimate is σ̂ = min_i ‖J v_i‖ / ‖v_i‖ over ALL columns: the columns are not sorted, and
+/// after two singular values cross the smallest is no longer in the "last" column. For any
+/// nonzero v, ‖J v‖/‖v‖ ≥ σ_n, so σ̂ never undershoots the true value (beyond rounding).
+///
+/// Fixed work: Update() always does `sweeps` × n(n−1)/2 rotations, whatever J is. A pair whose
+/// columns are already orthogonal, or zero (a zero row or column of J, as a planar Jacobian has),
+/// gets the identity rotation; nothing divides by zero and nothing iterates to convergence
+/// (unlike KDL's svd_eigen_Macie, which loops forever on exactly zero columns).
+///
+/// No member function allocates after construction.
+class SigmaEstimator {
+ public:
+  /// @param rows    rows of J (1..kMaxTaskRows)
+  /// @param cols    columns n of J (1..kMaxJoints)
+  /// @param sweeps  cyclic sweeps per Update (≥ 1); the work per tick is fixed by it.
+  /// @throws std::invalid_argument on sizes out of range.
+  SigmaEstimator(int rows, int cols, int sweeps = 1);
+
+  /// Exact start: V ← right singular vectors of J (Eigen::JacobiSVD). Use at start and reset.
+  /// @return σ_n of J.
+  double Reset(const Eigen::Ref<const MatrixJ>& J) noexcept;
+
+  /// One warm-started, fixed-work update from the current J (rows×n).
+  /// @return the estimate σ̂_n.
+  double Update(const Eigen::Ref<const MatrixJ>& J) noexcept;
+
+  /// Last estimate.
+  double sigma_min() const { return sigma_min_; }
+  /// Current right-singular-vector estimate V (n×n, columns unsorted).
+  const MatrixQ& V() const { return V_; }
+  int sweeps() const { return sweeps_; }
+
+ private:
+  void Sweep() noexcept;
+
+  int rows_;
+  int cols_;
+  int sweeps_;
+  MatrixQ V_;
+  MatrixJ B_;
+  double sigma_min_ = 0.0;
+};
+
+/// Exact smallest singular value σ_n of J (Eigen::JacobiSVD); for tests and diagnostics only,
+/// never on the real-time path. For rows < n this is 0.
+double CalcExactSigmaMin(const Eigen::Ref<const MatrixJ>& J);
+
+}  // namespace augtask

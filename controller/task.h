@@ -1,0 +1,68 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "controller/notation.h"
+
+namespace augtask {
+
+/// What one row of the augmented task measures.
+enum class TaskComponent {
+  kPositionX,     ///< p_WE x (m)
+  kPositionY,     ///< p_WE y (m)
+  kPositionZ,     ///< p_WE z (m)
+  kOrientationX,  ///< orientation about world x (rad), see AugmentedTask
+  kOrientationY,  ///< orientation about world y (rad)
+  kOrientationZ,  ///< orientation about world z (rad)
+  kJoint,         ///< one joint coordinate q_j (rad or m)
+};
+
+/// Whether a row belongs to the end-effector (primary) task x_E or the constraint task x_C.
+enum class TaskPriority { kEndEffector, kConstraint };
+
+/// One row of the augmented task.
+struct TaskRow {
+  TaskComponent component = TaskComponent::kPositionX;
+  TaskPriority priority = TaskPriority::kEndEffector;
+  int joint = -1;    ///< joint index (0-based) for kJoint rows, else -1
+  std::string name;  ///< "x", "y", "z", "rx", "ry", "rz" or "q<j+1>" (1-based, as the paper)
+};
+
+/// Parses a component name: x y z rx ry rz, or q1..q16 (1-based joint, as in the paper).
+/// @throws std::invalid_argument naming the text.
+TaskRow ParseTaskRow(const std::string& component, TaskPriority priority);
+
+/// The augmented task: rows in order, each an end-effector or constraint component, giving the
+/// augmented Jacobian J = [rows of J_E; rows of J_C] of eq. (3) (rows keep the order given).
+///
+/// Orientation rows use the rotation vector (axis × angle) in W. The task coordinate of an
+/// orientation row is a component of r = log(R_WE R_W0ᵀ), the rotation from a reference
+/// orientation R_W0 (the end-effector orientation at start) to the current one, and the
+/// orientation error is e_R = log(R_WD R_WEᵀ) with R_WD = exp(r_d) R_W0, whose rate is the
+/// angular velocity: hence its Jacobian rows are the angular rows of J_WE.
+class AugmentedTask {
+ public:
+  /// @throws std::invalid_argument if rows is empty or longer than kMaxTaskRows, or a joint row
+  ///   names a joint ≥ num_joints.
+  AugmentedTask(std::vector<TaskRow> rows, int num_joints);
+
+  int num_rows() const { return static_cast<int>(rows_.size()); }
+  int num_joints() const { return num_joints_; }
+  const std::vector<TaskRow>& rows() const { return rows_; }
+  const TaskRow& row(int i) const { return rows_[i]; }
+  /// Per row: 1.0 for constraint rows, 0.0 for end-effector rows.
+  const VectorX& constraint_mask() const { return constraint_mask_; }
+  bool has_orientation_rows() const { return has_orientation_; }
+
+  /// Augmented Jacobian rows×n from the geometric Jacobian J_WE (6×n). Allocates nothing.
+  void CalcJacobian(const Jacobian6& J_WE, MatrixJ* J) const noexcept;
+
+ private:
+  std::vector<TaskRow> rows_;
+  int num_joints_;
+  VectorX constraint_mask_;
+  bool has_orientation_ = false;
+};
+
+}  // namespace augtask

@@ -1,0 +1,66 @@
+#pragma once
+
+#include "controller/notation.h"
+
+#include <Eigen/Cholesky>
+
+namespace augtask {
+
+/// Parameters of the damping and weighting schedules, eqs. (19)–(20) of the paper.
+struct ScheduleParams {
+  double epsilon = 0.01;     ///< ε: size of the singular region (σ̂ < ε), > 0
+  double lambda_max = 0.01;  ///< λ_max: largest damping factor, ≥ 0
+  double w_min = 0.1;        ///< w_min: smallest constraint weight, in (0, 1]
+};
+
+/// Damping factor λ and constraint weight w for one tick.
+struct Schedule {
+  double lambda = 0.0;  ///< λ ≥ 0
+  double w = 1.0;       ///< w in [w_min, 1]
+};
+
+/// Eqs. (19)–(20): with s = σ̂/ε,
+///   λ² = (1 − s²) λ_max²,          (w − 1)² = (1 − s²)(w_min − 1)²   when σ̂ < ε,
+///   λ = 0,                          w = 1                              otherwise,
+/// taking the root w = 1 − √(1 − s²)(1 − w_min) ∈ [w_min, 1]. Both are continuous at σ̂ = ε.
+Schedule CalcSchedule(double sigma_hat, const ScheduleParams& params) noexcept;
+
+/// Weighted damped least-squares solve of the augmented task, eq. (12):
+///
+///   δq = (J_Eᵀ J_E + w² J_Cᵀ J_C + λ² I)⁻¹ (J_Eᵀ δx_E + w² J_Cᵀ δx_C),
+///
+/// which minimises ‖δx_E − J_E δq‖² + w²‖δx_C − J_C δq‖² + λ²‖δq‖² (eq. 11). Computed as
+/// J̃ = W J with W = diag(1 for end-effector rows, w for constraint rows) (eqs. 9–10), the n×n
+/// normal matrix A = J̃ᵀ J̃ + λ² I, the right-hand side J̃ᵀ W δx, and a Cholesky (LLT)
+/// factorisation of A; never an explicit inverse. All work buffers are allocated at
+/// construction; Solve() allocates nothing and does the same work for any input.
+class WdlsSolver {
+ public:
+  /// @param rows  rows of the augmented task (1..kMaxTaskRows)
+  /// @param cols  joints n (1..kMaxJoints)
+  /// @throws std::invalid_argument on sizes out of range.
+  WdlsSolver(int rows, int cols);
+
+  /// Solves eq. (12).
+  /// @param J              rows×n augmented Jacobian [J_E; J_C] (rows in task order)
+  /// @param is_constraint  per row: 1 for a constraint row, 0 for an end-effector row (size rows)
+  /// @param dx             task increment δx (size rows)
+  /// @param lambda, w      damping and weight (see CalcSchedule)
+  /// @param dq             output joint increment (size n)
+  /// @return false if A is not positive definite (λ = 0 at a singular J) or the result is not
+  ///   finite; then dq is set to zero.
+  bool Solve(const Eigen::Ref<const MatrixJ>& J, const Eigen::Ref<const VectorX>& is_constraint,
+             const Eigen::Ref<const VectorX>& dx, double lambda, double w,
+             VectorQ* dq) noexcept;
+
+ private:
+  int rows_;
+  int cols_;
+  MatrixJ Jw_;   // J̃ = W J
+  VectorX dxw_;  // W δx
+  MatrixQ A_;    // J̃ᵀ J̃ + λ² I
+  VectorQ b_;    // J̃ᵀ W δx
+  Eigen::LLT<MatrixQ> llt_;
+};
+
+}  // namespace augtask

@@ -1,0 +1,35 @@
+include(GoogleTest)
+
+# Malloc interposer shared by the allocation tests.
+add_library(augtask_malloc_counter STATIC common/malloc_counter.cc)
+target_include_directories(augtask_malloc_counter PUBLIC ${CMAKE_SOURCE_DIR})
+
+function(augtask_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE AUGTASK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+endfunction()
+
+augtask_test(kinematic_chain_test controller/kinematic_chain_test.cc)
+target_link_libraries(kinematic_chain_test PRIVATE augtask_core)
+
+augtask_test(wdls_test controller/wdls_test.cc)
+target_link_libraries(wdls_test PRIVATE augtask_core)
+
+augtask_test(sigma_estimator_test controller/sigma_estimator_test.cc)
+target_link_libraries(sigma_estimator_test PRIVATE augtask_core)
+
+augtask_test(case_studies_test controller/case_studies_test.cc)
+target_link_libraries(case_studies_test PRIVATE augtask_ideal_run)
+
+augtask_test(scenario_test common/scenario_test.cc)
+target_link_libraries(scenario_test PRIVATE augtask_common)
+
+# The allocation test compiles the core with Eigen's EIGEN_RUNTIME_NO_MALLOC guard (every TU
+# that uses Eigen in this binary must agree on it), and links the malloc interposer.
+augtask_test(tick_alloc_test controller/tick_alloc_test.cc
+             ${AUGTASK_CORE_SOURCES} ${AUGTASK_COMMON_SOURCES})
+target_compile_definitions(tick_alloc_test PRIVATE EIGEN_RUNTIME_NO_MALLOC)
+target_link_libraries(tick_alloc_test PRIVATE augtask_malloc_counter Eigen3::Eigen
+                      ${urdfdom_LIBRARIES} yaml-cpp)

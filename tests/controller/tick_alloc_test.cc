@@ -1,0 +1,77 @@
+// The real-time tick allocates nothing: 10,000 ticks of each case study under a malloc
+// interposer, with Eigen's EIGEN_RUNTIME_NO_MALLOC guard armed (this binary compiles the core
+// with it, so any Eigen heap allocation inside the tick would assert).
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "common/scenario.h"
+#include "tests/common/malloc_counter.h"
+
+namespace augtask {
+namespace {
+
+class TickAlloc : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(TickAlloc, TenThousandTicksAllocateNothing) {
+  const Scenario s =
+      LoadScenario(std::string(AUGTASK_SOURCE_DIR) + "/scenarios/" + GetParam() + ".yaml");
+  AugmentedTaskSolver solver = MakeSolver(s);
+  Reference reference(s.TrajectorySpecs());
+  VectorQ q = Eigen::Map<const Eigen::VectorXd>(s.initial_q.data(), solver.num_joints());
+  TickResult out = solver.MakeResult();
+  ReferenceSample sample;
+  sample.value.setZero(solver.num_rows());
+  sample.rate.setZero(solver.num_rows());
+  VectorX x0(solver.num_rows());
+
+  int64_t allocations = 0;
+  {
+    Eigen::internal::set_is_malloc_allowed(false);
+    testing::MallocCounter counter;
+    solver.Reset(q, true, &x0);  // the reset (exact SVD) is allocation-free too
+    reference.SetInitialValues(x0);
+    for (int k = 0; k < 10000; ++k) {
+      reference.Sample(k * s.solver.period, &sample);
+      solver.Tick(q, sample, &out);
+      q += out.dq;
+    }
+    allocations = counter.count();
+    Eigen::internal::set_is_malloc_allowed(true);
+  }
+  EXPECT_EQ(allocations, 0);
+  EXPECT_NE(out.status, TickStatus::kFailed);
+}
+
+TEST(TickAllocSelfTest, TheCounterSeesMallocAndNew) {
+  testing::MallocCounter counter;
+  void* p = std::malloc(64);
+  std::free(p);
+  auto* v = new std::string(100, 'x');
+  delete v;
+  EXPECT_GE(counter.count(), 2);
+}
+
+TEST(TickFailure, NonFiniteInputStopsTheArm) {
+  const Scenario s =
+      LoadScenario(std::string(AUGTASK_SOURCE_DIR) + "/scenarios/puma7_artificial.yaml");
+  AugmentedTaskSolver solver = MakeSolver(s);
+  VectorQ q = Eigen::Map<const Eigen::VectorXd>(s.initial_q.data(), solver.num_joints());
+  VectorX x0;
+  solver.Reset(q, true, &x0);
+  ReferenceSample sample{x0, VectorX::Zero(x0.size())};
+  TickResult out = solver.MakeResult();
+  q[3] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(solver.Tick(q, sample, &out), TickStatus::kFailed);
+  EXPECT_EQ(out.dq, VectorQ::Zero(solver.num_joints()));
+  q[3] = 0.0;
+  sample.rate[1] = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(solver.Tick(q, sample, &out), TickStatus::kFailed);
+  EXPECT_EQ(out.dq, VectorQ::Zero(solver.num_joints()));
+}
+
+INSTANTIATE_TEST_SUITE_P(Paper, TickAlloc,
+                         ::testing::Values("planar2_line", "puma7_artificial", "puma7_kinematic"));
+
+}  // namespace
+}  // namespace augtask

@@ -1,0 +1,151 @@
+#include "controller/wdls.h"
+
+#include <cmath>
+#include <random>
+
+#include <Eigen/LU>
+#include <Eigen/SVD>
+#include <gtest/gtest.h>
+
+namespace augtask {
+namespace {
+
+MatrixJ RandomMatrix(int rows, int cols, std::mt19937* rng) {
+  std::normal_distribution<double> g;
+  MatrixJ J(rows, cols);
+  for (int r = 0; r < rows; ++r)
+    for (int c = 0; c < cols; ++c) J(r, c) = g(*rng);
+  return J;
+}
+
+VectorX RandomVector(int n, std::mt19937* rng) {
+  std::normal_distribution<double> g;
+  VectorX v(n);
+  for (int i = 0; i < n; ++i) v[i] = g(*rng);
+  return v;
+}
+
+TEST(Wdls, UndampedUnweightedSquareSolveIsTheInverse) {
+  std::mt19937 rng(1);
+  for (int n : {2, 7, 16}) {
+    for (int trial = 0; trial < 20; ++trial) {
+      const MatrixJ J = RandomMatrix(n, n, &rng);
+      const VectorX dx = RandomVector(n, &rng);
+      VectorX mask = VectorX::Zero(n);
+      mask[n - 1] = 1.0;  // a constraint row, weighted by w = 1
+      WdlsSolver solver(n, n);
+      VectorQ dq;
+      ASSERT_TRUE(solver.Solve(J, mask, dx, 0.0, 1.0, &dq));
+      const Eigen::MatrixXd Jd = J;
+      const Eigen::VectorXd expected = Jd.partialPivLu().solve(Eigen::VectorXd(dx));
+      // Relative to the solution's size (conditioning of random J varies).
+      EXPECT_LT((Eigen::VectorXd(dq) - expected).norm(), 1e-10 * (1.0 + expected.norm()))
+          << "n=" << n << " trial " << trial;
+    }
+  }
+}
+
+TEST(Wdls, DampedWeightedSolveEqualsSvdFormEq13) {
+  std::mt19937 rng(2);
+  for (int n : {2, 7}) {
+    for (int trial = 0; trial < 20; ++trial) {
+      MatrixJ J = RandomMatrix(n, n, &rng);
+      const VectorX dx = RandomVector(n, &rng);
+      VectorX mask = VectorX::Zero(n);
+      mask[n - 1] = 1.0;
+      const double lambda = 0.05 + 0.01 * trial;
+      const double w = 0.1 + 0.04 * trial;
+      WdlsSolver solver(n, n);
+      VectorQ dq;
+      ASSERT_TRUE(solver.Solve(J, mask, dx, lambda, w, &dq));
+      // Eq. (13): dq = sum_i sigma_i / (sigma_i^2 + lambda^2) v_i u_i^T (W dx), SVD of W J.
+      Eigen::MatrixXd W = Eigen::MatrixXd::Identity(n, n);
+      W(n - 1, n - 1) = w;
+      const Eigen::MatrixXd Jw = W * Eigen::MatrixXd(J);
+      const Eigen::VectorXd dxw = W * Eigen::VectorXd(dx);
+      Eigen::JacobiSVD<Eigen::MatrixXd> svd(Jw, Eigen::ComputeFullU | Eigen::ComputeFullV);
+      Eigen::VectorXd expected = Eigen::VectorXd::Zero(n);
+      for (int i = 0; i < n; ++i) {
+        const double s = svd.singularValues()[i];
+        expected += s / (s * s + lambda * lambda) * svd.matrixV().col(i) *
+                    svd.matrixU().col(i).dot(dxw);
+      }
+      EXPECT_LT((Eigen::VectorXd(dq) - expected).norm(), 1e-10) << "n=" << n << " trial " << trial;
+    }
+  }
+}
+
+TEST(Wdls, RectangularTasksAndZeroRowsAreHandled) {
+  // A 6-row task of a 2-joint arm with four zero rows (planar arm's z, rx, ry rows): damped.
+  MatrixJ J = MatrixJ::Zero(6, 2);
+  J(0, 0) = -1.0;
+  J(0, 1) = -0.5;
+  J(1, 0) = 1.0;
+  J(5, 0) = 1.0;
+  J(5, 1) = 1.0;
+  VectorX dx = VectorX::Zero(6);
+  dx[0] = 1e-3;
+  WdlsSolver solver(6, 2);
+  VectorQ dq;
+  ASSERT_TRUE(solver.Solve(J, VectorX::Zero(6), dx, 0.01, 1.0, &dq));
+  EXPECT_TRUE(dq.allFinite());
+}
+
+TEST(Wdls, SingularUndampedSolveFailsSafelyWithZeroStep) {
+  const MatrixJ J = MatrixJ::Zero(2, 2);
+  VectorX dx(2);
+  dx << 1.0, 1.0;
+  WdlsSolver solver(2, 2);
+  VectorQ dq = VectorQ::Ones(2);
+  EXPECT_FALSE(solver.Solve(J, VectorX::Zero(2), dx, 0.0, 1.0, &dq));
+  EXPECT_EQ(dq, VectorQ::Zero(2));
+}
+
+TEST(Schedule, OffOutsideTheSingularRegion) {
+  const ScheduleParams p{0.03, 0.03, 0.1};
+  for (double s : {0.03, 0.031, 0.5, 10.0}) {
+    const Schedule out = CalcSchedule(s, p);
+    EXPECT_EQ(out.lambda, 0.0) << s;
+    EXPECT_EQ(out.w, 1.0) << s;
+  }
+}
+
+TEST(Schedule, FullAtZeroSigma) {
+  const ScheduleParams p{0.03, 0.02, 0.1};
+  const Schedule out = CalcSchedule(0.0, p);
+  EXPECT_DOUBLE_EQ(out.lambda, 0.02);
+  EXPECT_DOUBLE_EQ(out.w, 0.1);
+}
+
+TEST(Schedule, ContinuousAtEpsilon) {
+  const ScheduleParams p{0.01, 0.01, 0.1};
+  const Schedule below = CalcSchedule(0.01 * (1.0 - 1e-12), p);
+  EXPECT_LT(below.lambda, 1e-7);
+  EXPECT_GT(below.w, 1.0 - 1e-5);
+}
+
+TEST(Schedule, MatchesEquations19And20) {
+  const ScheduleParams p{0.03, 0.03, 0.1};
+  for (double s = 0.0; s < 0.03; s += 0.001) {
+    const Schedule out = CalcSchedule(s, p);
+    const double shape = 1.0 - (s / 0.03) * (s / 0.03);
+    EXPECT_NEAR(out.lambda * out.lambda, shape * 0.03 * 0.03, 1e-15);
+    EXPECT_NEAR((out.w - 1.0) * (out.w - 1.0), shape * 0.9 * 0.9, 1e-14);
+    EXPECT_GE(out.w, 0.1);
+    EXPECT_LE(out.w, 1.0);
+  }
+}
+
+TEST(Schedule, MonotoneInSigma) {
+  const ScheduleParams p{0.03, 0.03, 0.1};
+  Schedule last = CalcSchedule(0.0, p);
+  for (double s = 0.0005; s <= 0.04; s += 0.0005) {
+    const Schedule out = CalcSchedule(s, p);
+    EXPECT_LE(out.lambda, last.lambda);
+    EXPECT_GE(out.w, last.w);
+    last = out;
+  }
+}
+
+}  // namespace
+}  // namespace augtask
