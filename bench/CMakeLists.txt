@@ -1,1 +1,11 @@
-# (filled in by later issues)
+# Benchmarks (not tests): see bench/tick_bench.cc for what each one measures.
+# Orocos KDL is a comparison baseline only: it is linked into tick_bench and nowhere else.
+find_package(benchmark REQUIRED)
+find_package(orocos_kdl REQUIRED)
+
+add_executable(tick_bench tick_bench.cc)
+target_link_libraries(tick_bench PRIVATE augtask_common benchmark::benchmark
+                      ${orocos_kdl_LIBRARIES})
+# KDL's and Google Benchmark's headers are not ours to keep warning-free.
+target_include_directories(tick_bench SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
+target_compile_definitions(tick_bench PRIVATE AUGTASK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -1,1 +1,5 @@
-# (filled in by later issues)
+add_library(augtask_plant joint_servo.cc plant_node.cc)
+target_link_libraries(augtask_plant PUBLIC augtask_common augtask_comm augtask_mujoco)
+
+add_executable(augtask-plant plant_main.cc)
+target_link_libraries(augtask-plant PRIVATE augtask_plant CLI11::CLI11)

@@ -1,0 +1,125 @@
+#include "common/log_to_csv.h"
+
+#include <lcm/eventlog.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <map>
+#include <memory>
+#include <stdexcept>
+
+#include "common/lcm_bus.h"
+#include "common/messages.h"
+
+namespace augtask {
+
+LogContents ReadRunLog(const Scenario& s, const std::string& prefix, const std::string& log_path,
+                       const std::string& states_csv) {
+  std::unique_ptr<lcm_eventlog_t, void (*)(lcm_eventlog_t*)> log(
+      lcm_eventlog_create(log_path.c_str(), "r"), &lcm_eventlog_destroy);
+  if (!log) {
+    throw std::runtime_error(log_path + ": cannot open the LCM log: " + std::strerror(errno));
+  }
+  std::unique_ptr<FILE, int (*)(FILE*)> states_out(nullptr, &std::fclose);
+  if (!states_csv.empty()) {
+    states_out.reset(std::fopen(states_csv.c_str(), "w"));
+    if (!states_out) throw std::runtime_error(states_csv + ": cannot write: " + std::strerror(errno));
+  }
+
+  const Channels ch(prefix);
+  AugmentedTaskSolver solver = MakeSolver(s);
+  const int n = solver.num_joints();
+  const int rows = solver.num_rows();
+  if (states_out) {
+    std::fprintf(states_out.get(), "t,seq,holding");
+    for (int i = 0; i < n; ++i) std::fprintf(states_out.get(), ",q%d", i + 1);
+    for (int i = 0; i < n; ++i) std::fprintf(states_out.get(), ",v%d", i + 1);
+    std::fprintf(states_out.get(), ",utime_wall\n");
+  }
+
+  LogContents out;
+  // States by (session, seq): the q a status refers to.
+  std::map<std::pair<int64_t, int64_t>, VectorQ> q_by_seq;
+  std::map<int64_t, int64_t> session_of_seq;  // last session seen for a seq
+  std::vector<augtask_msgs::controller_status_t> statuses;
+  augtask_msgs::joint_state_t state{};
+  augtask_msgs::controller_status_t status{};
+  augtask_msgs::joint_command_t command{};
+  augtask_msgs::plant_status_t plant{};
+  int64_t last_session = 0;
+  while (lcm_eventlog_event_t* ev = lcm_eventlog_read_next_event(log.get())) {
+    std::unique_ptr<lcm_eventlog_event_t, void (*)(lcm_eventlog_event_t*)> guard(
+        ev, &lcm_eventlog_free_event);
+    const std::string channel(ev->channel, ev->channellen);
+    if (channel == ch.state) {
+      if (Decode(ev->data, ev->datalen, &state) != Reject::kNone || CheckState(state, n) != Reject::kNone) {
+        ++out.undecodable;
+        continue;
+      }
+      ++out.states;
+      last_session = state.session_id;
+      VectorQ q(n);
+      for (int i = 0; i < n; ++i) q[i] = state.position[i];
+      q_by_seq[{state.session_id, state.seq}] = q;
+      if (states_out) {
+        std::fprintf(states_out.get(), "%.15g,%lld,%d", state.utime_sim * 1e-6,
+                     static_cast<long long>(state.seq), state.holding);
+        for (int i = 0; i < n; ++i) std::fprintf(states_out.get(), ",%.15g", state.position[i]);
+        for (int i = 0; i < n; ++i) std::fprintf(states_out.get(), ",%.15g", state.velocity[i]);
+        std::fprintf(states_out.get(), ",%lld\n", static_cast<long long>(state.utime_wall));
+      }
+    } else if (channel == ch.controller_status) {
+      if (Decode(ev->data, ev->datalen, &status) != Reject::kNone || status.num_rows != rows) {
+        ++out.undecodable;
+        continue;
+      }
+      ++out.statuses;
+      statuses.push_back(status);
+      session_of_seq[status.seq_answered] = last_session;
+    } else if (channel == ch.command) {
+      if (Decode(ev->data, ev->datalen, &command) != Reject::kNone) ++out.undecodable;
+      else ++out.commands;
+    } else if (channel == ch.plant_status) {
+      if (Decode(ev->data, ev->datalen, &plant) != Reject::kNone) ++out.undecodable;
+      else ++out.plant_statuses;
+    }
+  }
+
+  // Pair statuses with states; a status whose state was not logged is skipped.
+  Jacobian6 J_WE(6, n);
+  MatrixJ J(rows, n);
+  Eigen::Isometry3d X_WE;
+  bool first = true;
+  int64_t seq0 = 0;
+  int64_t previous = -1;
+  for (const auto& st : statuses) {
+    const auto it = q_by_seq.find({session_of_seq[st.seq_answered], st.seq_answered});
+    if (it == q_by_seq.end()) continue;
+    if (first || st.seq_answered < previous) seq0 = st.seq_answered;  // start or restart
+    first = false;
+    previous = st.seq_answered;
+    RunRecord r;
+    r.t = static_cast<double>(st.seq_answered - seq0) * s.solver.period;
+    r.q = it->second;
+    r.x_desired.resize(rows);
+    r.x_actual.resize(rows);
+    r.error.resize(rows);
+    for (int i = 0; i < rows; ++i) {
+      r.x_desired[i] = st.x_desired[i];
+      r.x_actual[i] = st.x_actual[i];
+      r.error[i] = st.error[i];
+    }
+    solver.chain().CalcPoseAndJacobian(r.q, &X_WE, &J_WE);
+    solver.task().CalcJacobian(J_WE, &J);
+    r.sigma_hat = st.sigma_hat;
+    r.sigma_exact = CalcExactSigmaMin(J);
+    r.lambda = st.lambda;
+    r.w = st.w;
+    r.status = st.status;
+    out.records.push_back(r);
+  }
+  return out;
+}
+
+}  // namespace augtask

@@ -1,0 +1,31 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "common/run_record.h"
+#include "common/scenario.h"
+
+namespace augtask {
+
+/// What a run's LCM log holds, converted.
+struct LogContents {
+  std::vector<RunRecord> records;  ///< one per controller_status_t, paired with its state
+  long states = 0;                 ///< joint_state_t events
+  long commands = 0;               ///< joint_command_t events
+  long statuses = 0;               ///< controller_status_t events
+  long plant_statuses = 0;         ///< plant_status_t events
+  long undecodable = 0;            ///< events on our channels that did not decode
+};
+
+/// Reads an LCM log (lcm-logger's format) of a run of `scenario` on channels with `prefix`,
+/// and pairs every controller_status_t with the joint_state_t of the same seq and session into
+/// a RunRecord: t = (seq − first seq) · period, q from the state, task values, σ̂, λ, w and
+/// status from the status, and the exact σ_n recomputed from q (diagnostics). The result is
+/// directly comparable with RunIdeal's records. Also writes `states_csv` (every state: t, seq,
+/// holding, q, v) if not empty.
+/// @throws std::runtime_error naming the log if it cannot be opened or is truncated mid-event.
+LogContents ReadRunLog(const Scenario& scenario, const std::string& prefix,
+                       const std::string& log_path, const std::string& states_csv = "");
+
+}  // namespace augtask

@@ -1,0 +1,292 @@
+#include "controller/controller_node.h"
+
+#include <signal.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cinttypes>
+#include <cstdio>
+#include <fstream>
+#include <memory>
+
+#include "common/lcm_bus.h"
+#include "common/messages.h"
+#include "common/run_record.h"
+#include "common/timing_stats.h"
+
+namespace augtask {
+namespace {
+
+std::atomic<bool> g_stop{false};
+void OnSignal(int) { g_stop = true; }
+
+class ControllerNode {
+ public:
+  ControllerNode(const Scenario& s, const ControllerOptions& o)
+      : s_(s),
+        o_(o),
+        channels_(o.channel_prefix),
+        bus_(o.lcm_url),
+        solver_(MakeSolver(s)),
+        reference_(s.TrajectorySpecs()),
+        n_(solver_.num_joints()),
+        rows_(solver_.num_rows()),
+        result_(solver_.MakeResult()) {
+    q_.setZero(n_);
+    x0_.setZero(rows_);
+    sample_.value.setZero(rows_);
+    sample_.rate.setZero(rows_);
+    record_.error.setZero(rows_);
+    bus_.Subscribe(channels_.state, &ControllerNode::OnStateThunk, this);
+  }
+
+  int Run() {
+    if (!o_.quiet) {
+      std::printf("augtask-controller: %s, %d joints, %d task rows, LCM %s, channels %s*; "
+                  "waiting for the plant\n",
+                  s_.name.c_str(), n_, rows_, o_.lcm_url.c_str(), o_.channel_prefix.c_str());
+      std::fflush(stdout);
+    }
+    const long ticks_to_run = o_.duration > 0 ? std::lround(o_.duration / s_.solver.period) : -1;
+    int64_t last_state_ns = MonotonicNs();
+    while (!g_stop) {
+      if (!bus_.WaitAndDrain(50)) {
+        if (bound_ && MonotonicNs() - last_state_ns > static_cast<int64_t>(o_.plant_silence * 1e9)) {
+          // Plant gone: stop commanding; re-initialise on the next plant's first state.
+          bound_ = false;
+          ++plant_losses_;
+          if (!o_.quiet) {
+            std::printf("augtask-controller: plant silent for %.1f s; waiting for a plant\n",
+                        o_.plant_silence);
+            std::fflush(stdout);
+          }
+        }
+        continue;
+      }
+      if (!have_new_) continue;
+      have_new_ = false;
+      last_state_ns = MonotonicNs();
+      const augtask_msgs::joint_state_t& st = newest_;
+
+      // (Re)initialise on a new plant run or when its seq goes backwards.
+      if (!bound_ || st.session_id != session_id_ || st.seq < last_seq_) {
+        Initialise(st);
+      } else if (st.seq == last_seq_) {
+        // Same state again (lockstep re-send): answer with the same command.
+        bus_.Publish(channels_.command, command_, buffer_, kMaxMessageBytes);
+        continue;
+      } else if (st.seq > last_seq_ + 1) {
+        seq_gaps_ += st.seq - last_seq_ - 1;
+      }
+      last_seq_ = st.seq;
+      const long k = static_cast<long>(st.seq - seq0_);
+      if (ticks_to_run >= 0 && k >= ticks_to_run) {
+        SendHold(st);
+        done_ = true;
+        break;
+      }
+      TickAndPublish(st, k);
+      if (!o_.quiet && k > 0 && k % std::lround(1.0 / s_.solver.period) == 0) {
+        std::printf("augtask-controller: t = %.0f s, sigma-hat %.4f, lambda %.4f, w %.3f\n",
+                    static_cast<double>(k) * s_.solver.period, result_.sigma_hat,
+                    result_.lambda, result_.w);
+        std::fflush(stdout);
+      }
+    }
+    PrintSummary();
+    return 0;
+  }
+
+ private:
+  static void OnStateThunk(const lcm_recv_buf_t* rbuf, const char*, void* user) {
+    static_cast<ControllerNode*>(user)->OnState(rbuf);
+  }
+
+  // Decodes and checks a state; keeps the newest valid one. noexcept, no allocation.
+  void OnState(const lcm_recv_buf_t* rbuf) noexcept {
+    Reject r = Decode(rbuf->data, rbuf->data_size, &incoming_);
+    if (r == Reject::kNone) r = CheckState(incoming_, n_);
+    if (r != Reject::kNone) {
+      ++states_rejected_;
+      return;
+    }
+    if (have_new_) ++states_skipped_;  // superseded before we acted on it
+    newest_ = incoming_;
+    have_new_ = true;
+  }
+
+  void Initialise(const augtask_msgs::joint_state_t& st) noexcept {
+    if (bound_ || initialisations_ > 0) {
+      if (!o_.quiet) {
+        std::printf("augtask-controller: new plant run (session %" PRId64 ", seq %" PRId64
+                    "): re-initialising at its state\n",
+                    st.session_id, st.seq);
+        std::fflush(stdout);
+      }
+    }
+    ++initialisations_;
+    bound_ = true;
+    session_id_ = st.session_id;
+    seq0_ = st.seq;
+    last_seq_ = st.seq - 1;
+    for (int i = 0; i < n_; ++i) q_[i] = st.position[i];
+    solver_.Reset(q_, true, &x0_);
+    reference_.SetInitialValues(x0_);
+  }
+
+  void FillCommandHeader(const augtask_msgs::joint_state_t& st) noexcept {
+    command_.seq_answered = st.seq;
+    command_.utime_sim_answered = st.utime_sim;
+    command_.session_id = st.session_id;
+    command_.num_joints = n_;
+  }
+
+  void SendHold(const augtask_msgs::joint_state_t& st) noexcept {
+    FillCommandHeader(st);
+    command_.hold = 1;
+    for (int i = 0; i < n_; ++i) {
+      command_.position[i] = st.position[i];
+      command_.velocity[i] = 0.0;
+    }
+    command_.utime_wall = MonotonicUs();
+    bus_.Publish(channels_.command, command_, buffer_, kMaxMessageBytes);
+  }
+
+  // The 1 kHz path: tick, command, status. No allocation, no locks, no I/O but LCM.
+  void TickAndPublish(const augtask_msgs::joint_state_t& st, long k) noexcept {
+    for (int i = 0; i < n_; ++i) q_[i] = st.position[i];
+    reference_.Sample(static_cast<double>(k) * s_.solver.period, &sample_);
+    const int64_t t0 = MonotonicNs();
+    const TickStatus status = solver_.Tick(q_, sample_, &result_);
+    const int64_t compute_ns = MonotonicNs() - t0;
+    compute_.Add(compute_ns);
+
+    // Command first.
+    FillCommandHeader(st);
+    if (status == TickStatus::kFailed) {
+      ++failed_ticks_;
+      command_.hold = 1;
+      for (int i = 0; i < n_; ++i) {
+        command_.position[i] = st.position[i];
+        command_.velocity[i] = 0.0;
+      }
+    } else {
+      command_.hold = 0;
+      for (int i = 0; i < n_; ++i) {
+        command_.position[i] = q_[i] + result_.dq[i];
+        command_.velocity[i] = result_.dq[i] / s_.solver.period;
+      }
+    }
+    command_.utime_wall = MonotonicUs();
+    bus_.Publish(channels_.command, command_, buffer_, kMaxMessageBytes);
+
+    // Then the status.
+    status_.utime_wall = MonotonicUs();
+    status_.seq_answered = st.seq;
+    status_.utime_sim = st.utime_sim;
+    status_.sigma_hat = result_.sigma_hat;
+    status_.lambda = result_.lambda;
+    status_.w = result_.w;
+    status_.num_rows = rows_;
+    for (int i = 0; i < rows_; ++i) {
+      status_.x_desired[i] = result_.x_desired[i];
+      status_.x_actual[i] = result_.x_actual[i];
+      status_.error[i] = result_.error[i];
+    }
+    status_.tick_compute_ns = compute_ns;
+    status_.status = static_cast<int8_t>(status);
+    status_.states_rejected = states_rejected_;
+    status_.states_skipped = states_skipped_;
+    bus_.Publish(channels_.controller_status, status_, buffer_, kMaxMessageBytes);
+
+    // Running maxima for the summary.
+    ++ticks_;
+    record_.error = result_.error;
+    const ErrorNorms e = CalcErrorNorms(s_, record_);
+    max_e_pos_ = std::max(max_e_pos_, e.position);
+    max_e_rot_ = std::max(max_e_rot_, e.orientation);
+    max_e_c_ = std::max(max_e_c_, e.constraint);
+  }
+
+  void PrintSummary() {
+    char text[1536];
+    std::snprintf(
+        text, sizeof text,
+        "{\"scenario\": \"%s\", \"finished\": %s, \"ticks\": %" PRId64
+        ", \"max_e_pos_m\": %.6g, \"max_e_rot_rad\": %.6g, \"max_e_c\": %.6g"
+        ", \"failed_ticks\": %" PRId64 ", \"states_rejected\": %" PRId64
+        ", \"states_skipped\": %" PRId64 ", \"seq_gaps\": %" PRId64
+        ", \"initialisations\": %" PRId64 ", \"plant_losses\": %" PRId64
+        ", \"compute_p50_ns\": %" PRId64 ", \"compute_p99_ns\": %" PRId64
+        ", \"compute_p999_ns\": %" PRId64 ", \"compute_max_ns\": %" PRId64 "}",
+        s_.name.c_str(), done_ ? "true" : "false", ticks_, max_e_pos_, max_e_rot_, max_e_c_,
+        failed_ticks_, states_rejected_, states_skipped_, seq_gaps_, initialisations_,
+        plant_losses_, compute_.PercentileNs(0.5), compute_.PercentileNs(0.99),
+        compute_.PercentileNs(0.999), compute_.max_ns());
+    if (!o_.quiet) {
+      std::printf(
+          "augtask-controller: %s %s\n"
+          "  ticks %" PRId64 ", failed %" PRId64 ", states rejected %" PRId64 ", superseded %" PRId64
+          ", seq gaps (misses seen) %" PRId64 "\n"
+          "  max |e_pos| %.3g m, max |e_rot| %.3g rad, max |e_c| %.3g\n"
+          "  tick compute p50 %.2f us, p99.9 %.2f us, max %.2f us\n",
+          s_.name.c_str(), done_ ? "finished: holding" : "stopped", ticks_, failed_ticks_,
+          states_rejected_, states_skipped_, seq_gaps_, max_e_pos_, max_e_rot_, max_e_c_,
+          compute_.PercentileNs(0.5) / 1e3, compute_.PercentileNs(0.999) / 1e3,
+          compute_.max_ns() / 1e3);
+    }
+    if (!o_.summary_json.empty()) {
+      std::ofstream out(o_.summary_json);
+      out << text << "\n";
+      if (!out) std::fprintf(stderr, "augtask-controller: cannot write %s\n", o_.summary_json.c_str());
+    }
+  }
+
+  const Scenario& s_;
+  ControllerOptions o_;
+  Channels channels_;
+  LcmBus bus_;
+  AugmentedTaskSolver solver_;
+  Reference reference_;
+  int n_;
+  int rows_;
+  TickResult result_;
+  VectorQ q_;
+  VectorX x0_;
+  ReferenceSample sample_;
+  RunRecord record_;
+
+  augtask_msgs::joint_state_t incoming_{};
+  augtask_msgs::joint_state_t newest_{};
+  augtask_msgs::joint_command_t command_{};
+  augtask_msgs::controller_status_t status_{};
+  uint8_t buffer_[kMaxMessageBytes] = {};
+  bool have_new_ = false;
+  bool bound_ = false;
+  bool done_ = false;
+  int64_t session_id_ = 0;
+  int64_t seq0_ = 0;
+  int64_t last_seq_ = -1;
+
+  int64_t ticks_ = 0, failed_ticks_ = 0, states_rejected_ = 0, states_skipped_ = 0;
+  int64_t seq_gaps_ = 0, initialisations_ = 0, plant_losses_ = 0;
+  double max_e_pos_ = 0.0, max_e_rot_ = 0.0, max_e_c_ = 0.0;
+  LatencyHistogram compute_;
+};
+
+}  // namespace
+
+int RunController(const Scenario& scenario, const ControllerOptions& options) {
+  signal(SIGINT, OnSignal);
+  signal(SIGTERM, OnSignal);
+  std::unique_ptr<ControllerNode> node;
+  try {
+    node = std::make_unique<ControllerNode>(scenario, options);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "augtask-controller: error: %s\n", e.what());
+    return 1;
+  }
+  return node->Run();
+}
+
+}  // namespace augtask

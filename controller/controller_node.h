@@ -1,0 +1,29 @@
+#pragma once
+
+#include <string>
+
+#include "common/scenario.h"
+
+namespace augtask {
+
+/// Options of one controller run (the binary's flags; defaults from the scenario).
+struct ControllerOptions {
+  std::string lcm_url;
+  std::string channel_prefix;
+  double duration = 0.0;        ///< s of reference time; then hold and exit. <= 0: forever
+  double plant_silence = 0.5;   ///< s without a state before the plant counts as gone
+  std::string summary_json;     ///< write the final summary here as JSON (optional)
+  bool quiet = false;
+};
+
+/// Runs the controller: event-driven on joint_state_t. For each new state it runs one
+/// fixed-time tick (AugmentedTaskSolver::Tick) and publishes joint_command_t at once (echoing
+/// the state's seq and session id), then controller_status_t. It drains LCM's queue and acts on
+/// the newest state; a repeated seq gets the cached command again (lockstep re-sends). It
+/// initialises from the first state and re-initialises from the new plant's first state when the
+/// session id changes or seq goes backwards (plant restarted), so that nothing jumps. After
+/// `duration` it commands a hold and exits with a one-screen summary.
+/// @return the process exit code: 0 done, 1 set-up error.
+int RunController(const Scenario& scenario, const ControllerOptions& options);
+
+}  // namespace augtask

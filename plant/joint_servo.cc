@@ -1,0 +1,81 @@
+#include "plant/joint_servo.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace augtask {
+
+JointServo::JointServo(mjModel* m, mjData* d, ServoMode mode, std::vector<int> qpos_adr,
+                       std::vector<int> dof_adr, std::vector<double> kp, std::vector<double> kd,
+                       std::vector<double> lower, std::vector<double> upper,
+                       std::vector<double> vmax, double period)
+    : m_(m),
+      d_(d),
+      mode_(mode),
+      qpos_adr_(std::move(qpos_adr)),
+      dof_adr_(std::move(dof_adr)),
+      kp_(std::move(kp)),
+      kd_(std::move(kd)),
+      lower_(std::move(lower)),
+      upper_(std::move(upper)),
+      vmax_(std::move(vmax)),
+      period_(period),
+      target_q_(qpos_adr_.size(), 0.0),
+      target_v_(qpos_adr_.size(), 0.0) {
+  m_->opt.timestep = period;
+}
+
+void JointServo::SetPositions(const double* q) noexcept {
+  for (int i = 0; i < num_joints(); ++i) {
+    d_->qpos[qpos_adr_[i]] = q[i];
+    d_->qvel[dof_adr_[i]] = 0.0;
+    target_q_[i] = q[i];
+    target_v_[i] = 0.0;
+  }
+  mj_forward(m_, d_);
+}
+
+void JointServo::SetTarget(const double* q_target, const double* v_ff) noexcept {
+  for (int i = 0; i < num_joints(); ++i) {
+    // Position limits, then at most vmax·δt from the previous target (no jumps).
+    const double q = std::clamp(q_target[i], lower_[i], upper_[i]);
+    const double step = vmax_[i] * period_;
+    target_q_[i] = std::clamp(q, target_q_[i] - step, target_q_[i] + step);
+    target_v_[i] = std::clamp(v_ff[i], -vmax_[i], vmax_[i]);
+  }
+}
+
+void JointServo::Hold() noexcept {
+  for (int i = 0; i < num_joints(); ++i) {
+    target_q_[i] = d_->qpos[qpos_adr_[i]];
+    target_v_[i] = 0.0;
+  }
+}
+
+void JointServo::Step() noexcept {
+  if (mode_ == ServoMode::kIdeal) {
+    // Kinematic: the joints are where the target says; MuJoCo's clock advances.
+    for (int i = 0; i < num_joints(); ++i) {
+      d_->qpos[qpos_adr_[i]] = target_q_[i];
+      d_->qvel[dof_adr_[i]] = target_v_[i];
+    }
+    d_->time += period_;
+    return;
+  }
+  // Joint PD plus bias compensation (qfrc_bias of the current state, from the last step).
+  for (int i = 0; i < num_joints(); ++i) {
+    const int a = dof_adr_[i];
+    d_->qfrc_applied[a] = kp_[i] * (target_q_[i] - d_->qpos[qpos_adr_[i]]) +
+                          kd_[i] * (target_v_[i] - d_->qvel[a]) + d_->qfrc_bias[a];
+  }
+  mj_step(m_, d_);
+}
+
+void JointServo::GetState(double* q, double* v) const noexcept {
+  for (int i = 0; i < num_joints(); ++i) {
+    q[i] = d_->qpos[qpos_adr_[i]];
+    v[i] = d_->qvel[dof_adr_[i]];
+  }
+}
+
+}  // namespace augtask

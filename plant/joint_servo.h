@@ -1,0 +1,57 @@
+#pragma once
+
+#include <vector>
+
+#include <mujoco/mujoco.h>
+
+#include "common/scenario.h"
+
+namespace augtask {
+
+/// Drives the arm's joints in MuJoCo towards a target (DESIGN.md "plant"):
+///   - kIdeal: the joints take the (clamped) target exactly, q ← q_target, q̇ ← q̇_ff (the
+///     paper's kinematic simulation; MuJoCo only advances time);
+///   - kPd: τ = Kp (q_target − q) + Kd (q̇_ff − q̇) + c(q, q̇), the last term MuJoCo's bias
+///     forces (gravity, Coriolis), through qfrc_applied; then mj_step at the period.
+/// Targets are clamped to the URDF's position limits and rate-limited to its velocity limits.
+/// Step() is noexcept and allocation-free.
+class JointServo {
+ public:
+  /// @param qpos_adr, dof_adr  MuJoCo addresses of the chain's joints, in chain order.
+  /// @param lower, upper, vmax limits per joint (rad, rad/s).
+  JointServo(mjModel* m, mjData* d, ServoMode mode, std::vector<int> qpos_adr,
+             std::vector<int> dof_adr, std::vector<double> kp, std::vector<double> kd,
+             std::vector<double> lower, std::vector<double> upper, std::vector<double> vmax,
+             double period);
+
+  int num_joints() const { return static_cast<int>(qpos_adr_.size()); }
+
+  /// Sets joint positions (and zero velocities) directly, e.g. the scenario's initial q; the
+  /// target becomes that position.
+  void SetPositions(const double* q) noexcept;
+
+  /// New target from a validated command (size n): clamped to limits, rate-limited.
+  void SetTarget(const double* q_target, const double* v_ff) noexcept;
+
+  /// Hold: target ← the current position, zero velocity.
+  void Hold() noexcept;
+
+  /// Advances the simulation by one period.
+  void Step() noexcept;
+
+  /// Current joint positions and velocities (size n) and sim time (s).
+  void GetState(double* q, double* v) const noexcept;
+  double time() const { return d_->time; }
+  const double* target() const { return target_q_.data(); }
+
+ private:
+  mjModel* m_;
+  mjData* d_;
+  ServoMode mode_;
+  std::vector<int> qpos_adr_, dof_adr_;
+  std::vector<double> kp_, kd_, lower_, upper_, vmax_;
+  double period_;
+  std::vector<double> target_q_, target_v_;
+};
+
+}  // namespace augtask

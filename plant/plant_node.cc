@@ -1,0 +1,340 @@
+#include "plant/plant_node.h"
+
+#include <poll.h>
+#include <signal.h>
+#include <time.h>
+
+#include <atomic>
+#include <cinttypes>
+#include <cstdio>
+#include <fstream>
+#include <memory>
+#include <random>
+#include <stdexcept>
+
+#include "common/lcm_bus.h"
+#include "common/messages.h"
+#include "common/mujoco_model.h"
+#include "common/timing_stats.h"
+#include "plant/joint_servo.h"
+
+namespace augtask {
+namespace {
+
+std::atomic<bool> g_stop{false};
+void OnSignal(int) { g_stop = true; }
+
+// Commands further than this beyond a joint limit are garbage and rejected; closer ones are
+// clamped to the limit.
+constexpr double kLimitMargin = 0.1;  // rad or m
+
+class PlantNode {
+ public:
+  PlantNode(const Scenario& s, const PlantOptions& o)
+      : s_(s),
+        o_(o),
+        channels_(o.channel_prefix),
+        bus_(o.lcm_url),
+        chain_(KinematicChain::FromUrdfFile(s.urdf_path, s.base_link, s.tip_link)),
+        n_(chain_.num_joints()),
+        period_ns_(static_cast<int64_t>(std::llround(s.solver.period * 1e9))) {
+    model_ = LoadMujocoModel(s.urdf_path);
+    data_ = MakeMujocoData(model_.get());
+    const std::vector<int> qpos = JointQposAddresses(model_.get(), chain_.joint_names(), s.urdf_path);
+    std::vector<int> dof;
+    std::vector<double> lower, upper, vmax;
+    for (int i = 0; i < n_; ++i) {
+      const int id = mj_name2id(model_.get(), mjOBJ_JOINT, chain_.joint_names()[i].c_str());
+      dof.push_back(model_->jnt_dofadr[id]);
+      lower.push_back(chain_.limits(i).lower);
+      upper.push_back(chain_.limits(i).upper);
+      vmax.push_back(chain_.limits(i).velocity);
+      lower_[i] = lower.back();
+      upper_[i] = upper.back();
+    }
+    servo_ = std::make_unique<JointServo>(model_.get(), data_.get(), s.servo, qpos, dof, s.kp,
+                                          s.kd, lower, upper, vmax, s.solver.period);
+    servo_->SetPositions(s.initial_q.data());
+    std::random_device rd;
+    session_id_ = (static_cast<int64_t>(rd()) << 31) ^ static_cast<int64_t>(rd());
+    if (session_id_ == 0) session_id_ = 1;
+    bus_.Subscribe(channels_.command, &PlantNode::OnCommandThunk, this);
+  }
+
+  int Run() {
+    if (!o_.quiet) {
+      std::printf("augtask-plant: %s, %d joints, servo %s, %s, %.0f Hz, session %" PRId64
+                  ", LCM %s, channels %s*\n",
+                  s_.name.c_str(), n_, ToString(s_.servo), ToString(o_.timing),
+                  1e9 / static_cast<double>(period_ns_), session_id_, o_.lcm_url.c_str(),
+                  o_.channel_prefix.c_str());
+      std::fflush(stdout);
+    }
+    const int64_t last_seq = o_.duration > 0
+                                 ? std::llround(o_.duration / s_.solver.period)
+                                 : INT64_MAX;
+    int code = 0;
+    int64_t next_ns = MonotonicNs();
+    int64_t last_wake_ns = next_ns;
+    int64_t last_status_ns = next_ns;
+    last_valid_cmd_ns_ = next_ns;  // the watchdog starts at launch
+    for (seq_ = 0; !g_stop; ++seq_) {
+      // Publish state k (seq_), then wait for the command answering it.
+      PublishState();
+      if (seq_ >= last_seq && o_.timing == TimingMode::kRealtime) break;
+      if (o_.timing == TimingMode::kLockstep) {
+        if (!WaitForAnswer(seq_ == 0 ? 10 * o_.lockstep_timeout : o_.lockstep_timeout)) {
+          std::fprintf(stderr,
+                       "augtask-plant: lockstep timeout: no command answering state %" PRId64
+                       " within %.1f s (is augtask-controller running on %s, prefix %s?)\n",
+                       seq_, o_.lockstep_timeout, o_.lcm_url.c_str(), o_.channel_prefix.c_str());
+          code = 2;
+          break;
+        }
+        if (seq_ >= last_seq) break;
+      } else {
+        // Realtime: absolute deadline; handle commands as they arrive until then.
+        next_ns += period_ns_;
+        WaitUntil(next_ns);
+        const int64_t wake = MonotonicNs();
+        wakeup_.Add(wake - next_ns);
+        period_.Add(wake - last_wake_ns);
+        last_wake_ns = wake;
+        if (wake - next_ns >= period_ns_) {
+          // Stalled: skip the missed cycles, never burst to catch up.
+          const int64_t missed = (wake - next_ns) / period_ns_;
+          skipped_ += missed;
+          next_ns += missed * period_ns_;
+        }
+      }
+      ApplyNewestCommand();
+      servo_->Step();
+      if (o_.timing == TimingMode::kRealtime && MonotonicNs() - last_status_ns >= 1000000000) {
+        last_status_ns += 1000000000;
+        PublishStatus();
+      }
+    }
+    PublishStatus();
+    PrintSummary(code);
+    return code;
+  }
+
+ private:
+  static void OnCommandThunk(const lcm_recv_buf_t* rbuf, const char*, void* user) {
+    static_cast<PlantNode*>(user)->OnCommand(rbuf);
+  }
+
+  // Validates one received command; keeps the newest valid one. noexcept, no allocation.
+  void OnCommand(const lcm_recv_buf_t* rbuf) noexcept {
+    const int64_t now = MonotonicNs();
+    Reject r = Decode(rbuf->data, rbuf->data_size, &incoming_);
+    if (r == Reject::kNone) {
+      r = CheckCommand(incoming_, n_, session_id_, seq_, newest_applied_seq_, lower_, upper_,
+                       kLimitMargin);
+    }
+    if (r != Reject::kNone) {
+      ++rejected_;
+      ++rejected_by_[static_cast<int>(r)];
+      return;
+    }
+    if (incoming_.seq_answered < seq_) {
+      ++late_;  // answers an older state than the last one published: too late to apply
+      return;
+    }
+    newest_ = incoming_;
+    have_newest_ = true;
+    if (newest_.seq_answered == seq_) {
+      rtt_.Add(now - state_publish_ns_);
+      answered_ = true;
+    }
+  }
+
+  void WaitUntil(int64_t deadline_ns) noexcept {
+    const int fd = lcm_get_fileno(bus_.get());
+    for (;;) {
+      const int64_t remaining = deadline_ns - MonotonicNs();
+      if (remaining <= 0) return;
+      const timespec ts{static_cast<time_t>(remaining / 1000000000),
+                        static_cast<long>(remaining % 1000000000)};
+      pollfd p{fd, POLLIN, 0};
+      if (ppoll(&p, 1, &ts, nullptr) > 0) bus_.Drain();
+    }
+  }
+
+  bool WaitForAnswer(double timeout_s) noexcept {
+    const int64_t start = MonotonicNs();
+    const int64_t timeout_ns = static_cast<int64_t>(timeout_s * 1e9);
+    int64_t last_send = start;
+    while (!answered_ && !g_stop) {
+      const int64_t now = MonotonicNs();
+      if (now - start > timeout_ns) return false;
+      if (now - last_send > 200000000) {  // re-send the state: it may have been lost at start
+        PublishState();
+        last_send = now;
+      }
+      bus_.WaitAndDrain(20);
+    }
+    return answered_;
+  }
+
+  void ApplyNewestCommand() noexcept {
+    const int64_t now = MonotonicNs();
+    const bool on_time = answered_;
+    if (have_newest_) {
+      const bool was_engaged = engaged_;
+      servo_->SetTarget(newest_.hold ? servo_->target() : newest_.position, newest_.velocity);
+      if (newest_.hold) servo_->Hold();
+      newest_applied_seq_ = newest_.seq_answered;
+      have_newest_ = false;
+      last_valid_cmd_ns_ = now;
+      engaged_ = true;
+      if (holding_) {
+        holding_ = false;
+        if (was_engaged && !o_.quiet) std::printf("augtask-plant: command received, resuming at seq %" PRId64 "\n", seq_);
+      }
+    }
+    if (engaged_ && !holding_) {
+      if (on_time) {
+        ++on_time_;
+      } else {
+        ++misses_;
+      }
+    }
+    // Watchdog (realtime; lockstep waits for every command instead): no valid command for
+    // too long -> hold position (brakes).
+    if (o_.timing == TimingMode::kRealtime && !holding_ && now - last_valid_cmd_ns_ > static_cast<int64_t>(o_.watchdog * 1e9)) {
+      servo_->Hold();
+      holding_ = true;
+      if (engaged_) {
+        ++watchdog_trips_;
+        if (!o_.quiet) {
+          std::printf("augtask-plant: watchdog: no valid command for %.0f ms, holding at seq %" PRId64 "\n",
+                      o_.watchdog * 1e3, seq_);
+          std::fflush(stdout);
+        }
+      }
+    }
+    answered_ = false;
+  }
+
+  void PublishState() noexcept {
+    state_.utime_sim = seq_ * period_ns_ / 1000;
+    state_publish_ns_ = MonotonicNs();
+    state_.utime_wall = state_publish_ns_ / 1000;
+    state_.seq = seq_;
+    state_.session_id = session_id_;
+    state_.num_joints = n_;
+    state_.holding = holding_ ? 1 : 0;
+    servo_->GetState(state_.position, state_.velocity);
+    bus_.Publish(channels_.state, state_, buffer_, kMaxMessageBytes);
+  }
+
+  void FillStatus() noexcept {
+    status_.utime_wall = MonotonicUs();
+    status_.utime_sim = seq_ * period_ns_ / 1000;
+    status_.session_id = session_id_;
+    status_.ticks = seq_;
+    status_.ticks_on_time = on_time_;
+    status_.deadline_misses = misses_;
+    status_.skipped_cycles = skipped_;
+    status_.late_commands = late_;
+    status_.rejected_commands = rejected_;
+    status_.watchdog_trips = watchdog_trips_;
+    status_.holding = holding_ ? 1 : 0;
+    status_.realtime = o_.timing == TimingMode::kRealtime ? 1 : 0;
+    status_.period_p50_ns = static_cast<int32_t>(period_.PercentileNs(0.5));
+    status_.period_p99_ns = static_cast<int32_t>(period_.PercentileNs(0.99));
+    status_.period_max_ns = static_cast<int32_t>(std::min<int64_t>(period_.max_ns(), INT32_MAX));
+    status_.wakeup_p50_ns = static_cast<int32_t>(wakeup_.PercentileNs(0.5));
+    status_.wakeup_p99_ns = static_cast<int32_t>(wakeup_.PercentileNs(0.99));
+    status_.wakeup_max_ns = static_cast<int32_t>(std::min<int64_t>(wakeup_.max_ns(), INT32_MAX));
+    status_.rtt_p50_us = static_cast<int32_t>(rtt_.PercentileNs(0.5) / 1000);
+    status_.rtt_p99_us = static_cast<int32_t>(rtt_.PercentileNs(0.99) / 1000);
+    status_.rtt_max_us = static_cast<int32_t>(rtt_.max_ns() / 1000);
+  }
+
+  void PublishStatus() noexcept {
+    FillStatus();
+    bus_.Publish(channels_.plant_status, status_, buffer_, kMaxMessageBytes);
+  }
+
+  void PrintSummary(int code) {
+    FillStatus();
+    char text[2048];
+    std::snprintf(
+        text, sizeof text,
+        "{\"scenario\": \"%s\", \"timing\": \"%s\", \"servo\": \"%s\", \"exit_code\": %d, "
+        "\"session_id\": %" PRId64 ", \"ticks\": %" PRId64 ", \"ticks_on_time\": %" PRId64
+        ", \"deadline_misses\": %" PRId64 ", \"skipped_cycles\": %" PRId64
+        ", \"late_commands\": %" PRId64 ", \"rejected_commands\": %" PRId64
+        ", \"rejected_wrong_session\": %" PRId64 ", \"rejected_decode\": %" PRId64
+        ", \"watchdog_trips\": %" PRId64 ", \"holding_at_exit\": %d"
+        ", \"period_p50_ns\": %d, \"period_p99_ns\": %d, \"period_max_ns\": %d"
+        ", \"wakeup_p50_ns\": %d, \"wakeup_p99_ns\": %d, \"wakeup_max_ns\": %d"
+        ", \"rtt_samples\": %" PRId64 ", \"rtt_p50_us\": %d, \"rtt_p99_us\": %d, \"rtt_max_us\": %d}",
+        s_.name.c_str(), ToString(o_.timing), ToString(s_.servo), code, session_id_,
+        status_.ticks, status_.ticks_on_time, status_.deadline_misses, status_.skipped_cycles,
+        status_.late_commands, status_.rejected_commands,
+        rejected_by_[static_cast<int>(Reject::kWrongSession)],
+        rejected_by_[static_cast<int>(Reject::kDecode)], status_.watchdog_trips,
+        status_.holding, status_.period_p50_ns, status_.period_p99_ns, status_.period_max_ns,
+        status_.wakeup_p50_ns, status_.wakeup_p99_ns, status_.wakeup_max_ns, rtt_.count(),
+        status_.rtt_p50_us, status_.rtt_p99_us, status_.rtt_max_us);
+    if (!o_.quiet) std::printf("augtask-plant: summary %s\n", text);
+    if (!o_.summary_json.empty()) {
+      std::ofstream out(o_.summary_json);
+      out << text << "\n";
+      if (!out) std::fprintf(stderr, "augtask-plant: cannot write %s\n", o_.summary_json.c_str());
+    }
+  }
+
+  const Scenario& s_;
+  PlantOptions o_;
+  Channels channels_;
+  LcmBus bus_;
+  KinematicChain chain_;
+  int n_;
+  int64_t period_ns_;
+  MjModelPtr model_;
+  MjDataPtr data_;
+  std::unique_ptr<JointServo> servo_;
+  double lower_[kWireCapacity] = {};
+  double upper_[kWireCapacity] = {};
+  int64_t session_id_ = 1;
+
+  int64_t seq_ = 0;
+  int64_t newest_applied_seq_ = -1;
+  int64_t state_publish_ns_ = 0;
+  int64_t last_valid_cmd_ns_ = 0;
+  bool answered_ = false;
+  bool have_newest_ = false;
+  bool engaged_ = false;
+  bool holding_ = true;  // until the first command
+  augtask_msgs::joint_command_t incoming_{};
+  augtask_msgs::joint_command_t newest_{};
+  augtask_msgs::joint_state_t state_{};
+  augtask_msgs::plant_status_t status_{};
+  uint8_t buffer_[kMaxMessageBytes] = {};
+
+  int64_t on_time_ = 0, misses_ = 0, skipped_ = 0, late_ = 0, rejected_ = 0;
+  int64_t rejected_by_[8] = {};
+  int64_t watchdog_trips_ = 0;
+  LatencyHistogram period_, wakeup_, rtt_;
+};
+
+}  // namespace
+
+int RunPlant(const Scenario& scenario, const PlantOptions& options) {
+  signal(SIGINT, OnSignal);
+  signal(SIGTERM, OnSignal);
+  std::unique_ptr<PlantNode> node;
+  try {
+    node = std::make_unique<PlantNode>(scenario, options);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "augtask-plant: error: %s\n", e.what());
+    return 1;
+  }
+  return node->Run();
+}
+
+}  // namespace augtask

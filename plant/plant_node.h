@@ -1,0 +1,31 @@
+#pragma once
+
+#include <string>
+
+#include "common/scenario.h"
+
+namespace augtask {
+
+/// Options of one plant run (the binary's flags; defaults from the scenario).
+struct PlantOptions {
+  TimingMode timing = TimingMode::kLockstep;
+  std::string lcm_url;
+  std::string channel_prefix;
+  double duration = 0.0;   ///< s of sim time to run; <= 0: until SIGINT/SIGTERM
+  double watchdog = 0.05;  ///< s without a valid command before holding
+  double lockstep_timeout = 2.0;  ///< s to wait for each command in lockstep (10× for the first)
+  std::string summary_json;       ///< write the final counters here as JSON (optional)
+  bool quiet = false;
+};
+
+/// Runs the plant: the clock master (DESIGN.md). Every period (absolute CLOCK_MONOTONIC
+/// deadlines in realtime; after the answering command in lockstep) it applies the newest valid
+/// command, steps MuJoCo by one period and publishes joint_state_t; plant_status_t at 1 Hz.
+/// A command for state k not received before tick k+1 is a deadline miss (the last target is
+/// held); after `watchdog` s without a valid command the arm holds its position and the state
+/// says so; a fresh command resumes it (targets are rate-limited, so no jump).
+/// Commands must echo this run's random session id (a stranger's commands are rejected).
+/// @return the process exit code: 0 done, 1 set-up error, 2 lockstep timeout.
+int RunPlant(const Scenario& scenario, const PlantOptions& options);
+
+}  // namespace augtask

@@ -1,0 +1,242 @@
+#include "render/scene_renderer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <stdexcept>
+
+#include "controller/kinematic_chain.h"
+
+namespace augtask {
+namespace {
+
+constexpr int kMaxSceneGeoms = 4000;
+constexpr float kFloorRgba[4] = {0.78f, 0.80f, 0.82f, 1.0f};
+constexpr float kGridRgba[4] = {0.45f, 0.47f, 0.50f, 1.0f};
+constexpr float kDesiredRgba[4] = {0.10f, 0.85f, 0.20f, 0.75f};
+constexpr float kTrailRgb[3] = {1.0f, 0.85f, 0.10f};
+
+// Next free geom of the scene, initialised; nullptr when the scene is full.
+mjvGeom* AddGeom(mjvScene* scene, int type, const mjtNum size[3], const mjtNum pos[3],
+                 const float rgba[4]) {
+  if (scene->ngeom >= scene->maxgeom) return nullptr;
+  mjvGeom* g = &scene->geoms[scene->ngeom++];
+  const mjtNum identity[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+  mjv_initGeom(g, type, size, pos, identity, rgba);
+  g->category = mjCAT_DECOR;
+  return g;
+}
+
+// A connector (line or capsule) from a to b.
+void AddConnector(mjvScene* scene, int type, double width, const double a[3], const double b[3],
+                  const float rgba[4]) {
+  const mjtNum zero[3] = {0, 0, 0};
+  mjvGeom* g = AddGeom(scene, type, zero, zero, rgba);
+  if (g == nullptr) return;
+  mjv_makeConnector(g, type, width, a[0], a[1], a[2], b[0], b[1], b[2]);
+}
+
+// Lowest world z of one geom, from its type, size and orientation (mesh: bounding sphere).
+double GeomLowestZ(const mjModel* m, const mjData* d, int i) {
+  const mjtNum* size = m->geom_size + 3 * i;
+  const mjtNum* R = d->geom_xmat + 9 * i;  // row-major; R[6..8] is the world z row
+  const double z = d->geom_xpos[3 * i + 2];
+  const double rz[3] = {std::fabs(R[6]), std::fabs(R[7]), std::fabs(R[8])};
+  switch (m->geom_type[i]) {
+    case mjGEOM_SPHERE:
+      return z - size[0];
+    case mjGEOM_CAPSULE:
+      return z - size[0] - rz[2] * size[1];
+    case mjGEOM_CYLINDER:
+      return z - rz[2] * size[1] - size[0] * std::sqrt(std::max(0.0, 1.0 - R[8] * R[8]));
+    case mjGEOM_BOX:
+    case mjGEOM_ELLIPSOID:
+      return z - (rz[0] * size[0] + rz[1] * size[1] + rz[2] * size[2]);
+    default:
+      return z - m->geom_rbound[i];
+  }
+}
+
+}  // namespace
+
+SceneRenderer::SceneRenderer(const Scenario& scenario, int width, int height)
+    : scenario_name_(scenario.name),
+      urdf_path_(scenario.urdf_path),
+      width_(width),
+      height_(height),
+      gl_(width, height) {
+  // Model, joint map and end-effector body from the same URDF as the controller's chain.
+  model_ = LoadMujocoModel(urdf_path_);
+  data_ = MakeMujocoData(model_.get());
+  const KinematicChain chain =
+      KinematicChain::FromUrdfFile(urdf_path_, scenario.base_link, scenario.tip_link);
+  qpos_address_ = JointQposAddresses(model_.get(), chain.joint_names(), urdf_path_);
+  ee_body_ = BodyId(model_.get(), scenario.tip_link, urdf_path_);
+  for (size_t i = 0; i < scenario.tasks.size(); ++i) {
+    const TaskComponent c = scenario.tasks[i].row.component;
+    if (c == TaskComponent::kPositionX) position_row_[0] = static_cast<int>(i);
+    if (c == TaskComponent::kPositionY) position_row_[1] = static_cast<int>(i);
+    if (c == TaskComponent::kPositionZ) position_row_[2] = static_cast<int>(i);
+  }
+
+  // Floor just under the robot's lowest point at the initial configuration.
+  std::vector<double> q0 = scenario.initial_q;
+  q0.resize(qpos_address_.size(), 0.0);
+  SetJointPositions(q0);
+  double lowest = 0.0;
+  for (int i = 0; i < model_->ngeom; ++i) {
+    lowest = std::min(lowest, GeomLowestZ(model_.get(), data_.get(), i));
+  }
+  const double extent = model_->stat.extent > 0 ? model_->stat.extent : 1.0;
+  floor_z_ = lowest - 0.002 * extent;
+  grid_spacing_ = extent > 2.0 ? 0.5 : 0.25;
+  floor_half_size_ = grid_spacing_ * std::ceil(1.5 * extent / grid_spacing_);
+
+  // Camera: the scenario's, else MuJoCo's default free camera from the model's extent.
+  mjv_defaultCamera(&camera_);
+  mjv_defaultFreeCamera(model_.get(), &camera_);
+  if (scenario.camera.set) {
+    for (int k = 0; k < 3; ++k) camera_.lookat[k] = scenario.camera.lookat[k];
+    camera_.distance = scenario.camera.distance;
+    camera_.azimuth = scenario.camera.azimuth;
+    camera_.elevation = scenario.camera.elevation;
+  }
+  mjv_defaultOption(&option_);
+
+  // MuJoCo's off-screen framebuffer must hold the requested size.
+  model_->vis.global.offwidth = std::max(model_->vis.global.offwidth, width_);
+  model_->vis.global.offheight = std::max(model_->vis.global.offheight, height_);
+  mjv_defaultScene(&scene_);
+  mjv_makeScene(model_.get(), &scene_, kMaxSceneGeoms);
+  mjr_defaultContext(&context_);
+  mjr_makeContext(model_.get(), &context_, mjFONTSCALE_150);
+  mjr_setBuffer(mjFB_OFFSCREEN, &context_);
+  if (context_.currentBuffer != mjFB_OFFSCREEN || context_.offWidth < width_ ||
+      context_.offHeight < height_) {
+    mjr_freeContext(&context_);
+    mjv_freeScene(&scene_);
+    throw std::runtime_error("MuJoCo: no off-screen framebuffer of " + std::to_string(width_) +
+                             "x" + std::to_string(height_) + " in the OSMesa context");
+  }
+  bottom_up_.resize(static_cast<size_t>(width_) * static_cast<size_t>(height_) * 3);
+}
+
+SceneRenderer::~SceneRenderer() {
+  mjr_freeContext(&context_);
+  mjv_freeScene(&scene_);
+}
+
+void SceneRenderer::SetJointPositions(const std::vector<double>& q) {
+  for (size_t j = 0; j < qpos_address_.size() && j < q.size(); ++j) {
+    data_->qpos[qpos_address_[j]] = q[j];
+  }
+  mj_kinematics(model_.get(), data_.get());
+  mj_camlight(model_.get(), data_.get());
+}
+
+std::array<double, 3> SceneRenderer::CalcEndEffectorPosition(const std::vector<double>& q) {
+  SetJointPositions(q);
+  const mjtNum* p = data_->xpos + 3 * ee_body_;
+  return {p[0], p[1], p[2]};
+}
+
+void SceneRenderer::ObserveState(double t, const std::vector<double>& q) {
+  if (!trail_.empty() && t < trail_.back().t + kTrailSpacing) return;
+  trail_.push_back({t, CalcEndEffectorPosition(q)});
+  // Keep a little more than the window: frames may lag the newest observed state.
+  while (!trail_.empty() && trail_.front().t < t - 2.0 * kTrailWindow) trail_.pop_front();
+}
+
+void SceneRenderer::AddFloor() {
+  // Ground plane, and grid lines 1 mm above it (no z-fighting).
+  const mjtNum plane_size[3] = {floor_half_size_, floor_half_size_, grid_spacing_};
+  const mjtNum plane_pos[3] = {0, 0, floor_z_};
+  AddGeom(&scene_, mjGEOM_PLANE, plane_size, plane_pos, kFloorRgba);
+  const double z = floor_z_ + 0.001;
+  const int n = static_cast<int>(std::lround(floor_half_size_ / grid_spacing_));
+  for (int i = -n; i <= n; ++i) {
+    const double c = i * grid_spacing_;
+    const double ax[3] = {-floor_half_size_, c, z};
+    const double bx[3] = {floor_half_size_, c, z};
+    const double ay[3] = {c, -floor_half_size_, z};
+    const double by[3] = {c, floor_half_size_, z};
+    AddConnector(&scene_, mjGEOM_LINE, 2.0, ax, bx, kGridRgba);
+    AddConnector(&scene_, mjGEOM_LINE, 2.0, ay, by, kGridRgba);
+  }
+}
+
+void SceneRenderer::AddMarkers(const FrameInput& in) {
+  const double extent = model_->stat.extent > 0 ? model_->stat.extent : 1.0;
+  const std::array<double, 3> p_WE = CalcEndEffectorPosition(in.q);
+
+  // Desired end-effector position: x_d of the x/y/z rows, the actual component otherwise.
+  if (in.has_status) {
+    mjtNum p_WD[3] = {p_WE[0], p_WE[1], p_WE[2]};
+    for (int k = 0; k < 3; ++k) {
+      const int row = position_row_[k];
+      if (row >= 0 && row < static_cast<int>(in.x_desired.size())) p_WD[k] = in.x_desired[row];
+    }
+    const mjtNum size[3] = {0.025 * extent, 0, 0};
+    AddGeom(&scene_, mjGEOM_SPHERE, size, p_WD, kDesiredRgba);
+  }
+
+  // Trail: segments between observed points up to this frame's time, fading with age.
+  const TrailPoint* previous = nullptr;
+  for (const TrailPoint& point : trail_) {
+    if (point.t > in.t) break;
+    const double age = in.t - point.t;
+    if (age <= kTrailWindow && previous != nullptr) {
+      const float alpha = static_cast<float>(0.9 * (1.0 - age / kTrailWindow));
+      const float rgba[4] = {kTrailRgb[0], kTrailRgb[1], kTrailRgb[2], alpha};
+      AddConnector(&scene_, mjGEOM_CAPSULE, 0.004 * extent, previous->p_WE.data(),
+                   point.p_WE.data(), rgba);
+    }
+    previous = &point;
+  }
+}
+
+void SceneRenderer::DrawOverlay(const FrameInput& in) {
+  const mjrRect viewport = {0, 0, width_, height_};
+  // Top left: sim time and the controller's schedule (ASCII: MuJoCo's font has no Greek).
+  char values[256];
+  if (in.has_status) {
+    const char* status = in.status == 0 ? "ok" : (in.status > 0 ? "degraded" : "FAILED");
+    std::snprintf(values, sizeof(values), "%.3f s\n%.5f\n%.5f\n%.4f\n%s", in.t, in.sigma_hat,
+                  in.lambda, in.w, status);
+  } else {
+    std::snprintf(values, sizeof(values), "%.3f s\n-\n-\n-\n-", in.t);
+  }
+  mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, "sim time\nsigma_hat\nlambda\nw\nstatus",
+              values, &context_);
+  // Top right: the scenario; bottom left: the legend.
+  mjr_overlay(mjFONT_NORMAL, mjGRID_TOPRIGHT, viewport, scenario_name_.c_str(), nullptr,
+              &context_);
+  mjr_overlay(mjFONT_NORMAL, mjGRID_BOTTOMLEFT, viewport,
+              "green: desired end-effector\nyellow: end-effector path (2 s)", nullptr, &context_);
+}
+
+void SceneRenderer::Render(const FrameInput& in, std::vector<unsigned char>* rgb) {
+  // Scene of the robot at q, plus floor, markers and trail.
+  SetJointPositions(in.q);
+  mjv_updateScene(model_.get(), data_.get(), &option_, nullptr, &camera_, mjCAT_ALL, &scene_);
+  AddFloor();
+  AddMarkers(in);
+
+  // Render into MuJoCo's off-screen buffer, overlay the text, read back (bottom row first).
+  const mjrRect viewport = {0, 0, width_, height_};
+  mjr_setBuffer(mjFB_OFFSCREEN, &context_);
+  mjr_render(viewport, &scene_, &context_);
+  DrawOverlay(in);
+  mjr_readPixels(bottom_up_.data(), nullptr, viewport, &context_);
+
+  // Flip to top row first (PNG and ffmpeg order).
+  const size_t row_bytes = static_cast<size_t>(width_) * 3;
+  rgb->resize(row_bytes * static_cast<size_t>(height_));
+  for (int r = 0; r < height_; ++r) {
+    std::memcpy(rgb->data() + static_cast<size_t>(r) * row_bytes,
+                bottom_up_.data() + static_cast<size_t>(height_ - 1 - r) * row_bytes, row_bytes);
+  }
+}
+
+}  // namespace augtask

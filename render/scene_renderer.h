@@ -1,0 +1,99 @@
+#pragma once
+
+#include <array>
+#include <deque>
+#include <string>
+#include <vector>
+
+#include <mujoco/mujoco.h>
+
+#include "common/mujoco_model.h"
+#include "common/scenario.h"
+#include "render/osmesa_context.h"
+
+namespace augtask {
+
+/// What one frame shows, free of LCM types (render_source.h translates the messages).
+struct FrameInput {
+  double t = 0.0;          ///< sim time of the state (s)
+  std::vector<double> q;   ///< joint positions (rad or m), size n, in the chain's joint order
+  bool has_status = false; ///< true if the fields below come from a controller_status_t
+  double sigma_hat = 0.0;  ///< σ̂_n (units of J)
+  double lambda = 0.0;     ///< damping λ, eq. (19)
+  double w = 0.0;          ///< constraint weight w, eq. (20)
+  int status = 0;          ///< 0 ok, 1 degraded, -1 failed
+  std::vector<double> x_desired;  ///< x_d per task row in scenario order (when has_status)
+};
+
+/// Renders the scenario's robot off-screen (OSMesa + MuJoCo 2.2's renderer) into RGB images:
+/// the URDF's visual geometry loaded by MuJoCo, a ground plane with a grid under the robot's
+/// lowest point, a marker at the desired end-effector position, a fading trail of the actual
+/// end-effector path, and a text overlay (sim time, σ̂, λ, w, status).
+///
+/// Owns an OSMesa context current on the constructing thread; use it from that thread only.
+class SceneRenderer {
+ public:
+  /// Sim-time length of the end-effector trail (s) and the spacing of its points (s).
+  static constexpr double kTrailWindow = 2.0;
+  static constexpr double kTrailSpacing = 0.005;
+
+  /// Loads the scenario's URDF with MuJoCo and maps the chain's joints (from the scenario's
+  /// URDF chain, base_link → tip_link) to qpos addresses; the end-effector is the body named
+  /// tip_link. The camera is the scenario's (CameraSpec) if set, else MuJoCo's default free
+  /// camera framing the model (centre and extent of the model).
+  /// @throws std::runtime_error naming the URDF if MuJoCo rejects it or lacks a chain joint or
+  ///   the tip body; naming OSMesa if no GL context can be made; for a non-positive size.
+  SceneRenderer(const Scenario& scenario, int width, int height);
+  ~SceneRenderer();
+  SceneRenderer(const SceneRenderer&) = delete;
+  SceneRenderer& operator=(const SceneRenderer&) = delete;
+
+  int width() const { return width_; }
+  int height() const { return height_; }
+  int num_joints() const { return static_cast<int>(qpos_address_.size()); }
+
+  /// Records the end-effector position at a state for the trail. Call for every state seen,
+  /// in sim-time order; points closer than kTrailSpacing to the previous one are skipped.
+  /// Precondition: q.size() == num_joints().
+  void ObserveState(double t, const std::vector<double>& q);
+
+  /// Renders one frame and reads it back: `rgb` becomes width×height×3 bytes, top row first.
+  /// Trail points later than in.t are not drawn. Precondition: in.q.size() == num_joints().
+  void Render(const FrameInput& in, std::vector<unsigned char>* rgb);
+
+  /// Position of the end-effector body (m, in W) at q (runs mj_kinematics).
+  std::array<double, 3> CalcEndEffectorPosition(const std::vector<double>& q);
+
+ private:
+  struct TrailPoint {
+    double t;
+    std::array<double, 3> p_WE;
+  };
+
+  void SetJointPositions(const std::vector<double>& q);
+  void AddFloor();
+  void AddMarkers(const FrameInput& in);
+  void DrawOverlay(const FrameInput& in);
+
+  std::string scenario_name_;
+  std::string urdf_path_;
+  int width_;
+  int height_;
+  MjModelPtr model_;
+  MjDataPtr data_;
+  std::vector<int> qpos_address_;
+  int ee_body_ = -1;
+  std::array<int, 3> position_row_{{-1, -1, -1}};  // task row of x, y, z, or -1
+  double floor_z_ = 0.0;
+  double floor_half_size_ = 2.0;
+  double grid_spacing_ = 0.5;
+  std::deque<TrailPoint> trail_;
+  OsMesaContext gl_;
+  mjvScene scene_;
+  mjrContext context_;
+  mjvCamera camera_;
+  mjvOption option_;
+  std::vector<unsigned char> bottom_up_;  // glReadPixels order
+};
+
+}  // namespace augtask
