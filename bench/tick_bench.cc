@@ -18,11 +18,15 @@
 // puma7_artificial ideal run (forth and back), so that the warm-started σ̂ estimator really
 // rotates every tick, as it does in a run.
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <limits>
 #include <map>
 #include <memory>
 #include <random>
@@ -89,26 +93,26 @@ Eigen::Matrix3d ExpRotation(const Eigen::Vector3d& r) {
   return Eigen::AngleAxisd(angle, r / angle).toRotationMatrix();
 }
 
-// Task errors e per row (as AugmentedTaskSolver::Tick): position and joint rows x_d − x,
-// orientation rows log(R_WD R_WEᵀ) with R_WD = exp(r_d) R_W0.
-void CalcTaskError(const AugmentedTask& task, const Eigen::Isometry3d& X_WE,
-                   const Eigen::Matrix3d& R_W0, const Eigen::Ref<const VectorQ>& q,
-                   const ReferenceSample& ref, VectorX* e) {
+// Task values x and errors e per row, as AugmentedTaskSolver::Tick computes them: position and
+// joint rows e = x_d − x; orientation rows x = log(R_WE R_W0ᵀ), e = log(R_WD R_WEᵀ) with
+// R_WD = exp(r_d) R_W0.
+void CalcTaskValuesAndErrors(const AugmentedTask& task, const Eigen::Isometry3d& X_WE,
+                             const Eigen::Matrix3d& R_W0, const Eigen::Ref<const VectorQ>& q,
+                             const ReferenceSample& ref, VectorX* x, VectorX* e) {
   Eigen::Vector3d r_W0E = Eigen::Vector3d::Zero();
   if (task.has_orientation_rows()) r_W0E = LogRotation(X_WE.linear() * R_W0.transpose());
   for (int i = 0; i < task.num_rows(); ++i) {
     const TaskRow& row = task.row(i);
     const int c = static_cast<int>(row.component);
-    double x = 0.0;
     if (row.component == TaskComponent::kJoint) {
-      x = q[row.joint];
+      (*x)[i] = q[row.joint];
     } else if (c < 3) {
-      x = X_WE.translation()[c];
+      (*x)[i] = X_WE.translation()[c];
     } else {
-      x = r_W0E[c - 3];
+      (*x)[i] = r_W0E[c - 3];
     }
-    (*e)[i] = ref.value[i] - x;
   }
+  *e = ref.value - *x;
   if (task.has_orientation_rows()) {
     Eigen::Vector3d r_d = Eigen::Vector3d::Zero();
     for (int i = 0; i < task.num_rows(); ++i) {
@@ -267,6 +271,19 @@ Trajectory MakeTrajectory(const std::string& file, int ticks) {
   return t;
 }
 
+// Configurations q0 + s·d, d = (1, …, 1)/√n, s from −amplitude to +amplitude in `steps` steps:
+// a slow motion that keeps q near q0 (in or out of the singular region) while J changes.
+std::vector<VectorQ> MakeSweep(const std::vector<double>& q0, int steps, double amplitude) {
+  const VectorQ base = ToVectorQ(q0);
+  const VectorQ d = VectorQ::Ones(base.size()) / std::sqrt(static_cast<double>(base.size()));
+  std::vector<VectorQ> qs;
+  for (int k = 0; k < steps; ++k) {
+    const double s = amplitude * (2.0 * k / (steps - 1) - 1.0);
+    qs.push_back(base + s * d);
+  }
+  return qs;
+}
+
 // Index walking 0, 1, …, N−1, N−1, N−2, …, 0, 0, 1, … (a continuous replay, no jump).
 class PingPong {
  public:
@@ -320,6 +337,19 @@ void BM_TickTrajectory(benchmark::State& state, const Trajectory* t, TickCase* c
   state.counters["sigma_max"] = t->max_sigma;
 }
 
+// Ticks along a slow sweep of q (MakeSweep) with the case's fixed reference sample.
+void BM_TickMoving(benchmark::State& state, const std::vector<VectorQ>* qs, TickCase* c) {
+  VectorX x0;
+  c->solver->Reset((*qs)[0], false, &x0);
+  PingPong index(static_cast<int>(qs->size()));
+  for (auto _ : state) {
+    c->solver->Tick((*qs)[static_cast<std::size_t>(index.Next())], c->sample, &c->result);
+    benchmark::DoNotOptimize(c->result.dq.data());
+    benchmark::ClobberMemory();
+  }
+  SetTickCounters(state, c->result);
+}
+
 // ---------------------------------------------------------------------------------------------
 // Parts of the tick alone (puma7 size).
 
@@ -341,10 +371,11 @@ void BM_TaskError(benchmark::State& state, TickCase* c) {
   const AugmentedTaskSolver& s = *c->solver;
   Eigen::Isometry3d X_WE;
   s.chain().CalcPose(c->q, &X_WE);
+  VectorX x = VectorX::Zero(s.num_rows());
   VectorX e = VectorX::Zero(s.num_rows());
   for (auto _ : state) {
     benchmark::DoNotOptimize(X_WE.data());
-    CalcTaskError(s.task(), X_WE, c->R_W0, c->q, c->sample, &e);
+    CalcTaskValuesAndErrors(s.task(), X_WE, c->R_W0, c->q, c->sample, &x, &e);
     benchmark::DoNotOptimize(e.data());
     benchmark::ClobberMemory();
   }
@@ -369,6 +400,13 @@ void BM_SigmaUpdateTrajectory(benchmark::State& state, const Trajectory* t) {
   PingPong index(static_cast<int>(Js.size()));
   for (auto _ : state) {
     benchmark::DoNotOptimize(estimator.Update(Js[static_cast<std::size_t>(index.Next())]));
+  }
+}
+
+void BM_Schedule(benchmark::State& state, double sigma_hat, ScheduleParams params) {
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(sigma_hat);
+    benchmark::DoNotOptimize(CalcSchedule(sigma_hat, params));
   }
 }
 
@@ -529,6 +567,7 @@ struct EigenCase {
         b(Eigen::VectorXd::Zero(n)),
         dq(Eigen::VectorXd::Zero(n)),
         dxw(Eigen::VectorXd::Zero(rows)),
+        x(VectorX::Zero(rows)),
         e(VectorX::Zero(rows)),
         svd(rows, n),
         ldlt(n) {}
@@ -541,7 +580,7 @@ struct EigenCase {
     s.task().CalcJacobian(J_WE, &J_bounded);
     J = J_bounded;
     // Task errors and δx = ẋ_d δt + K e δt (K per row, as the tick).
-    CalcTaskError(s.task(), X_WE, c->R_W0, c->q, c->sample, &e);
+    CalcTaskValuesAndErrors(s.task(), X_WE, c->R_W0, c->q, c->sample, &x, &e);
     // Exact σ_min and the schedules, eqs. (19)–(20).
     svd.compute(J);
     const double sigma = rows < n ? 0.0 : svd.singularValues()(n - 1);
@@ -575,6 +614,7 @@ struct EigenCase {
   Eigen::VectorXd b;
   Eigen::VectorXd dq;
   Eigen::VectorXd dxw;
+  VectorX x;
   VectorX e;
   Eigen::JacobiSVD<Eigen::MatrixXd> svd;
   Eigen::LDLT<Eigen::MatrixXd> ldlt;
@@ -590,6 +630,697 @@ void BM_EigenSvdLdlt(benchmark::State& state, EigenCase* k) {
   state.counters["sigma"] = sigma;
 }
 
+// =============================================================================================
+// Experiments: candidate optimisations of the tick, copied here to measure them. This is NOT the
+// controller's code (controller/ is unchanged); each variant is checked against the original in
+// CheckExperiments() and its result printed with the summary.
+
+// (a) The σ̂ estimator of controller/sigma_estimator.cc with two changes, each switchable:
+//   lazy:        B = J V as a coefficient-based product. Eigen sends a bounded-dynamic product
+//                with rows + cols + depth ≥ 20 (7 + 7 + 7 = 21) to its blocked GEMM kernel,
+//                whose set-up costs more than the 343 multiply-adds themselves.
+//   round_robin: the n(n−1)/2 rotations of a sweep in round-robin ("parallel", Brent–Luk)
+//                order: ⌊n/2⌋ rotations per round on disjoint column pairs, their angles
+//                computed first, then applied. In the cyclic order (0,1), (0,2), … each angle
+//                needs the columns the previous rotation wrote, so the two square roots and
+//                two divisions of every angle form one long latency chain; in a round they
+//                are independent and overlap. σ̂ then comes from squared norms (one root).
+// Same fixed work (a sweep is still every pair once), same identity rotation rule.
+class SigmaEstimatorVariant {
+ public:
+  SigmaEstimatorVariant(int rows, int cols, bool lazy, bool round_robin)
+      : rows_(rows), cols_(cols), lazy_(lazy) {
+    V_.setIdentity(cols, cols);
+    B_.setZero(rows, cols);
+    if (!round_robin) {
+      for (int i = 0; i < cols - 1; ++i) {
+        for (int j = i + 1; j < cols; ++j) {
+          pairs_[static_cast<std::size_t>(num_pairs_++)] = {i, j};
+          round_end_[static_cast<std::size_t>(num_rounds_++)] = num_pairs_;
+        }
+      }
+    } else {
+      // Circle method on m = n rounded up to even players; player m−1 ≥ n is a bye.
+      const int m = cols + cols % 2;
+      std::array<int, kMaxJoints> p{};
+      for (int i = 0; i < m; ++i) p[static_cast<std::size_t>(i)] = i;
+      for (int r = 0; r < m - 1; ++r) {
+        for (int k = 0; k < m / 2; ++k) {
+          const int a = p[static_cast<std::size_t>(k)];
+          const int b = p[static_cast<std::size_t>(m - 1 - k)];
+          if (a < cols && b < cols) {
+            pairs_[static_cast<std::size_t>(num_pairs_++)] = {std::min(a, b), std::max(a, b)};
+          }
+        }
+        round_end_[static_cast<std::size_t>(num_rounds_++)] = num_pairs_;
+        std::rotate(p.begin() + 1, p.begin() + m - 1, p.begin() + m);
+      }
+    }
+  }
+
+  double Reset(const Eigen::Ref<const MatrixJ>& J) {
+    Eigen::JacobiSVD<MatrixJ> svd(J, Eigen::ComputeFullV);
+    V_ = svd.matrixV();
+    B_.noalias() = J * V_;
+    return rows_ < cols_ ? 0.0 : svd.singularValues()(cols_ - 1);
+  }
+
+  double Update(const Eigen::Ref<const MatrixJ>& J) noexcept {
+    if (lazy_) {
+      B_.noalias() = J.lazyProduct(V_);
+    } else {
+      B_.noalias() = J * V_;
+    }
+    constexpr double kEps2 =
+        std::numeric_limits<double>::epsilon() * std::numeric_limits<double>::epsilon();
+    int begin = 0;
+    for (int r = 0; r < num_rounds_; ++r) {
+      const int end = round_end_[static_cast<std::size_t>(r)];
+      // Angles of the round's rotations (independent of each other).
+      std::array<double, kMaxJoints / 2> cs{};
+      std::array<double, kMaxJoints / 2> sn{};
+      for (int k = begin; k < end; ++k) {
+        const auto [i, j] = pairs_[static_cast<std::size_t>(k)];
+        const double alpha = B_.col(i).squaredNorm();
+        const double beta = B_.col(j).squaredNorm();
+        const double gamma = B_.col(i).dot(B_.col(j));
+        double c = 1.0;
+        double s = 0.0;
+        if (gamma * gamma > kEps2 * alpha * beta && gamma != 0.0) {
+          const double zeta = (beta - alpha) / (2.0 * gamma);
+          const double t =
+              std::copysign(1.0, zeta) / (std::abs(zeta) + std::sqrt(1.0 + zeta * zeta));
+          c = 1.0 / std::sqrt(1.0 + t * t);
+          s = c * t;
+        }
+        cs[static_cast<std::size_t>(k - begin)] = c;
+        sn[static_cast<std::size_t>(k - begin)] = s;
+      }
+      // Apply them to the columns of B and V.
+      for (int k = begin; k < end; ++k) {
+        const auto [i, j] = pairs_[static_cast<std::size_t>(k)];
+        const double c = cs[static_cast<std::size_t>(k - begin)];
+        const double s = sn[static_cast<std::size_t>(k - begin)];
+        for (int row = 0; row < rows_; ++row) {
+          const double bi = B_(row, i);
+          const double bj = B_(row, j);
+          B_(row, i) = c * bi - s * bj;
+          B_(row, j) = s * bi + c * bj;
+        }
+        for (int row = 0; row < cols_; ++row) {
+          const double vi = V_(row, i);
+          const double vj = V_(row, j);
+          V_(row, i) = c * vi - s * vj;
+          V_(row, j) = s * vi + c * vj;
+        }
+      }
+      begin = end;
+    }
+    // σ̂² = min ‖J v_i‖² / ‖v_i‖²; renormalise V (and B) to unit columns.
+    double ratio2 = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < cols_; ++i) {
+      const double v2 = V_.col(i).squaredNorm();
+      ratio2 = std::min(ratio2, B_.col(i).squaredNorm() / v2);
+      const double inv = 1.0 / std::sqrt(v2);
+      V_.col(i) *= inv;
+      B_.col(i) *= inv;
+    }
+    return std::sqrt(ratio2);
+  }
+
+ private:
+  int rows_;
+  int cols_;
+  bool lazy_;
+  MatrixQ V_;
+  MatrixJ B_;
+  std::array<std::array<int, 2>, kMaxJoints*(kMaxJoints - 1) / 2> pairs_{};
+  std::array<int, kMaxJoints * kMaxJoints> round_end_{};
+  int num_pairs_ = 0;
+  int num_rounds_ = 0;
+};
+
+// (b) WdlsSolver::Solve of controller/wdls.cc with A = J̃ᵀJ̃ as a coefficient-based product
+// (same reason as in (a)); everything else unchanged.
+class WdlsVariant {
+ public:
+  WdlsVariant(int rows, int cols) : rows_(rows), cols_(cols), llt_(cols) {
+    Jw_.setZero(rows, cols);
+    dxw_.setZero(rows);
+    A_.setZero(cols, cols);
+    b_.setZero(cols);
+  }
+
+  bool Solve(const Eigen::Ref<const MatrixJ>& J, const Eigen::Ref<const VectorX>& is_constraint,
+             const Eigen::Ref<const VectorX>& dx, double lambda, double w,
+             VectorQ* dq) noexcept {
+    for (int r = 0; r < rows_; ++r) {
+      const double weight = 1.0 + is_constraint[r] * (w - 1.0);
+      Jw_.row(r) = weight * J.row(r);
+      dxw_[r] = weight * dx[r];
+    }
+    A_.noalias() = Jw_.transpose().lazyProduct(Jw_);
+    A_.diagonal().array() += lambda * lambda;
+    b_.noalias() = Jw_.transpose().lazyProduct(dxw_);
+    llt_.compute(A_);
+    if (llt_.info() != Eigen::Success) {
+      dq->setZero(cols_);
+      return false;
+    }
+    *dq = b_;
+    llt_.solveInPlace(*dq);
+    if (!dq->allFinite()) {
+      dq->setZero(cols_);
+      return false;
+    }
+    return true;
+  }
+
+ private:
+  int rows_;
+  int cols_;
+  MatrixJ Jw_;
+  VectorX dxw_;
+  MatrixQ A_;
+  VectorQ b_;
+  Eigen::LLT<MatrixQ> llt_;
+};
+
+// (c) The same solve with compile-time 7×7 sizes (fully unrolled; a solver templated on n, or
+// dispatching on n at construction, would get this).
+class Wdls7 {
+ public:
+  using Matrix7d = Eigen::Matrix<double, 7, 7>;
+  using Vector7d = Eigen::Matrix<double, 7, 1>;
+  bool Solve(const Matrix7d& J, const Vector7d& is_constraint, const Vector7d& dx, double lambda,
+             double w, Vector7d* dq) noexcept {
+    const Vector7d weight = Vector7d::Ones() + is_constraint * (w - 1.0);
+    Jw_ = weight.asDiagonal() * J;
+    const Vector7d dxw = weight.cwiseProduct(dx);
+    A_.noalias() = Jw_.transpose() * Jw_;
+    A_.diagonal().array() += lambda * lambda;
+    llt_.compute(A_);
+    if (llt_.info() != Eigen::Success) {
+      dq->setZero();
+      return false;
+    }
+    dq->noalias() = Jw_.transpose() * dxw;
+    llt_.solveInPlace(*dq);
+    return dq->allFinite();
+  }
+
+ private:
+  Matrix7d Jw_;
+  Matrix7d A_;
+  Eigen::LLT<Matrix7d> llt_;
+};
+
+// (d) FK and geometric Jacobian for chains whose joints all turn about their own frame's z axis
+// (puma7 from its DH table; any URDF chain can be brought to this form at load time by folding
+// a constant rotation R_a with R_a e_z = axis into the joint's origin and R_aᵀ into the next
+// origin). Rotating R_WL by Rz(q) touches two columns, R ← [c r₀ + s r₁, c r₁ − s r₀, r₂]:
+// 12 multiply-adds instead of building an AngleAxis matrix (Rodrigues) and a 3×3 product.
+class ZAxisChain {
+ public:
+  ZAxisChain(std::vector<Eigen::Isometry3d> X_PJ, const Eigen::Isometry3d& X_LE)
+      : n_(static_cast<int>(X_PJ.size())), X_LE_(X_LE) {
+    for (int i = 0; i < n_; ++i) X_PJ_[static_cast<std::size_t>(i)] = X_PJ[static_cast<std::size_t>(i)];
+  }
+
+  void CalcPoseAndJacobian(const Eigen::Ref<const VectorQ>& q, Eigen::Isometry3d* X_WE,
+                           Jacobian6* J_WE) const noexcept {
+    std::array<Eigen::Vector3d, kMaxJoints> z_W;
+    std::array<Eigen::Vector3d, kMaxJoints> p_WJ;
+    Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
+    Eigen::Vector3d p = Eigen::Vector3d::Zero();
+    for (int i = 0; i < n_; ++i) {
+      const Eigen::Isometry3d& X = X_PJ_[static_cast<std::size_t>(i)];
+      p += R * X.translation();
+      R = R * X.linear();
+      z_W[static_cast<std::size_t>(i)] = R.col(2);
+      p_WJ[static_cast<std::size_t>(i)] = p;
+      const double c = std::cos(q[i]);
+      const double s = std::sin(q[i]);
+      const Eigen::Vector3d r0 = R.col(0);
+      R.col(0) = c * r0 + s * R.col(1);
+      R.col(1) = c * R.col(1) - s * r0;
+    }
+    X_WE->linear() = R * X_LE_.linear();
+    X_WE->translation() = p + R * X_LE_.translation();
+    X_WE->makeAffine();
+    const Eigen::Vector3d p_WE = X_WE->translation();
+    for (int i = 0; i < n_; ++i) {
+      const Eigen::Vector3d& z = z_W[static_cast<std::size_t>(i)];
+      J_WE->col(i).head<3>() = z.cross(p_WE - p_WJ[static_cast<std::size_t>(i)]);
+      J_WE->col(i).tail<3>() = z;
+    }
+  }
+
+ private:
+  int n_;
+  std::array<Eigen::Isometry3d, kMaxJoints> X_PJ_{};
+  Eigen::Isometry3d X_LE_;
+};
+
+// puma7 from its DH table (as models/puma7.urdf): joint i's origin is the rest of DH step i−1,
+// Tz(d) Rx(α); the tip adds Tz(d₇).
+ZAxisChain MakePuma7ZAxisChain() {
+  const double alpha[7] = {kPi / 2, -kPi / 2, kPi / 2, -kPi / 2, kPi / 2, -kPi / 2, 0.0};
+  const double d[7] = {0.0, 0.0, 1.0, 0.0, 1.0, 0.0, 0.3};
+  const auto step = [&](int i) {
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    X.translation() = Eigen::Vector3d(0.0, 0.0, d[i]);
+    X.linear() = Eigen::AngleAxisd(alpha[i], Eigen::Vector3d::UnitX()).toRotationMatrix();
+    return X;
+  };
+  std::vector<Eigen::Isometry3d> X_PJ;
+  X_PJ.push_back(Eigen::Isometry3d::Identity());
+  for (int i = 0; i < 6; ++i) X_PJ.push_back(step(i));
+  return ZAxisChain(X_PJ, step(6));
+}
+
+// (e) The whole puma7 tick with (a) lazy + round-robin, (b) and (d): the same steps, outputs and
+// bounded-dynamic types as AugmentedTaskSolver::Tick (a drop-in for the controller's code).
+class TickVariant {
+ public:
+  explicit TickVariant(const AugmentedTaskSolver& original)
+      : chain_(MakePuma7ZAxisChain()),
+        task_(original.task()),
+        params_(original.params()),
+        estimator_(original.num_rows(), original.num_joints(), true, true),
+        wdls_(original.num_rows(), original.num_joints()) {
+    J_WE_.setZero(6, original.num_joints());
+    J_.setZero(original.num_rows(), original.num_joints());
+    dx_.setZero(original.num_rows());
+    gain_ = Eigen::Map<const Eigen::VectorXd>(params_.gain.data(),
+                                              static_cast<Eigen::Index>(params_.gain.size()));
+  }
+
+  void Reset(const Eigen::Ref<const VectorQ>& q) {
+    Eigen::Isometry3d X_WE;
+    chain_.CalcPoseAndJacobian(q, &X_WE, &J_WE_);
+    R_W0_ = X_WE.linear();
+    task_.CalcJacobian(J_WE_, &J_);
+    estimator_.Reset(J_);
+  }
+
+  TickStatus Tick(const Eigen::Ref<const VectorQ>& q, const ReferenceSample& ref,
+                  TickResult* out) noexcept {
+    if (!q.allFinite() || !ref.value.allFinite() || !ref.rate.allFinite()) {
+      out->dq.setZero();
+      out->status = TickStatus::kFailed;
+      return out->status;
+    }
+    Eigen::Isometry3d X_WE;
+    chain_.CalcPoseAndJacobian(q, &X_WE, &J_WE_);
+    task_.CalcJacobian(J_WE_, &J_);
+    out->x_desired = ref.value;
+    CalcTaskValuesAndErrors(task_, X_WE, R_W0_, q, ref, &out->x_actual, &out->error);
+    dx_ = params_.period * (ref.rate + gain_.cwiseProduct(out->error));
+    out->sigma_hat = estimator_.Update(J_);
+    const Schedule schedule = CalcSchedule(out->sigma_hat, params_.schedule);
+    out->lambda = schedule.lambda;
+    out->w = schedule.w;
+    if (!wdls_.Solve(J_, task_.constraint_mask(), dx_, schedule.lambda, schedule.w, &out->dq)) {
+      out->status = TickStatus::kFailed;
+      return out->status;
+    }
+    out->status = schedule.lambda > 0.0 ? TickStatus::kDegraded : TickStatus::kOk;
+    return out->status;
+  }
+
+ private:
+  ZAxisChain chain_;
+  AugmentedTask task_;
+  SolverParams params_;
+  SigmaEstimatorVariant estimator_;
+  WdlsVariant wdls_;
+  Eigen::Matrix3d R_W0_ = Eigen::Matrix3d::Identity();
+  Jacobian6 J_WE_;
+  MatrixJ J_;
+  VectorX gain_;
+  VectorX dx_;
+};
+
+// (f) The σ̂ estimator with compile-time sizes R×N (what a solver templated on the size, or
+// dispatching to a 7×7 instance at construction, would run): unrolled column operations, lazy
+// product, round-robin order, σ̂ from squared norms.
+template <int R, int N>
+class FixedSigmaEstimator {
+ public:
+  using MatJ = Eigen::Matrix<double, R, N>;
+  using MatV = Eigen::Matrix<double, N, N>;
+
+  FixedSigmaEstimator() {
+    V_.setIdentity();
+    B_.setZero();
+    constexpr int m = N + N % 2;
+    std::array<int, m> p{};
+    for (int i = 0; i < m; ++i) p[static_cast<std::size_t>(i)] = i;
+    int k_pair = 0;
+    for (int r = 0; r < m - 1; ++r) {
+      for (int k = 0; k < m / 2; ++k) {
+        const int a = p[static_cast<std::size_t>(k)];
+        const int b = p[static_cast<std::size_t>(m - 1 - k)];
+        if (a < N && b < N) pairs_[static_cast<std::size_t>(k_pair++)] = {std::min(a, b), std::max(a, b)};
+      }
+      round_end_[static_cast<std::size_t>(r)] = k_pair;
+      std::rotate(p.begin() + 1, p.begin() + m - 1, p.begin() + m);
+    }
+  }
+
+  double Reset(const MatJ& J) {
+    Eigen::JacobiSVD<MatJ> svd(J, Eigen::ComputeFullV);
+    V_ = svd.matrixV();
+    B_.noalias() = J * V_;
+    return svd.singularValues()(N - 1);
+  }
+
+  double Update(const MatJ& J) noexcept {
+    B_.noalias() = J.lazyProduct(V_);
+    constexpr double kEps2 =
+        std::numeric_limits<double>::epsilon() * std::numeric_limits<double>::epsilon();
+    constexpr int m = N + N % 2;
+    int begin = 0;
+    for (int r = 0; r < m - 1; ++r) {
+      const int end = round_end_[static_cast<std::size_t>(r)];
+      std::array<double, m / 2> cs{};
+      std::array<double, m / 2> sn{};
+      for (int k = begin; k < end; ++k) {
+        const auto [i, j] = pairs_[static_cast<std::size_t>(k)];
+        const double alpha = B_.col(i).squaredNorm();
+        const double beta = B_.col(j).squaredNorm();
+        const double gamma = B_.col(i).dot(B_.col(j));
+        double c = 1.0;
+        double s = 0.0;
+        if (gamma * gamma > kEps2 * alpha * beta && gamma != 0.0) {
+          // The same angle as SigmaEstimator (t = sign(ζ)/(|ζ| + √(1+ζ²)), ζ = τ/g) written
+          // with τ = β − α, g = 2γ, u = |τ| + √(τ² + g²): c = u/h, s = sign(τ) g/h,
+          // h = √(u² + g²). Two roots and one division in a chain instead of two of each.
+          const double tau = beta - alpha;
+          const double g = 2.0 * gamma;
+          const double u = std::abs(tau) + std::sqrt(tau * tau + g * g);
+          const double inv_h = 1.0 / std::sqrt(u * u + g * g);
+          c = u * inv_h;
+          s = std::copysign(1.0, tau) * g * inv_h;
+        }
+        cs[static_cast<std::size_t>(k - begin)] = c;
+        sn[static_cast<std::size_t>(k - begin)] = s;
+      }
+      for (int k = begin; k < end; ++k) {
+        const auto [i, j] = pairs_[static_cast<std::size_t>(k)];
+        const double c = cs[static_cast<std::size_t>(k - begin)];
+        const double s = sn[static_cast<std::size_t>(k - begin)];
+        const Eigen::Matrix<double, R, 1> bi = B_.col(i);
+        B_.col(i) = c * bi - s * B_.col(j);
+        B_.col(j) = s * bi + c * B_.col(j);
+        const Eigen::Matrix<double, N, 1> vi = V_.col(i);
+        V_.col(i) = c * vi - s * V_.col(j);
+        V_.col(j) = s * vi + c * V_.col(j);
+      }
+      begin = end;
+    }
+    const Eigen::Matrix<double, 1, N> v2 = V_.colwise().squaredNorm();
+    const Eigen::Matrix<double, 1, N> b2 = B_.colwise().squaredNorm();
+    const double ratio2 = b2.cwiseQuotient(v2).minCoeff();
+    const Eigen::Matrix<double, 1, N> inv = v2.cwiseSqrt().cwiseInverse();
+    V_ = V_ * inv.asDiagonal();
+    B_ = B_ * inv.asDiagonal();
+    return std::sqrt(ratio2);
+  }
+
+ private:
+  MatV V_;
+  MatJ B_;
+  std::array<std::array<int, 2>, N*(N - 1) / 2> pairs_{};
+  std::array<int, N + N % 2> round_end_{};
+};
+
+// (g) The whole puma7 tick with compile-time 7×7 sizes: (d) z-axis FK, (f) estimator, (c) solve.
+class Tick7Variant {
+ public:
+  using Matrix7d = Eigen::Matrix<double, 7, 7>;
+  using Vector7d = Eigen::Matrix<double, 7, 1>;
+
+  explicit Tick7Variant(const AugmentedTaskSolver& original)
+      : chain_(MakePuma7ZAxisChain()), task_(original.task()), params_(original.params()) {
+    J_WE_.setZero(6, 7);
+    for (int i = 0; i < 7; ++i) {
+      gain_[i] = params_.gain[static_cast<std::size_t>(i)];
+      mask_[i] = task_.constraint_mask()[i];
+    }
+  }
+
+  void Reset(const Eigen::Ref<const VectorQ>& q) {
+    Eigen::Isometry3d X_WE;
+    chain_.CalcPoseAndJacobian(q, &X_WE, &J_WE_);
+    R_W0_ = X_WE.linear();
+    BuildJ();
+    estimator_.Reset(J_);
+  }
+
+  TickStatus Tick(const Eigen::Ref<const VectorQ>& q, const ReferenceSample& ref,
+                  TickResult* out) noexcept {
+    if (!q.allFinite() || !ref.value.allFinite() || !ref.rate.allFinite()) {
+      out->dq.setZero();
+      out->status = TickStatus::kFailed;
+      return out->status;
+    }
+    Eigen::Isometry3d X_WE;
+    chain_.CalcPoseAndJacobian(q, &X_WE, &J_WE_);
+    BuildJ();
+    out->x_desired = ref.value;
+    CalcTaskValuesAndErrors(task_, X_WE, R_W0_, q, ref, &out->x_actual, &out->error);
+    const Vector7d dx =
+        params_.period * (Vector7d(ref.rate) + gain_.cwiseProduct(Vector7d(out->error)));
+    out->sigma_hat = estimator_.Update(J_);
+    const Schedule schedule = CalcSchedule(out->sigma_hat, params_.schedule);
+    out->lambda = schedule.lambda;
+    out->w = schedule.w;
+    Vector7d dq;
+    if (!wdls_.Solve(J_, mask_, dx, schedule.lambda, schedule.w, &dq)) {
+      out->dq.setZero();
+      out->status = TickStatus::kFailed;
+      return out->status;
+    }
+    out->dq = dq;
+    out->status = schedule.lambda > 0.0 ? TickStatus::kDegraded : TickStatus::kOk;
+    return out->status;
+  }
+
+ private:
+  // J = [J_WE (x y z rx ry rz); e₃ᵀ (q3)], the puma7_artificial task.
+  void BuildJ() {
+    J_.topRows<6>() = J_WE_;
+    J_.row(6).setZero();
+    J_(6, 2) = 1.0;
+  }
+
+  ZAxisChain chain_;
+  AugmentedTask task_;
+  SolverParams params_;
+  FixedSigmaEstimator<7, 7> estimator_;
+  Wdls7 wdls_;
+  Eigen::Matrix3d R_W0_ = Eigen::Matrix3d::Identity();
+  Jacobian6 J_WE_;
+  Matrix7d J_;
+  Vector7d gain_;
+  Vector7d mask_;
+};
+
+void BM_FixedSigmaTrajectory(benchmark::State& state, const Trajectory* t) {
+  std::vector<Eigen::Matrix<double, 7, 7>> Js(t->J.begin(), t->J.end());
+  FixedSigmaEstimator<7, 7> estimator;
+  estimator.Reset(Js[0]);
+  PingPong index(static_cast<int>(Js.size()));
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(estimator.Update(Js[static_cast<std::size_t>(index.Next())]));
+  }
+}
+
+void BM_Tick7VariantTrajectory(benchmark::State& state, const Trajectory* t, TickCase* c) {
+  Tick7Variant variant(*c->solver);
+  variant.Reset(t->q[0]);
+  TickResult result = c->solver->MakeResult();
+  PingPong index(static_cast<int>(t->q.size()));
+  for (auto _ : state) {
+    const std::size_t k = static_cast<std::size_t>(index.Next());
+    variant.Tick(t->q[k], t->sample[k], &result);
+    benchmark::DoNotOptimize(result.dq.data());
+    benchmark::ClobberMemory();
+  }
+}
+
+// Benchmarks of the experiments.
+
+void BM_SinCos7(benchmark::State& state, TickCase* c) {
+  std::array<double, 7> s{};
+  std::array<double, 7> co{};
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(c->q.data());
+    for (int i = 0; i < 7; ++i) {
+      s[static_cast<std::size_t>(i)] = std::sin(c->q[i]);
+      co[static_cast<std::size_t>(i)] = std::cos(c->q[i]);
+    }
+    benchmark::DoNotOptimize(s.data());
+    benchmark::DoNotOptimize(co.data());
+    benchmark::ClobberMemory();
+  }
+}
+
+void BM_ZAxisFkJacobian(benchmark::State& state, TickCase* c) {
+  const ZAxisChain chain = MakePuma7ZAxisChain();
+  const AugmentedTaskSolver& s = *c->solver;
+  Eigen::Isometry3d X_WE;
+  Jacobian6 J_WE = Jacobian6::Zero(6, 7);
+  MatrixJ J = MatrixJ::Zero(s.num_rows(), 7);
+  for (auto _ : state) {
+    chain.CalcPoseAndJacobian(c->q, &X_WE, &J_WE);
+    s.task().CalcJacobian(J_WE, &J);
+    benchmark::DoNotOptimize(J.data());
+    benchmark::DoNotOptimize(X_WE.data());
+    benchmark::ClobberMemory();
+  }
+}
+
+void BM_SigmaVariantTrajectory(benchmark::State& state, const Trajectory* t, bool lazy,
+                               bool round_robin) {
+  const std::vector<Eigen::MatrixXd>& Js = t->J;
+  SigmaEstimatorVariant estimator(static_cast<int>(Js[0].rows()), static_cast<int>(Js[0].cols()),
+                                  lazy, round_robin);
+  estimator.Reset(Js[0]);
+  PingPong index(static_cast<int>(Js.size()));
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(estimator.Update(Js[static_cast<std::size_t>(index.Next())]));
+  }
+}
+
+void BM_WdlsVariant(benchmark::State& state, TickCase* c) {
+  const AugmentedTaskSolver& s = *c->solver;
+  const MatrixJ J = s.jacobian();
+  WdlsVariant wdls(s.num_rows(), s.num_joints());
+  const VectorX dx = VectorX::Constant(s.num_rows(), 1e-4);
+  const Schedule schedule = CalcSchedule(c->result.sigma_hat, s.params().schedule);
+  VectorQ dq = VectorQ::Zero(s.num_joints());
+  for (auto _ : state) {
+    wdls.Solve(J, s.task().constraint_mask(), dx, schedule.lambda, schedule.w, &dq);
+    benchmark::DoNotOptimize(dq.data());
+    benchmark::ClobberMemory();
+  }
+}
+
+void BM_Wdls7(benchmark::State& state, TickCase* c) {
+  const AugmentedTaskSolver& s = *c->solver;
+  const Wdls7::Matrix7d J = s.jacobian();
+  const Wdls7::Vector7d mask = s.task().constraint_mask();
+  const Wdls7::Vector7d dx = Wdls7::Vector7d::Constant(1e-4);
+  const Schedule schedule = CalcSchedule(c->result.sigma_hat, s.params().schedule);
+  Wdls7 wdls;
+  Wdls7::Vector7d dq;
+  for (auto _ : state) {
+    wdls.Solve(J, mask, dx, schedule.lambda, schedule.w, &dq);
+    benchmark::DoNotOptimize(dq.data());
+    benchmark::ClobberMemory();
+  }
+}
+
+void BM_TickVariantTrajectory(benchmark::State& state, const Trajectory* t, TickCase* c) {
+  TickVariant variant(*c->solver);
+  variant.Reset(t->q[0]);
+  TickResult result = c->solver->MakeResult();
+  PingPong index(static_cast<int>(t->q.size()));
+  for (auto _ : state) {
+    const std::size_t k = static_cast<std::size_t>(index.Next());
+    variant.Tick(t->q[k], t->sample[k], &result);
+    benchmark::DoNotOptimize(result.dq.data());
+    benchmark::ClobberMemory();
+  }
+}
+
+// Checks of the experiments against the original code along the trajectory, for the summary.
+struct ExperimentChecks {
+  double fk_max_error = 0.0;          // ZAxisChain vs KinematicChain, pose and J (max abs)
+  double sigma_orig_max_error = 0.0;  // max (σ̂ − σ) / max(σ, ε) of SigmaEstimator
+  double sigma_rr_max_error = 0.0;    // the same for the lazy + round-robin variant
+  double wdls_max_error = 0.0;        // WdlsVariant and Wdls7 vs WdlsSolver, max |Δδq| / |δq|
+  double tick_max_error = 0.0;        // TickVariant vs AugmentedTaskSolver, max |Δδq| / max |δq|
+  double sigma_fixed_max_error = 0.0;  // as sigma_rr_max_error for FixedSigmaEstimator<7, 7>
+  double tick7_max_error = 0.0;        // as tick_max_error for Tick7Variant
+};
+
+ExperimentChecks CheckExperiments(const Trajectory& t, const AugmentedTaskSolver& puma) {
+  ExperimentChecks out;
+  const ZAxisChain zchain = MakePuma7ZAxisChain();
+  const double eps = puma.params().schedule.epsilon;
+  SigmaEstimator original(puma.num_rows(), puma.num_joints(), 1);
+  SigmaEstimatorVariant variant(puma.num_rows(), puma.num_joints(), true, true);
+  original.Reset(t.J[0]);
+  variant.Reset(t.J[0]);
+  WdlsSolver wdls(puma.num_rows(), puma.num_joints());
+  WdlsVariant wdls_lazy(puma.num_rows(), puma.num_joints());
+  Wdls7 wdls7;
+  AugmentedTaskSolver reference_solver = puma;
+  TickVariant tick_variant(puma);
+  Tick7Variant tick7_variant(puma);
+  FixedSigmaEstimator<7, 7> fixed_estimator;
+  fixed_estimator.Reset(t.J[0]);
+  VectorX x0;
+  reference_solver.Reset(t.q[0], true, &x0);
+  tick_variant.Reset(t.q[0]);
+  tick7_variant.Reset(t.q[0]);
+  TickResult r_ref = reference_solver.MakeResult();
+  TickResult r_var = reference_solver.MakeResult();
+  TickResult r_var7 = reference_solver.MakeResult();
+  double dq_scale = 0.0;
+  double dq_diff = 0.0;
+  double dq7_diff = 0.0;
+  for (std::size_t k = 0; k < t.q.size(); ++k) {
+    // FK and Jacobian.
+    Eigen::Isometry3d X_a;
+    Eigen::Isometry3d X_b;
+    Jacobian6 J_a = Jacobian6::Zero(6, 7);
+    Jacobian6 J_b = Jacobian6::Zero(6, 7);
+    puma.chain().CalcPoseAndJacobian(t.q[k], &X_a, &J_a);
+    zchain.CalcPoseAndJacobian(t.q[k], &X_b, &J_b);
+    out.fk_max_error = std::max({out.fk_max_error, (X_a.matrix() - X_b.matrix()).cwiseAbs().maxCoeff(),
+                                 (J_a - J_b).cwiseAbs().maxCoeff()});
+    // σ̂ against the exact σ_n.
+    const double exact = CalcExactSigmaMin(t.J[k]);
+    const double scale = std::max(exact, eps);
+    out.sigma_orig_max_error =
+        std::max(out.sigma_orig_max_error, std::abs(original.Update(t.J[k]) - exact) / scale);
+    out.sigma_rr_max_error =
+        std::max(out.sigma_rr_max_error, std::abs(variant.Update(t.J[k]) - exact) / scale);
+    out.sigma_fixed_max_error =
+        std::max(out.sigma_fixed_max_error,
+                 std::abs(fixed_estimator.Update(Wdls7::Matrix7d(t.J[k])) - exact) / scale);
+    // WDLS solves on the same input.
+    const MatrixJ J = t.J[k];
+    const VectorX dx = VectorX::Constant(7, 1e-3);
+    const Schedule sch = CalcSchedule(exact, puma.params().schedule);
+    VectorQ dq0;
+    VectorQ dq1;
+    Wdls7::Vector7d dq2;
+    wdls.Solve(J, puma.task().constraint_mask(), dx, sch.lambda, sch.w, &dq0);
+    wdls_lazy.Solve(J, puma.task().constraint_mask(), dx, sch.lambda, sch.w, &dq1);
+    wdls7.Solve(Wdls7::Matrix7d(J), Wdls7::Vector7d(puma.task().constraint_mask()),
+                Wdls7::Vector7d(dx), sch.lambda, sch.w, &dq2);
+    const double norm0 = std::max(dq0.norm(), 1e-300);
+    out.wdls_max_error = std::max({out.wdls_max_error, (dq1 - dq0).norm() / norm0,
+                                   (dq2 - dq0).norm() / norm0});
+    // Whole tick.
+    reference_solver.Tick(t.q[k], t.sample[k], &r_ref);
+    tick_variant.Tick(t.q[k], t.sample[k], &r_var);
+    tick7_variant.Tick(t.q[k], t.sample[k], &r_var7);
+    dq_scale = std::max(dq_scale, r_ref.dq.cwiseAbs().maxCoeff());
+    dq_diff = std::max(dq_diff, (r_ref.dq - r_var.dq).cwiseAbs().maxCoeff());
+    dq7_diff = std::max(dq7_diff, (r_ref.dq - r_var7.dq).cwiseAbs().maxCoeff());
+  }
+  out.tick_max_error = dq_diff / std::max(dq_scale, 1e-300);
+  out.tick7_max_error = dq7_diff / std::max(dq_scale, 1e-300);
+  return out;
+}
+
 // ---------------------------------------------------------------------------------------------
 // Reporting: the console output as usual, and the median real time of every benchmark kept for
 // the summary (benchmark's own *_median aggregate when there are repetitions; with a single
@@ -597,6 +1328,9 @@ void BM_EigenSvdLdlt(benchmark::State& state, EigenCase* k) {
 
 class MedianCollector : public benchmark::ConsoleReporter {
  public:
+  explicit MedianCollector(bool color)
+      : benchmark::ConsoleReporter(color ? OO_ColorTabular : OO_Tabular) {}
+
   void ReportRuns(const std::vector<Run>& reports) override {
     benchmark::ConsoleReporter::ReportRuns(reports);
     for (const Run& run : reports) {
@@ -633,9 +1367,9 @@ class MedianCollector : public benchmark::ConsoleReporter {
 void PrintLine(const char* what, double value, const char* unit, const char* target,
                const char* verdict) {
   if (std::isnan(value)) {
-    std::printf("  %-44s %10s %-4s %-12s %s\n", what, "n/a", "", target, "n/a (not run)");
+    std::printf("   %-47s %10s %-4s %-11s %s\n", what, "n/a", "", target, "n/a (not run)");
   } else {
-    std::printf("  %-44s %10.3f %-4s %-12s %s\n", what, value, unit, target, verdict);
+    std::printf("   %-47s %10.3f %-4s %-11s %s\n", what, value, unit, target, verdict);
   }
 }
 
@@ -644,70 +1378,104 @@ const char* Verdict(bool pass, double value) {
   return pass ? "PASS" : "MISS";
 }
 
-int PrintSummary(const MedianCollector& r, int repetitions) {
+int PrintSummary(const MedianCollector& r, int repetitions, const ExperimentChecks& checks) {
   const auto us = [&](const std::string& name) { return r.MedianNs(name) * 1e-3; };
-  const double tick_far = us("tick/puma7/far");
-  const double tick_near = us("tick/puma7/near");
-  const double tick_traj = us("tick/puma7/trajectory");
+  const double far = us("tick/puma7/far");
+  const double near = us("tick/puma7/near");
+  const double far_mov = us("tick/puma7/far_moving");
+  const double near_mov = us("tick/puma7/near_moving");
+  const double traj = us("tick/puma7/trajectory");
   const double kdl_far = us("kdl_pipeline/puma7/far");
   const double kdl_near = us("kdl_pipeline/puma7/near");
   const double eig_far = us("eigen_svd_ldlt/puma7/far");
   const double eig_near = us("eigen_svd_ldlt/puma7/near");
   const double p2_far = us("tick/planar2/far");
   const double p2_near = us("tick/planar2/near");
-  const double speedup_far = kdl_far / tick_far;
-  const double speedup_near = kdl_near / tick_near;
-  const double speedup_traj = std::max(kdl_far, kdl_near) / tick_traj;
-  const double ratio = tick_near / tick_far;
-  const double ratio_p2 = p2_near / p2_far;
-  const double ratio_kdl = kdl_near / kdl_far;
+  const double p2_far_mov = us("tick/planar2/far_moving");
+  const double p2_near_mov = us("tick/planar2/near_moving");
 
-  std::printf("\naugtask tick_bench summary: medians of %d repetition(s), real time\n",
+  std::printf("\naugtask tick_bench summary: medians of %d repetition(s), real time per call\n",
               repetitions);
-  std::printf("  %-44s %10s %-4s %-12s %s\n", "what", "value", "", "target", "result");
+  std::printf("  %-48s %10s %-4s %-11s %s\n", "what", "value", "", "target", "result");
   const auto tick_line = [&](const char* what, double v) {
     PrintLine(what, v, "us", "<= 1.0 us", Verdict(v <= 1.0, v));
   };
-  tick_line("puma7 tick, far (static q)", tick_far);
-  tick_line("puma7 tick, near (static q, damping on)", tick_near);
-  tick_line("puma7 tick, trajectory (moving q)", tick_traj);
-  PrintLine("KDL pipeline puma7, far", kdl_far, "us", "", "");
-  PrintLine("KDL pipeline puma7, near", kdl_near, "us", "", "");
-  PrintLine("Eigen JacobiSVD + LDLT puma7, far", eig_far, "us", "", "");
-  PrintLine("Eigen JacobiSVD + LDLT puma7, near", eig_near, "us", "", "");
-  PrintLine("speed-up vs KDL, far", speedup_far, "x", ">= 8x", Verdict(speedup_far >= 8.0,
-                                                                        speedup_far));
-  PrintLine("speed-up vs KDL, near", speedup_near, "x", ">= 8x", Verdict(speedup_near >= 8.0,
-                                                                          speedup_near));
-  PrintLine("speed-up vs KDL (slower KDL), trajectory", speedup_traj, "x", ">= 8x",
-            Verdict(speedup_traj >= 8.0, speedup_traj));
-  PrintLine("speed-up vs Eigen SVD+LDLT, far", eig_far / tick_far, "x", "", "");
-  PrintLine("near/far ratio puma7 tick", ratio, "", "<= 1.05", Verdict(ratio <= 1.05, ratio));
-  PrintLine("near/far ratio planar2 tick", ratio_p2, "", "<= 1.05",
-            Verdict(ratio_p2 <= 1.05, ratio_p2));
-  PrintLine("near/far ratio KDL pipeline (info)", ratio_kdl, "", "", "");
-  PrintLine("planar2 tick, far", p2_far, "us", "", "");
-  PrintLine("planar2 tick, near", p2_near, "us", "", "");
-  PrintLine("random chain tick, n = 2", us("tick/random/n=2"), "us", "", "");
-  PrintLine("random chain tick, n = 7", us("tick/random/n=7"), "us", "", "");
-  PrintLine("random chain tick, n = 14", us("tick/random/n=14"), "us", "", "");
-  std::printf("  parts of the puma7 tick (each alone):\n");
-  PrintLine("  FK + geometric + augmented Jacobian", us("part/fk_jacobian/puma7"), "us", "", "");
-  PrintLine("  task values and errors (copy of the code)", us("part/task_error/puma7"), "us",
-            "", "");
-  PrintLine("  sigma estimator Update, static J", us("part/sigma_update/puma7/static"), "us",
-            "", "");
-  PrintLine("  sigma estimator Update, trajectory J", us("part/sigma_update/puma7/trajectory"),
+  const auto ratio_line = [&](const char* what, double v, double target) {
+    char t[32];
+    std::snprintf(t, sizeof t, "%s %.2f", target > 1.5 ? ">=" : "<=", target);
+    PrintLine(what, v, "x", t, Verdict(target > 1.5 ? v >= target : v <= target, v));
+  };
+  std::printf(" puma7 tick (AugmentedTaskSolver::Tick)\n");
+  tick_line("far, static q", far);
+  tick_line("near, static q (damping on)", near);
+  tick_line("far, moving q (slow sweep)", far_mov);
+  tick_line("near, moving q (slow sweep, damping on)", near_mov);
+  tick_line("puma7_artificial run replay (first 1 s)", traj);
+  std::printf(" baselines, puma7, static q\n");
+  PrintLine("KDL pipeline, far", kdl_far, "us", "", "");
+  PrintLine("KDL pipeline, near", kdl_near, "us", "", "");
+  PrintLine("Eigen JacobiSVD + LDLT, far", eig_far, "us", "", "");
+  PrintLine("Eigen JacobiSVD + LDLT, near", eig_near, "us", "", "");
+  std::printf(" ratios\n");
+  ratio_line("speed-up vs KDL, far, static", kdl_far / far, 8.0);
+  ratio_line("speed-up vs KDL, near, static", kdl_near / near, 8.0);
+  ratio_line("speed-up vs KDL, far, tick moving", kdl_far / far_mov, 8.0);
+  ratio_line("speed-up vs KDL, near, tick moving", kdl_near / near_mov, 8.0);
+  PrintLine("speed-up vs Eigen SVD+LDLT, far / near, static", eig_far / far, "x", "", "");
+  PrintLine("", eig_near / near, "x", "", "");
+  ratio_line("near/far puma7 tick, static", near / far, 1.05);
+  ratio_line("near/far puma7 tick, moving", near_mov / far_mov, 1.05);
+  ratio_line("near/far planar2 tick, static", p2_near / p2_far, 1.05);
+  ratio_line("near/far planar2 tick, moving", p2_near_mov / p2_far_mov, 1.05);
+  PrintLine("near/far KDL pipeline (info)", kdl_near / kdl_far, "x", "", "");
+  PrintLine("near/far Eigen SVD+LDLT (info)", eig_near / eig_far, "x", "", "");
+  std::printf(" other ticks\n");
+  PrintLine("planar2, far / near, static", p2_far, "us", "", "");
+  PrintLine("", p2_near, "us", "", "");
+  PrintLine("planar2, far / near, moving", p2_far_mov, "us", "", "");
+  PrintLine("", p2_near_mov, "us", "", "");
+  PrintLine("random chain, n = 2  (x, y)", us("tick/random/n=2"), "us", "", "");
+  PrintLine("random chain, n = 7  (pose + q1)", us("tick/random/n=7"), "us", "", "");
+  PrintLine("random chain, n = 14 (pose + q1..q8)", us("tick/random/n=14"), "us", "", "");
+  std::printf(" parts of the puma7 tick, each alone\n");
+  PrintLine("FK + geometric + augmented Jacobian", us("part/fk_jacobian/puma7"), "us", "", "");
+  PrintLine("task values and errors (copy of the code)", us("part/task_error/puma7"), "us", "",
+            "");
+  PrintLine("sigma estimator Update, static J", us("part/sigma_update/puma7/static"), "us", "",
+            "");
+  PrintLine("sigma estimator Update, run replay J", us("part/sigma_update/puma7/trajectory"),
             "us", "", "");
-  PrintLine("  WDLS Solve (eq. 12)", us("part/wdls_solve/puma7"), "us", "", "");
-  std::printf("  parts of the KDL pipeline (each alone):\n");
-  PrintLine("  ChainFkSolverPos_recursive::JntToCart", us("kdl_part/fk"), "us", "", "");
-  PrintLine("  ChainJntToJacSolver::JntToJac", us("kdl_part/jacobian"), "us", "", "");
-  PrintLine("  Eigen::JacobiSVD of the 7x7 augmented J", us("kdl_part/svd7x7"), "us", "", "");
-  PrintLine("  ChainIkSolverVel_wdls::CartToJnt (6 rows)", us("kdl_part/wdls"), "us", "", "");
-  const bool all = tick_far <= 1.0 && tick_near <= 1.0 && tick_traj <= 1.0 &&
-                   speedup_far >= 8.0 && speedup_near >= 8.0 && ratio <= 1.05;
-  std::printf("  overall: %s\n", all ? "all puma7 targets met" : "some target missed (see above)");
+  PrintLine("WDLS Solve (eq. 12)", us("part/wdls_solve/puma7"), "us", "", "");
+  PrintLine("CalcSchedule, far / near (eqs. 19-20)", us("part/schedule/far"), "us", "", "");
+  PrintLine("", us("part/schedule/near"), "us", "", "");
+  std::printf(" parts of the KDL pipeline, each alone\n");
+  PrintLine("ChainFkSolverPos_recursive::JntToCart", us("kdl_part/fk"), "us", "", "");
+  PrintLine("ChainJntToJacSolver::JntToJac", us("kdl_part/jacobian"), "us", "", "");
+  PrintLine("Eigen::JacobiSVD of the 7x7 augmented J", us("kdl_part/svd7x7"), "us", "", "");
+  PrintLine("ChainIkSolverVel_wdls::CartToJnt (6 rows)", us("kdl_part/wdls"), "us", "", "");
+  std::printf(" experiments (candidate optimisations, not the controller's code)\n");
+  PrintLine("7 x (sin + cos)", us("experiment/sincos7"), "us", "", "");
+  PrintLine("FK + Jacobians, z-axis chain", us("experiment/fk_jacobian_zaxis"), "us", "", "");
+  PrintLine("sigma Update, lazy product, run replay",
+            us("experiment/sigma_update_lazy/trajectory"), "us", "", "");
+  PrintLine("sigma Update, lazy + round-robin, run replay",
+            us("experiment/sigma_update_lazy_round_robin/trajectory"), "us", "", "");
+  PrintLine("sigma Update, fixed 7x7 + round-robin, run replay",
+            us("experiment/sigma_update_fixed7/trajectory"), "us", "", "");
+  PrintLine("WDLS Solve, lazy product", us("experiment/wdls_lazy"), "us", "", "");
+  PrintLine("WDLS Solve, fixed 7x7", us("experiment/wdls_fixed7"), "us", "", "");
+  tick_line("tick: z-axis FK, lazy+RR sigma, lazy WDLS, replay",
+            us("experiment/tick_variant/puma7/trajectory"));
+  tick_line("tick: z-axis FK, fixed 7x7 sigma and WDLS, replay",
+            us("experiment/tick7_variant/puma7/trajectory"));
+  std::printf("   checks over the 1000 replayed ticks: FK/J max |diff| %.1e;"
+              " sigma max |err|/max(sigma,eps): original %.1e, round-robin %.1e,"
+              " fixed 7x7 %.1e;\n"
+              "   WDLS variants max |d dq|/|dq| %.1e; tick variants max |d dq|/max|dq| %.1e"
+              " (bounded), %.1e (fixed 7x7)\n",
+              checks.fk_max_error, checks.sigma_orig_max_error, checks.sigma_rr_max_error,
+              checks.sigma_fixed_max_error, checks.wdls_max_error, checks.tick_max_error,
+              checks.tick7_max_error);
   return 0;
 }
 
@@ -743,6 +1511,9 @@ int main(int argc, char** argv) {
   std::unique_ptr<KdlCase> kdl_near;
   std::vector<std::unique_ptr<EigenCase>> eigen_cases;
   Trajectory trajectory;
+  std::vector<std::vector<VectorQ>> sweeps;
+  sweeps.reserve(4);
+  ExperimentChecks checks;
   try {
     const auto add = [&](std::unique_ptr<TickCase> c) {
       cases.push_back(std::move(c));
@@ -753,6 +1524,14 @@ int main(int argc, char** argv) {
     TickCase* planar_far = add(MakeScenarioCase("planar2_line.yaml", kPlanar2Far));
     TickCase* planar_near = add(MakeScenarioCase("planar2_line.yaml", kPlanar2Near));
     TickCase* puma_traj = add(MakeScenarioCase("puma7_artificial.yaml", kPuma7Near));
+    TickCase* puma_far_moving = add(MakeScenarioCase("puma7_artificial.yaml", kPuma7Far));
+    TickCase* puma_near_moving = add(MakeScenarioCase("puma7_artificial.yaml", kPuma7Near));
+    TickCase* planar_far_moving = add(MakeScenarioCase("planar2_line.yaml", kPlanar2Far));
+    TickCase* planar_near_moving = add(MakeScenarioCase("planar2_line.yaml", kPlanar2Near));
+    sweeps.push_back(MakeSweep(kPuma7Far, 200, 5e-4));
+    sweeps.push_back(MakeSweep(kPuma7Near, 200, 5e-4));
+    sweeps.push_back(MakeSweep(kPlanar2Far, 200, 5e-4));
+    sweeps.push_back(MakeSweep(kPlanar2Near, 200, 5e-4));
     // The first second of puma7_artificial: leaves the wrist singularity, follows the triangle.
     trajectory = MakeTrajectory("puma7_artificial.yaml", 1000);
     // Every case's result from one tick, so that the counters and parts below see real values.
@@ -762,8 +1541,16 @@ int main(int argc, char** argv) {
     benchmark::RegisterBenchmark("tick/puma7/near", BM_Tick, puma_near);
     benchmark::RegisterBenchmark("tick/puma7/trajectory", BM_TickTrajectory, &trajectory,
                                  puma_traj);
+    benchmark::RegisterBenchmark("tick/puma7/far_moving", BM_TickMoving, &sweeps[0],
+                                 puma_far_moving);
+    benchmark::RegisterBenchmark("tick/puma7/near_moving", BM_TickMoving, &sweeps[1],
+                                 puma_near_moving);
     benchmark::RegisterBenchmark("tick/planar2/far", BM_Tick, planar_far);
     benchmark::RegisterBenchmark("tick/planar2/near", BM_Tick, planar_near);
+    benchmark::RegisterBenchmark("tick/planar2/far_moving", BM_TickMoving, &sweeps[2],
+                                 planar_far_moving);
+    benchmark::RegisterBenchmark("tick/planar2/near_moving", BM_TickMoving, &sweeps[3],
+                                 planar_near_moving);
     for (int n : {2, 7, 14}) {
       TickCase* c = add(MakeRandomCase(n, 2024u + static_cast<unsigned>(n)));
       c->solver->Tick(c->q, c->sample, &c->result);
@@ -789,17 +1576,38 @@ int main(int argc, char** argv) {
     benchmark::RegisterBenchmark("part/sigma_update/puma7/trajectory", BM_SigmaUpdateTrajectory,
                                  &trajectory);
     benchmark::RegisterBenchmark("part/wdls_solve/puma7", BM_WdlsSolve, puma_near);
+    benchmark::RegisterBenchmark("part/schedule/far", BM_Schedule, puma_far->result.sigma_hat,
+                                 puma_far->solver->params().schedule);
+    benchmark::RegisterBenchmark("part/schedule/near", BM_Schedule, puma_near->result.sigma_hat,
+                                 puma_near->solver->params().schedule);
     benchmark::RegisterBenchmark("kdl_part/fk", BM_KdlFk, kdl_far.get());
     benchmark::RegisterBenchmark("kdl_part/jacobian", BM_KdlJacobian, kdl_far.get());
     benchmark::RegisterBenchmark("kdl_part/svd7x7", BM_KdlAugmentedSvd, kdl_far.get());
     benchmark::RegisterBenchmark("kdl_part/wdls", BM_KdlWdls, kdl_far.get());
+
+    // Experiments (candidate optimisations; see the section "Experiments").
+    checks = CheckExperiments(trajectory, *puma_far->solver);
+    benchmark::RegisterBenchmark("experiment/sincos7", BM_SinCos7, puma_far);
+    benchmark::RegisterBenchmark("experiment/fk_jacobian_zaxis", BM_ZAxisFkJacobian, puma_far);
+    benchmark::RegisterBenchmark("experiment/sigma_update_lazy/trajectory",
+                                 BM_SigmaVariantTrajectory, &trajectory, true, false);
+    benchmark::RegisterBenchmark("experiment/sigma_update_lazy_round_robin/trajectory",
+                                 BM_SigmaVariantTrajectory, &trajectory, true, true);
+    benchmark::RegisterBenchmark("experiment/wdls_lazy", BM_WdlsVariant, puma_near);
+    benchmark::RegisterBenchmark("experiment/wdls_fixed7", BM_Wdls7, puma_near);
+    benchmark::RegisterBenchmark("experiment/sigma_update_fixed7/trajectory",
+                                 BM_FixedSigmaTrajectory, &trajectory);
+    benchmark::RegisterBenchmark("experiment/tick_variant/puma7/trajectory",
+                                 BM_TickVariantTrajectory, &trajectory, puma_far);
+    benchmark::RegisterBenchmark("experiment/tick7_variant/puma7/trajectory",
+                                 BM_Tick7VariantTrajectory, &trajectory, puma_far);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "tick_bench: set-up failed: %s\n", e.what());
     return 1;
   }
 
-  MedianCollector reporter;
+  MedianCollector reporter(isatty(fileno(stdout)) != 0);
   benchmark::RunSpecifiedBenchmarks(&reporter);
   benchmark::Shutdown();
-  return PrintSummary(reporter, repetitions);
+  return PrintSummary(reporter, repetitions, checks);
 }

@@ -8,7 +8,7 @@ add_library(augtask_common ${AUGTASK_COMMON_SOURCES})
 target_link_libraries(augtask_common PUBLIC augtask_core yaml-cpp)
 
 # LCM transport, message checks and timing statistics shared by plant, controller and render.
-add_library(augtask_comm lcm_bus.cc messages.cc timing_stats.cc)
+add_library(augtask_comm lcm_bus.cc messages.cc timing_stats.cc rt_setup.cc)
 target_link_libraries(augtask_comm PUBLIC augtask_lcmtypes PkgConfig::LCM)
 
 # MuJoCo model loading shared by the plant and the renderer.
@@ -20,3 +20,5 @@ add_library(augtask_log log_to_csv.cc)
 target_link_libraries(augtask_log PUBLIC augtask_common augtask_comm)
 add_executable(augtask-log2csv log2csv_main.cc)
 target_link_libraries(augtask-log2csv PRIVATE augtask_log CLI11::CLI11)
+add_executable(augtask-report report_main.cc)
+target_link_libraries(augtask-report PRIVATE augtask_common CLI11::CLI11)

@@ -15,7 +15,7 @@
 namespace augtask {
 
 LogContents ReadRunLog(const Scenario& s, const std::string& prefix, const std::string& log_path,
-                       const std::string& states_csv) {
+                       const std::string& states_csv, const std::string& commands_csv) {
   std::unique_ptr<lcm_eventlog_t, void (*)(lcm_eventlog_t*)> log(
       lcm_eventlog_create(log_path.c_str(), "r"), &lcm_eventlog_destroy);
   if (!log) {
@@ -27,6 +27,13 @@ LogContents ReadRunLog(const Scenario& s, const std::string& prefix, const std::
     if (!states_out) throw std::runtime_error(states_csv + ": cannot write: " + std::strerror(errno));
   }
 
+  std::unique_ptr<FILE, int (*)(FILE*)> commands_out(nullptr, &std::fclose);
+  if (!commands_csv.empty()) {
+    commands_out.reset(std::fopen(commands_csv.c_str(), "w"));
+    if (!commands_out) {
+      throw std::runtime_error(commands_csv + ": cannot write: " + std::strerror(errno));
+    }
+  }
   const Channels ch(prefix);
   AugmentedTaskSolver solver = MakeSolver(s);
   const int n = solver.num_joints();
@@ -36,6 +43,11 @@ LogContents ReadRunLog(const Scenario& s, const std::string& prefix, const std::
     for (int i = 0; i < n; ++i) std::fprintf(states_out.get(), ",q%d", i + 1);
     for (int i = 0; i < n; ++i) std::fprintf(states_out.get(), ",v%d", i + 1);
     std::fprintf(states_out.get(), ",utime_wall\n");
+  }
+  if (commands_out) {
+    std::fprintf(commands_out.get(), "seq_answered,utime_wall,hold");
+    for (int i = 0; i < n; ++i) std::fprintf(commands_out.get(), ",q%d", i + 1);
+    std::fprintf(commands_out.get(), "\n");
   }
 
   LogContents out;
@@ -78,8 +90,19 @@ LogContents ReadRunLog(const Scenario& s, const std::string& prefix, const std::
       statuses.push_back(status);
       session_of_seq[status.seq_answered] = last_session;
     } else if (channel == ch.command) {
-      if (Decode(ev->data, ev->datalen, &command) != Reject::kNone) ++out.undecodable;
-      else ++out.commands;
+      if (Decode(ev->data, ev->datalen, &command) != Reject::kNone) {
+        ++out.undecodable;
+        continue;
+      }
+      ++out.commands;
+      if (commands_out) {
+        std::fprintf(commands_out.get(), "%lld,%lld,%d", static_cast<long long>(command.seq_answered),
+                     static_cast<long long>(command.utime_wall), command.hold);
+        for (int i = 0; i < n && i < command.num_joints; ++i) {
+          std::fprintf(commands_out.get(), ",%.15g", command.position[i]);
+        }
+        std::fprintf(commands_out.get(), "\n");
+      }
     } else if (channel == ch.plant_status) {
       if (Decode(ev->data, ev->datalen, &plant) != Reject::kNone) ++out.undecodable;
       else ++out.plant_statuses;

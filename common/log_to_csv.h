@@ -23,9 +23,11 @@ struct LogContents {
 /// a RunRecord: t = (seq − first seq) · period, q from the state, task values, σ̂, λ, w and
 /// status from the status, and the exact σ_n recomputed from q (diagnostics). The result is
 /// directly comparable with RunIdeal's records. Also writes `states_csv` (every state: t, seq,
-/// holding, q, v) if not empty.
+/// holding, q, v) and `commands_csv` (every command: seq answered, wall time, hold, q) if
+/// not empty.
 /// @throws std::runtime_error naming the log if it cannot be opened or is truncated mid-event.
 LogContents ReadRunLog(const Scenario& scenario, const std::string& prefix,
-                       const std::string& log_path, const std::string& states_csv = "");
+                       const std::string& log_path, const std::string& states_csv = "",
+                       const std::string& commands_csv = "");
 
 }  // namespace augtask

@@ -59,8 +59,9 @@ MjModelPtr LoadMujocoModel(const std::string& urdf_path) {
   char error[1024] = "";
   MjModelPtr m(mj_loadXML(urdf_path.c_str(), nullptr, error, sizeof(error)));
   if (!m) {
-    throw std::runtime_error(urdf_path + ": MuJoCo could not load the model: " +
-                             (error[0] != '\0' ? std::string(error) : std::string("unknown error")));
+    throw std::runtime_error(
+        urdf_path + ": MuJoCo could not load the model: " +
+        (error[0] != '\0' ? std::string(error) : std::string("unknown error")));
   }
   return m;
 }

@@ -64,16 +64,16 @@ void CheckPlanarLine(const Scenario& s, const std::vector<RunRecord>& r,
   const double e_c_at_k0 = CalcErrorNorms(s, r[k0]).constraint;
   const double e_c_end = CalcErrorNorms(s, r.back()).constraint;
   out->push_back(Claim("both x_E and x_C are tracked until the arm stretches",
-                       Fmt("max(|e_E|, |e_C|) = %.2e m", pre), "< 1e-3 m", pre < 1e-3));
+                       Fmt("max(‖e_E‖, ‖e_C‖) = %.2e m", pre), "< 1e-3 m", pre < 1e-3));
   out->push_back(Claim("the arm then stays stretched out (q2 ~ 0)",
-                       Fmt("max |q2| = %.3g rad", q2), "<= 0.05 rad", q2 <= 0.05));
+                       Fmt("max ‖q2‖ = %.3g rad", q2), "<= 0.05 rad", q2 <= 0.05));
   out->push_back(Claim("the error on the secondary task x_C grows",
-                       Fmt("|e_C| end = %.3g m", e_c_end),
-                       Fmt(">= 10 |e_C| at singularity = %.2e m", 10 * e_c_at_k0),
+                       Fmt("‖e_C‖ end = %.3g m", e_c_end),
+                       Fmt(">= 10 ‖e_C‖ at singularity = %.2e m", 10 * e_c_at_k0),
                        e_c_end >= 10 * e_c_at_k0 && e_c_end > 1e-2));
   out->push_back(Claim("the end-effector keeps tracking x_E accurately",
-                       Fmt("max |e_E| = %.2e m", e_e),
-                       Fmt("<= 0.02 max |e_C| = %.2e m", 0.02 * e_c), e_e <= 0.02 * e_c));
+                       Fmt("max ‖e_E‖ = %.2e m", e_e),
+                       Fmt("<= 0.02 max ‖e_C‖ = %.2e m", 0.02 * e_c), e_e <= 0.02 * e_c));
   out->push_back(Claim("damping is active exactly while sigma-hat < epsilon (Fig. 3)",
                        Fmt("%.0f ticks disagree", static_cast<double>(lambda_bad)), "0",
                        lambda_bad == 0));
@@ -97,9 +97,9 @@ void CheckPumaTracking(const Scenario& s, const std::vector<RunRecord>& r, doubl
   }
   const std::string when = after > 0.0 ? Fmt(" after t = %.1f s", after) : " throughout";
   out->push_back(Claim("end-effector position tracking is accurate" + when,
-                       Fmt("max |e_p| = %.2e m", e_p), "<= 1e-3 m", e_p <= 1e-3));
+                       Fmt("max ‖e_p‖ = %.2e m", e_p), "<= 1e-3 m", e_p <= 1e-3));
   out->push_back(Claim("end-effector orientation tracking is accurate" + when,
-                       Fmt("max |e_o| = %.2e rad", e_r), "<= 1e-3 rad", e_r <= 1e-3));
+                       Fmt("max ‖e_o‖ = %.2e rad", e_r), "<= 1e-3 rad", e_r <= 1e-3));
 }
 
 void CheckArtificial(const Scenario& s, const std::vector<RunRecord>& r,
@@ -115,10 +115,10 @@ void CheckArtificial(const Scenario& s, const std::vector<RunRecord>& r,
     if (left >= 0 && back < 0 && q3 < 1e-3) back = static_cast<long>(k);
   }
   out->push_back(Claim("the constraint variable q3 deviates at first (Fig. 5)",
-                       Fmt("max |q3| = %.3g rad", q3max), "> 0.01 rad", left >= 0));
+                       Fmt("max ‖q3‖ = %.3g rad", q3max), "> 0.01 rad", left >= 0));
   const double back_after = back >= 0 && left >= 0 ? r[back].t - r[left].t : INFINITY;
   out->push_back(Claim("q3 comes back to its reference x_C = 0",
-                       std::isfinite(back_after) ? Fmt("|q3| < 1e-3 rad %.3f s after leaving",
+                       std::isfinite(back_after) ? Fmt("‖q3‖ < 1e-3 rad %.3f s after leaving",
                                                        back_after)
                                                  : std::string("never"),
                        "within 0.5 s", back_after <= 0.5));
@@ -168,7 +168,7 @@ void CheckKinematic(const Scenario& s, const std::vector<RunRecord>& r,
   double q3max = 0.0;
   for (const RunRecord& rec : r) q3max = std::max(q3max, std::abs(rec.q[2]));
   out->push_back(Claim("q3 is kept close to its reference throughout (Fig. 7)",
-                       Fmt("max |q3| = %.2e rad", q3max), "<= 1e-3 rad", q3max <= 1e-3));
+                       Fmt("max ‖q3‖ = %.2e rad", q3max), "<= 1e-3 rad", q3max <= 1e-3));
 }
 
 }  // namespace

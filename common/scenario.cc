@@ -296,6 +296,8 @@ Scenario LoadScenario(const std::string& path) {
     }
     if (plant.Has("kp")) s.kp = plant.Numbers("kp");
     if (plant.Has("kd")) s.kd = plant.Numbers("kd");
+    s.armature = plant.Number("armature", s.armature);
+    Require(s.armature >= 0.0, plant, "armature", "must be >= 0", s.armature);
     s.watchdog = plant.Number("watchdog", s.watchdog);
     Require(s.watchdog >= 2 * s.solver.period && s.watchdog <= 10.0, plant, "watchdog",
             "must be in [2 periods, 10] s", s.watchdog);

@@ -54,6 +54,7 @@ struct Scenario {
   ServoMode servo = ServoMode::kIdeal;
   std::vector<double> kp;      ///< N·m/rad (pd servo), size n
   std::vector<double> kd;      ///< N·m·s/rad (pd servo), size n
+  double armature = 0.1;       ///< kg·m² (or kg) rotor inertia added to every joint (pd servo)
   double watchdog = 0.05;      ///< s without a valid command before the plant holds
   double lockstep_timeout = 2.0;  ///< s the lockstep plant waits for a command before failing
   std::string lcm_url = "udpm://239.255.76.67:7667?ttl=0";

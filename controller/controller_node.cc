@@ -38,9 +38,12 @@ class ControllerNode {
     sample_.rate.setZero(rows_);
     record_.error.setZero(rows_);
     bus_.Subscribe(channels_.state, &ControllerNode::OnStateThunk, this);
+    if (!o.csv.empty() && o.duration > 0) records_.reserve(static_cast<std::size_t>(s.num_ticks()) + 1);
   }
 
   int Run() {
+    const RtReport rt = ApplyRtSettings(o_.rt);
+    if (!o_.quiet) std::printf("augtask-controller: real-time set-up: %s\n", rt.Summary().c_str());
     if (!o_.quiet) {
       std::printf("augtask-controller: %s, %d joints, %d task rows, LCM %s, channels %s*; "
                   "waiting for the plant\n",
@@ -199,6 +202,20 @@ class ControllerNode {
     status_.states_skipped = states_skipped_;
     bus_.Publish(channels_.controller_status, status_, buffer_, kMaxMessageBytes);
 
+    // Keep the record if there is reserved room (never reallocates on this path).
+    if (records_.size() < records_.capacity()) {
+      RunRecord r;
+      r.t = static_cast<double>(k) * s_.solver.period;
+      r.q = q_;
+      r.x_desired = result_.x_desired;
+      r.x_actual = result_.x_actual;
+      r.error = result_.error;
+      r.sigma_hat = result_.sigma_hat;
+      r.lambda = result_.lambda;
+      r.w = result_.w;
+      r.status = static_cast<int>(status);
+      records_.push_back(r);
+    }
     // Running maxima for the summary.
     ++ticks_;
     record_.error = result_.error;
@@ -208,7 +225,26 @@ class ControllerNode {
     max_e_c_ = std::max(max_e_c_, e.constraint);
   }
 
+  void WriteCsv() {
+    if (o_.csv.empty()) return;
+    // Exact sigma_n per record (diagnostics), off the real-time path.
+    Jacobian6 J_WE(6, n_);
+    MatrixJ J(rows_, n_);
+    Eigen::Isometry3d X_WE;
+    for (RunRecord& r : records_) {
+      solver_.chain().CalcPoseAndJacobian(r.q, &X_WE, &J_WE);
+      solver_.task().CalcJacobian(J_WE, &J);
+      r.sigma_exact = CalcExactSigmaMin(J);
+    }
+    try {
+      WriteRunCsv(s_, records_, o_.csv);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "augtask-controller: %s\n", e.what());
+    }
+  }
+
   void PrintSummary() {
+    WriteCsv();
     char text[1536];
     std::snprintf(
         text, sizeof text,
@@ -272,6 +308,7 @@ class ControllerNode {
   int64_t seq_gaps_ = 0, initialisations_ = 0, plant_losses_ = 0;
   double max_e_pos_ = 0.0, max_e_rot_ = 0.0, max_e_c_ = 0.0;
   LatencyHistogram compute_;
+  std::vector<RunRecord> records_;
 };
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include <string>
 
+#include "common/rt_setup.h"
 #include "common/scenario.h"
 
 namespace augtask {
@@ -13,6 +14,10 @@ struct ControllerOptions {
   double duration = 0.0;        ///< s of reference time; then hold and exit. <= 0: forever
   double plant_silence = 0.5;   ///< s without a state before the plant counts as gone
   std::string summary_json;     ///< write the final summary here as JSON (optional)
+  /// Write the run CSV of this controller's own ticks here at exit (optional): the same rows
+  /// augtask-log2csv makes from a complete log (records are kept in storage reserved at start).
+  std::string csv;
+  RtSettings rt;            ///< mlockall, SCHED_FIFO, CPU affinity (reported, never fatal)
   bool quiet = false;
 };
 

@@ -36,6 +36,7 @@ void JointServo::SetPositions(const double* q) noexcept {
 }
 
 void JointServo::SetTarget(const double* q_target, const double* v_ff) noexcept {
+  braked_ = false;
   for (int i = 0; i < num_joints(); ++i) {
     // Position limits, then at most vmax·δt from the previous target (no jumps).
     const double q = std::clamp(q_target[i], lower_[i], upper_[i]);
@@ -50,16 +51,18 @@ void JointServo::Hold() noexcept {
     target_q_[i] = d_->qpos[qpos_adr_[i]];
     target_v_[i] = 0.0;
   }
+  braked_ = true;
 }
 
 void JointServo::Step() noexcept {
-  if (mode_ == ServoMode::kIdeal) {
+  if (braked_ || mode_ == ServoMode::kIdeal) {
     // Kinematic: the joints are where the target says; MuJoCo's clock advances.
     for (int i = 0; i < num_joints(); ++i) {
       d_->qpos[qpos_adr_[i]] = target_q_[i];
       d_->qvel[dof_adr_[i]] = target_v_[i];
     }
     d_->time += period_;
+    if (braked_ && mode_ == ServoMode::kPd) mj_forward(m_, d_);  // bias forces for the release
     return;
   }
   // Joint PD plus bias compensation (qfrc_bias of the current state, from the last step).

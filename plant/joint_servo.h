@@ -33,7 +33,8 @@ class JointServo {
   /// New target from a validated command (size n): clamped to limits, rate-limited.
   void SetTarget(const double* q_target, const double* v_ff) noexcept;
 
-  /// Hold: target ← the current position, zero velocity.
+  /// Hold with the brakes: the joints lock at their current position (velocity zero, whatever
+  /// the servo) until the next SetTarget, which releases them from that position.
   void Hold() noexcept;
 
   /// Advances the simulation by one period.
@@ -52,6 +53,7 @@ class JointServo {
   std::vector<double> kp_, kd_, lower_, upper_, vmax_;
   double period_;
   std::vector<double> target_q_, target_v_;
+  bool braked_ = false;
 };
 
 }  // namespace augtask

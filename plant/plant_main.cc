@@ -20,12 +20,20 @@ int main(int argc, char** argv) {
   app.add_option("--channel-prefix", prefix, "LCM channel prefix (default: the scenario's)");
   app.add_option("--mode", mode, "timing mode: realtime or lockstep (default: the scenario's)")
       ->check(CLI::IsMember({"realtime", "lockstep"}));
+  std::string servo;
+  app.add_option("--servo", servo, "joint servo: ideal or pd (default: the scenario's)")
+      ->check(CLI::IsMember({"ideal", "pd"}));
   app.add_option("--duration", duration, "sim seconds to run (default: the scenario's)");
   app.add_flag("--forever", forever, "run until Ctrl-C (realtime)");
   app.add_option("--watchdog", watchdog, "seconds without a valid command before holding");
   app.add_option("--lockstep-timeout", timeout, "seconds to wait for each command (lockstep)");
   app.add_option("--summary-json", summary, "write the final counters to this JSON file");
   app.add_flag("--quiet", quiet, "print errors only");
+  int rt_priority = 80, cpu = 0;
+  bool no_mlock = false;
+  app.add_option("--rt-priority", rt_priority, "SCHED_FIFO priority, 0 for none (default 80)");
+  app.add_option("--cpu", cpu, "CPU to pin to, -1 for none (default 0)");
+  app.add_flag("--no-mlock", no_mlock, "do not lock memory");
   CLI11_PARSE(app, argc, argv);
 
   augtask::Scenario s;
@@ -35,6 +43,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "augtask-plant: error: %s\n", e.what());
     return 1;
   }
+  if (!servo.empty()) s.servo = servo == "pd" ? augtask::ServoMode::kPd : augtask::ServoMode::kIdeal;
   augtask::PlantOptions o;
   o.timing = mode.empty() ? s.timing
                           : (mode == "realtime" ? augtask::TimingMode::kRealtime
@@ -46,5 +55,6 @@ int main(int argc, char** argv) {
   o.lockstep_timeout = timeout > 0 ? timeout : s.lockstep_timeout;
   o.summary_json = summary;
   o.quiet = quiet;
+  o.rt = {!no_mlock, rt_priority, cpu};
   return augtask::RunPlant(s, o);
 }

@@ -49,6 +49,7 @@ class PlantNode {
       lower.push_back(chain_.limits(i).lower);
       upper.push_back(chain_.limits(i).upper);
       vmax.push_back(chain_.limits(i).velocity);
+      model_->dof_armature[dof.back()] = s.armature;
       lower_[i] = lower.back();
       upper_[i] = upper.back();
     }
@@ -62,6 +63,8 @@ class PlantNode {
   }
 
   int Run() {
+    rt_ = ApplyRtSettings(o_.rt);
+    if (!o_.quiet) std::printf("augtask-plant: real-time set-up: %s\n", rt_.Summary().c_str());
     if (!o_.quiet) {
       std::printf("augtask-plant: %s, %d joints, servo %s, %s, %.0f Hz, session %" PRId64
                   ", LCM %s, channels %s*\n",
@@ -242,6 +245,9 @@ class PlantNode {
     status_.watchdog_trips = watchdog_trips_;
     status_.holding = holding_ ? 1 : 0;
     status_.realtime = o_.timing == TimingMode::kRealtime ? 1 : 0;
+    status_.mlock_ok = rt_.mlock.ok ? 1 : 0;
+    status_.fifo_ok = rt_.fifo.ok ? 1 : 0;
+    status_.affinity_ok = rt_.affinity.ok ? 1 : 0;
     status_.period_p50_ns = static_cast<int32_t>(period_.PercentileNs(0.5));
     status_.period_p99_ns = static_cast<int32_t>(period_.PercentileNs(0.99));
     status_.period_max_ns = static_cast<int32_t>(std::min<int64_t>(period_.max_ns(), INT32_MAX));
@@ -269,6 +275,7 @@ class PlantNode {
         ", \"late_commands\": %" PRId64 ", \"rejected_commands\": %" PRId64
         ", \"rejected_wrong_session\": %" PRId64 ", \"rejected_decode\": %" PRId64
         ", \"watchdog_trips\": %" PRId64 ", \"holding_at_exit\": %d"
+        ", \"mlock_ok\": %d, \"fifo_ok\": %d, \"affinity_ok\": %d"
         ", \"period_p50_ns\": %d, \"period_p99_ns\": %d, \"period_max_ns\": %d"
         ", \"wakeup_p50_ns\": %d, \"wakeup_p99_ns\": %d, \"wakeup_max_ns\": %d"
         ", \"rtt_samples\": %" PRId64 ", \"rtt_p50_us\": %d, \"rtt_p99_us\": %d, \"rtt_max_us\": %d}",
@@ -277,7 +284,8 @@ class PlantNode {
         status_.late_commands, status_.rejected_commands,
         rejected_by_[static_cast<int>(Reject::kWrongSession)],
         rejected_by_[static_cast<int>(Reject::kDecode)], status_.watchdog_trips,
-        status_.holding, status_.period_p50_ns, status_.period_p99_ns, status_.period_max_ns,
+        status_.holding, status_.mlock_ok, status_.fifo_ok, status_.affinity_ok,
+        status_.period_p50_ns, status_.period_p99_ns, status_.period_max_ns,
         status_.wakeup_p50_ns, status_.wakeup_p99_ns, status_.wakeup_max_ns, rtt_.count(),
         status_.rtt_p50_us, status_.rtt_p99_us, status_.rtt_max_us);
     if (!o_.quiet) std::printf("augtask-plant: summary %s\n", text);
@@ -319,6 +327,7 @@ class PlantNode {
   int64_t on_time_ = 0, misses_ = 0, skipped_ = 0, late_ = 0, rejected_ = 0;
   int64_t rejected_by_[8] = {};
   int64_t watchdog_trips_ = 0;
+  RtReport rt_;
   LatencyHistogram period_, wakeup_, rtt_;
 };
 

@@ -2,6 +2,7 @@
 
 #include <string>
 
+#include "common/rt_setup.h"
 #include "common/scenario.h"
 
 namespace augtask {
@@ -15,6 +16,7 @@ struct PlantOptions {
   double watchdog = 0.05;  ///< s without a valid command before holding
   double lockstep_timeout = 2.0;  ///< s to wait for each command in lockstep (10× for the first)
   std::string summary_json;       ///< write the final counters here as JSON (optional)
+  RtSettings rt;            ///< mlockall, SCHED_FIFO, CPU affinity (reported, never fatal)
   bool quiet = false;
 };
 

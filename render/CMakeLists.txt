@@ -1,1 +1,20 @@
-# (filled in by later issues)
+# Render process: OSMesa off-screen context, MuJoCo scene, PNG frames, ffmpeg video, the binary.
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng)
+
+add_library(augtask_render
+  osmesa_context.cc
+  scene_renderer.cc
+  png_writer.cc
+  video_writer.cc
+  frame_output.cc
+  render_messages.cc
+  render_run.cc)
+target_link_libraries(augtask_render PUBLIC
+  augtask_common augtask_mujoco augtask_lcmtypes PkgConfig::OSMESA PkgConfig::LIBPNG)
+
+add_executable(augtask-render render_main.cc)
+target_link_libraries(augtask-render PRIVATE augtask_render CLI11::CLI11)
+
+add_executable(augtask-render-bench render_bench_main.cc)
+target_link_libraries(augtask-render-bench PRIVATE augtask_render CLI11::CLI11)

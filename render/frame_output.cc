@@ -75,7 +75,8 @@ void FrameOutput::Commit() {
   if (ec) throw std::runtime_error(frames + ": cannot move the frames there: " + ec.message());
   if (video_) {
     fs::rename(temp_video_path_, video_path(), ec);
-    if (ec) throw std::runtime_error(video_path() + ": cannot move the video there: " + ec.message());
+    if (ec)
+      throw std::runtime_error(video_path() + ": cannot move the video there: " + ec.message());
   }
   committed_ = true;
 }

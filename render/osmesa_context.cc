@@ -16,8 +16,8 @@ OsMesaContext::OsMesaContext(int width, int height) : width_(width), height_(hei
   buffer_.resize(static_cast<size_t>(width) * static_cast<size_t>(height) * 4);
   if (!OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, width, height)) {
     OSMesaDestroyContext(context_);
-    throw std::runtime_error("OSMesa: OSMesaMakeCurrent failed for " + std::to_string(width) +
-                             "x" + std::to_string(height));
+    throw std::runtime_error("OSMesa: OSMesaMakeCurrent failed for " + std::to_string(width) + "x" +
+                             std::to_string(height));
   }
 }
 

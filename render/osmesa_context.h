@@ -1,8 +1,8 @@
 #pragma once
 
-#include <vector>
-
 #include <GL/osmesa.h>
+
+#include <vector>
 
 namespace augtask {
 

@@ -1,13 +1,14 @@
 #include "render/png_writer.h"
 
+#include <png.h>
+#include <zlib.h>
+
 #include <cerrno>
 #include <csetjmp>
 #include <cstdio>
 #include <cstring>
 #include <stdexcept>
 #include <vector>
-
-#include <png.h>
 
 namespace augtask {
 namespace {
@@ -40,8 +41,10 @@ bool WritePngFile(std::FILE* file, const unsigned char* rgb, int width, int heig
     return false;
   }
   png_init_io(png, file);
+  // Fast settings: one cheap filter and run-length matching suit rendered images.
   png_set_compression_level(png, level);
-  png_set_filter(png, 0, PNG_FILTER_NONE | PNG_FILTER_SUB);
+  png_set_compression_strategy(png, Z_RLE);
+  png_set_filter(png, 0, PNG_FILTER_SUB);
   png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8,
                PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
                PNG_FILTER_TYPE_DEFAULT);

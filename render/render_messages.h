@@ -1,9 +1,8 @@
 #pragma once
 
-#include <vector>
-
 #include <augtask_msgs/controller_status_t.hpp>
 #include <augtask_msgs/joint_state_t.hpp>
+#include <vector>
 
 #include "render/scene_renderer.h"
 

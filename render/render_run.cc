@@ -1,15 +1,16 @@
 #include "render/render_run.h"
 
+#include <algorithm>
+#include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
-#include <memory>
+#include <lcm/lcm-cpp.hpp>
 #include <stdexcept>
 #include <thread>
-#include <chrono>
+#include <utility>
 #include <vector>
-
-#include <lcm/lcm-cpp.hpp>
 
 #include "common/scenario.h"
 #include "render/frame_clock.h"
@@ -131,25 +132,24 @@ LogScan ScanLog(const std::string& path, const std::string& state_channel, int n
   }
   // A clean log ends exactly after its last event; anything else is a cut-off or corrupt tail.
   if (good_end != file_size) {
-    throw std::runtime_error("log '" + path + "' is truncated or corrupt: " +
-                             std::to_string(events) + " events read up to byte " +
-                             std::to_string(good_end) + " of " + std::to_string(file_size));
+    throw std::runtime_error(
+        "log '" + path + "' is truncated or corrupt: " + std::to_string(events) +
+        " events read up to byte " + std::to_string(good_end) + " of " + std::to_string(file_size));
   }
   if (scan.states == 0) {
     std::string seen;
     for (const std::string& c : channels) seen += (seen.empty() ? "" : ", ") + c;
     throw std::runtime_error("log '" + path + "' has no valid joint_state_t (" +
                              std::to_string(num_joints) + " joints) on channel '" + state_channel +
-                             "' (" + std::to_string(events) + " events; other channels: " +
-                             (seen.empty() ? "none" : seen) + ")");
+                             "' (" + std::to_string(events) +
+                             " events; other channels: " + (seen.empty() ? "none" : seen) + ")");
   }
   return scan;
 }
 
 void RenderOffline(const std::string& path, const std::string& state_channel,
-                   const std::string& status_channel, RenderJob* job) {
+                   const std::string& status_channel, const LogScan& scan, RenderJob* job) {
   const int n = job->renderer.num_joints();
-  const LogScan scan = ScanLog(path, state_channel, n);
   const long total = job->clock.CountSlots(scan.first_utime, scan.last_utime);
   job->summary.frame_slots = total;
 
@@ -219,8 +219,7 @@ class LiveInbox {
 };
 
 void RenderLive(const std::string& url, const std::string& state_channel,
-                const std::string& status_channel, const RenderOptions& options,
-                RenderJob* job) {
+                const std::string& status_channel, const RenderOptions& options, RenderJob* job) {
   lcm::LCM lcm(url);
   if (!lcm.good()) throw std::runtime_error("LCM: cannot open URL '" + url + "'");
   LiveInbox inbox(job->renderer.num_joints(), job);
@@ -234,8 +233,7 @@ void RenderLive(const std::string& url, const std::string& state_channel,
   std::signal(SIGINT, RequestStop);
   std::signal(SIGTERM, RequestStop);
   const double until = options.until >= 0 ? options.until : job->scenario.duration;
-  const auto until_utime =
-      static_cast<int64_t>(1e6 * (until - 0.5 * job->scenario.solver.period));
+  const auto until_utime = static_cast<int64_t>(1e6 * (until - 0.5 * job->scenario.solver.period));
   const auto started = Clock::now();
   auto last_state_wall = started;
   if (!options.quiet) {
@@ -251,8 +249,8 @@ void RenderLive(const std::string& url, const std::string& state_channel,
     if (inbox.states().empty()) {
       const double idle = Seconds(Clock::now() - last_state_wall);
       if (job->summary.states_seen == 0 && idle > options.wait_timeout) {
-        throw std::runtime_error("no joint_state_t on channel '" + state_channel + "' at '" +
-                                 url + "' within " + std::to_string(options.wait_timeout) + " s");
+        throw std::runtime_error("no joint_state_t on channel '" + state_channel + "' at '" + url +
+                                 "' within " + std::to_string(options.wait_timeout) + " s");
       }
       if (job->summary.states_seen > 0 && idle > options.idle_timeout) break;
       continue;
@@ -279,9 +277,9 @@ void RenderLive(const std::string& url, const std::string& state_channel,
     throw std::runtime_error("stopped before any joint_state_t arrived on '" + state_channel +
                              "' at '" + url + "'");
   }
-  job->summary.frame_slots = job->clock.CountSlots(
-      static_cast<int64_t>(std::llround(1e6 * job->summary.t_first)),
-      static_cast<int64_t>(std::llround(1e6 * job->summary.t_last)));
+  job->summary.frame_slots =
+      job->clock.CountSlots(static_cast<int64_t>(std::llround(1e6 * job->summary.t_first)),
+                            static_cast<int64_t>(std::llround(1e6 * job->summary.t_last)));
 }
 
 }  // namespace
@@ -299,18 +297,15 @@ RenderSummary RunRender(const RenderOptions& options) {
 
   // A dying ffmpeg must show as a write error, not kill us.
   std::signal(SIGPIPE, SIG_IGN);
-  // Validate the log before creating any output.
+  // Check the whole log before creating any output.
+  LogScan scan;
   if (!options.log_path.empty()) {
-    // (ScanLog runs again inside RenderOffline; this early check keeps bad input cheap.)
-    std::error_code ec;
-    if (!fs::is_regular_file(options.log_path, ec)) {
-      throw std::runtime_error("log '" + options.log_path + "' does not exist or is not a file");
-    }
+    scan = ScanLog(options.log_path, state_channel, static_cast<int>(scenario.initial_q.size()));
   }
   RenderJob job(options, scenario);
   try {
     if (!options.log_path.empty()) {
-      RenderOffline(options.log_path, state_channel, status_channel, &job);
+      RenderOffline(options.log_path, state_channel, status_channel, scan, &job);
     } else {
       RenderLive(options.lcm_url.empty() ? scenario.lcm_url : options.lcm_url, state_channel,
                  status_channel, options, &job);
@@ -319,10 +314,10 @@ RenderSummary RunRender(const RenderOptions& options) {
   } catch (const std::exception& e) {
     const long partial = job.output.frames_written();
     job.output.Abort();
-    throw std::runtime_error(std::string(e.what()) +
-                             (partial > 0 ? " (" + std::to_string(partial) +
-                                                " partial frames deleted, nothing written)"
-                                          : std::string(" (nothing written)")));
+    throw std::runtime_error(
+        std::string(e.what()) +
+        (partial > 0 ? " (" + std::to_string(partial) + " partial frames deleted, nothing written)"
+                     : std::string(" (nothing written)")));
   }
   RenderSummary summary = job.summary;
   summary.frames_written = job.output.frames_written();

@@ -6,16 +6,16 @@ namespace augtask {
 
 /// Options of one render run (augtask-render's flags).
 struct RenderOptions {
-  std::string scenario_path;   ///< scenario YAML (required)
-  std::string log_path;        ///< LCM log to render offline; empty: live from LCM
-  std::string out_dir;         ///< run folder; empty: out/<scenario name>
-  std::string lcm_url;         ///< empty: the scenario's
+  std::string scenario_path;        ///< scenario YAML (required)
+  std::string log_path;             ///< LCM log to render offline; empty: live from LCM
+  std::string out_dir;              ///< run folder; empty: out/<scenario name>
+  std::string lcm_url;              ///< empty: the scenario's
   std::string channel_prefix;       ///< used if channel_prefix_set, else the scenario's
   bool channel_prefix_set = false;  ///< true: channel_prefix overrides (even when empty)
-  int width = 640;             ///< pixels
-  int height = 480;            ///< pixels
-  int fps = 30;                ///< frames per second of sim time
-  bool video = false;          ///< also write <out>/video.mp4
+  int width = 640;                  ///< pixels
+  int height = 480;                 ///< pixels
+  int fps = 30;                     ///< frames per second of sim time
+  bool video = false;               ///< also write <out>/video.mp4
   int render_delay_ms = 0;     ///< debug: extra wall time per rendered frame (forces live drops)
   double until = -1.0;         ///< live: stop at this sim time (s); < 0: the scenario's duration
   double idle_timeout = 3.0;   ///< live: stop after this long (wall s) without a new state
@@ -32,10 +32,10 @@ struct RenderSummary {
   long states_rejected = 0;  ///< joint states dropped (no decode, wrong size, non-finite, old)
   long statuses_seen = 0;    ///< valid controller statuses
   long statuses_rejected = 0;
-  double t_first = 0.0;      ///< sim time of the first state (s)
-  double t_last = 0.0;       ///< sim time of the last state (s)
+  double t_first = 0.0;  ///< sim time of the first state (s)
+  double t_last = 0.0;   ///< sim time of the last state (s)
   std::string frames_dir;
-  std::string video_path;    ///< empty without --video
+  std::string video_path;  ///< empty without --video
   std::string video_encoder;
 };
 

@@ -104,6 +104,12 @@ SceneRenderer::SceneRenderer(const Scenario& scenario, int width, int height)
   }
   mjv_defaultOption(&option_);
 
+  // Brighter headlight than MuJoCo's default (the URDFs have no lights).
+  model_->vis.headlight.ambient[0] = model_->vis.headlight.ambient[1] =
+      model_->vis.headlight.ambient[2] = 0.35f;
+  model_->vis.headlight.diffuse[0] = model_->vis.headlight.diffuse[1] =
+      model_->vis.headlight.diffuse[2] = 0.65f;
+
   // MuJoCo's off-screen framebuffer must hold the requested size.
   model_->vis.global.offwidth = std::max(model_->vis.global.offwidth, width_);
   model_->vis.global.offheight = std::max(model_->vis.global.offheight, height_);
@@ -210,8 +216,7 @@ void SceneRenderer::DrawOverlay(const FrameInput& in) {
   mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, "sim time\nsigma_hat\nlambda\nw\nstatus",
               values, &context_);
   // Top right: the scenario; bottom left: the legend.
-  mjr_overlay(mjFONT_NORMAL, mjGRID_TOPRIGHT, viewport, scenario_name_.c_str(), nullptr,
-              &context_);
+  mjr_overlay(mjFONT_NORMAL, mjGRID_TOPRIGHT, viewport, scenario_name_.c_str(), nullptr, &context_);
   mjr_overlay(mjFONT_NORMAL, mjGRID_BOTTOMLEFT, viewport,
               "green: desired end-effector\nyellow: end-effector path (2 s)", nullptr, &context_);
 }

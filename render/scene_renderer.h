@@ -1,11 +1,11 @@
 #pragma once
 
+#include <mujoco/mujoco.h>
+
 #include <array>
 #include <deque>
 #include <string>
 #include <vector>
-
-#include <mujoco/mujoco.h>
 
 #include "common/mujoco_model.h"
 #include "common/scenario.h"
@@ -15,13 +15,13 @@ namespace augtask {
 
 /// What one frame shows, free of LCM types (render_source.h translates the messages).
 struct FrameInput {
-  double t = 0.0;          ///< sim time of the state (s)
-  std::vector<double> q;   ///< joint positions (rad or m), size n, in the chain's joint order
-  bool has_status = false; ///< true if the fields below come from a controller_status_t
-  double sigma_hat = 0.0;  ///< σ̂_n (units of J)
-  double lambda = 0.0;     ///< damping λ, eq. (19)
-  double w = 0.0;          ///< constraint weight w, eq. (20)
-  int status = 0;          ///< 0 ok, 1 degraded, -1 failed
+  double t = 0.0;           ///< sim time of the state (s)
+  std::vector<double> q;    ///< joint positions (rad or m), size n, in the chain's joint order
+  bool has_status = false;  ///< true if the fields below come from a controller_status_t
+  double sigma_hat = 0.0;   ///< σ̂_n (units of J)
+  double lambda = 0.0;      ///< damping λ, eq. (19)
+  double w = 0.0;           ///< constraint weight w, eq. (20)
+  int status = 0;           ///< 0 ok, 1 degraded, -1 failed
   std::vector<double> x_desired;  ///< x_d per task row in scenario order (when has_status)
 };
 

@@ -2,7 +2,9 @@
 
 #include <sys/wait.h>
 
+#include <cstdlib>
 #include <stdexcept>
+#include <string>
 
 namespace augtask {
 namespace {
@@ -45,13 +47,13 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height, int fps
                              std::to_string(width) + "x" + std::to_string(height) + ")");
   }
   if (fps <= 0) throw std::runtime_error("video: fps must be positive");
-  if (!HasFfmpeg()) throw std::runtime_error("video: ffmpeg not found on PATH (apt install ffmpeg)");
+  if (!HasFfmpeg())
+    throw std::runtime_error("video: ffmpeg not found on PATH (apt install ffmpeg)");
 
   // Raw rgb24 frames on stdin; H.264 if available, else MPEG-4 part 2.
   encoder_ = HasLibx264() ? "libx264" : "mpeg4";
-  const std::string codec = encoder_ == "libx264"
-                                ? "-c:v libx264 -preset veryfast -crf 20"
-                                : "-c:v mpeg4 -q:v 3";
+  const std::string codec =
+      encoder_ == "libx264" ? "-c:v libx264 -preset veryfast -crf 20" : "-c:v mpeg4 -q:v 3";
   const std::string size = std::to_string(width) + "x" + std::to_string(height);
   const std::string command =
       "ffmpeg -hide_banner -loglevel error -nostats -y -f rawvideo -pix_fmt rgb24 -s " + size +

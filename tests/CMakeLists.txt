@@ -33,3 +33,5 @@ augtask_test(tick_alloc_test controller/tick_alloc_test.cc
 target_compile_definitions(tick_alloc_test PRIVATE EIGEN_RUNTIME_NO_MALLOC)
 target_link_libraries(tick_alloc_test PRIVATE augtask_malloc_counter Eigen3::Eigen
                       ${urdfdom_LIBRARIES} yaml-cpp)
+add_subdirectory(processes)
+add_subdirectory(render)

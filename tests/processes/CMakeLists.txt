@@ -1,0 +1,17 @@
+# Process tests: real augtask-plant and augtask-controller processes over real LCM. Each test
+# has its own LCM port (URL) so that ctest -j2 never cross-talks.
+function(augtask_process_test name script)
+  add_test(NAME ${name} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${script} ${ARGN})
+  set_tests_properties(${name} PROPERTIES
+    ENVIRONMENT "AUGTASK_SOURCE_DIR=${CMAKE_SOURCE_DIR};AUGTASK_BUILD=${CMAKE_BINARY_DIR}"
+    LABELS processes TIMEOUT 180)
+endfunction()
+augtask_process_test(lockstep_planar2_line lockstep_test.sh planar2_line 7711)
+augtask_process_test(lockstep_puma7_artificial lockstep_test.sh puma7_artificial 7712)
+augtask_process_test(lockstep_puma7_kinematic lockstep_test.sh puma7_kinematic 7713)
+augtask_process_test(lockstep_repeatable repeatable_test.sh 7714)
+augtask_process_test(realtime_puma7_pd realtime_test.sh 7715)
+augtask_process_test(watchdog_controller_killed watchdog_test.sh 7716)
+augtask_process_test(two_runs_isolated isolation_test.sh 7717 7718)
+augtask_process_test(bad_scenario_files bad_scenario_test.sh)
+set_tests_properties(realtime_puma7_pd watchdog_controller_killed PROPERTIES RUN_SERIAL TRUE)

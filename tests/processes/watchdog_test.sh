@@ -1,0 +1,55 @@
+#!/usr/bin/env bash
+# Watchdog: SIGKILL the controller mid-run; the plant holds within 50 ms + one tick and says so;
+# no joint moves more than 1e-3 rad while holding (PD servo); a restarted controller resumes
+# without a command jump larger than one tick's normal motion.
+source "$(dirname "$0")/lib.sh"
+scenario=$SRC/scenarios/puma7_kinematic.yaml
+url=$(url_for "$1")
+lcm-logger -q -f --lcm-url="$url" --channel="augtask/.*" "$work/log.lcm" &
+logger=$!
+sleep 0.3
+"$BUILD/plant/augtask-plant" --scenario "$scenario" --lcm-url "$url" --mode realtime --servo pd \
+  --duration 4 --summary-json "$work/plant.json" > "$work/plant.log" &
+plant=$!
+"$BUILD/controller/augtask-controller" --scenario "$scenario" --lcm-url "$url" --forever --quiet &
+controller=$!
+sleep 1.5
+kill -KILL $controller
+sleep 1.0
+"$BUILD/controller/augtask-controller" --scenario "$scenario" --lcm-url "$url" --forever --quiet &
+controller=$!
+wait $plant || fail "plant exited non-zero"
+kill -INT $controller; wait $controller || true
+sleep 0.2; kill -INT $logger; wait $logger || true
+"$BUILD/common/augtask-log2csv" --scenario "$scenario" --log "$work/log.lcm" --csv "$work/run.csv" \
+  --states-csv "$work/states.csv" --commands-csv "$work/commands.csv" > /dev/null
+grep -q "watchdog: no valid command" "$work/plant.log" || fail "plant did not report the hold"
+grep -q "resuming" "$work/plant.log" || fail "plant did not report resuming"
+$PY - "$work/states.csv" "$work/plant.json" "$work/commands.csv" <<'PY'
+import csv, json, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+p = json.load(open(sys.argv[2]))
+cmd_wall = [int(r["utime_wall"]) for r in csv.DictReader(open(sys.argv[3]))]
+n = sum(1 for k in rows[0] if k.startswith("q"))
+wall = [int(r["utime_wall"]) for r in rows]
+hold = [int(r["holding"]) for r in rows]
+q = [[float(r[f"q{j+1}"]) for j in range(n)] for r in rows]
+# First engaged (not holding) tick, then the hold that follows the kill.
+start = hold.index(0)
+h0 = start + hold[start:].index(1)
+h1 = h0 + hold[h0:].index(0)
+# The hold must begin within 50 ms + one tick of the last command the killed controller sent
+# (both stamps are CLOCK_MONOTONIC on this host).
+last_cmd = max(w for w in cmd_wall if w < wall[h0])
+onset_ms = (wall[h0] - last_cmd) / 1e3
+drift = max(abs(q[k][j] - q[h0][j]) for k in range(h0, h1) for j in range(n))
+steps_before = [max(abs(q[k][j] - q[k-1][j]) for j in range(n)) for k in range(start + 1, h0)]
+steps_after = [max(abs(q[k][j] - q[k-1][j]) for j in range(n)) for k in range(h1, min(h1 + 200, len(q)))]
+print(f"watchdog: hold {onset_ms:.1f} ms after the last command; drift while holding {drift:.2e} rad; "
+      f"largest step after resume {max(steps_after):.2e} rad vs {max(steps_before):.2e} before; "
+      f"trips {p['watchdog_trips']}")
+assert p["watchdog_trips"] >= 1
+assert onset_ms <= 50 + 1 + 2, f"hold began {onset_ms} ms after the last command (> 50 ms + 1 tick + 2 ms wake-up slack)"
+assert drift <= 1e-3, f"joint moved {drift} rad while holding"
+assert max(steps_after) <= max(1.5 * max(steps_before), 1e-4), "command jumped on resume"
+PY
