@@ -18,14 +18,24 @@
 // puma7_artificial ideal run (forth and back), so that the warm-started σ̂ estimator really
 // rotates every tick, as it does in a run.
 
+#include <benchmark/benchmark.h>
 #include <unistd.h>
 
+#include <Eigen/Cholesky>
+#include <Eigen/SVD>
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <kdl/chain.hpp>
+#include <kdl/chainfksolverpos_recursive.hpp>
+#include <kdl/chainiksolvervel_wdls.hpp>
+#include <kdl/chainjnttojacsolver.hpp>
+#include <kdl/frames.hpp>
+#include <kdl/jacobian.hpp>
+#include <kdl/jntarray.hpp>
 #include <limits>
 #include <map>
 #include <memory>
@@ -34,17 +44,6 @@
 #include <stdexcept>
 #include <string>
 #include <vector>
-
-#include <Eigen/Cholesky>
-#include <Eigen/SVD>
-#include <benchmark/benchmark.h>
-#include <kdl/chain.hpp>
-#include <kdl/chainfksolverpos_recursive.hpp>
-#include <kdl/chainiksolvervel_wdls.hpp>
-#include <kdl/chainjnttojacsolver.hpp>
-#include <kdl/frames.hpp>
-#include <kdl/jacobian.hpp>
-#include <kdl/jntarray.hpp>
 
 #include "common/scenario.h"
 #include "controller/augmented_task_solver.h"
@@ -181,8 +180,8 @@ std::string MakeRandomChainUrdf(int n, unsigned seed) {
     s << "  <joint name=\"joint" << i << "\" type=\"revolute\">\n";
     s << "    <parent link=\"" << parent << "\"/>\n    <child link=\"" << child << "\"/>\n";
     s << "    <origin xyz=\"" << 0.3 * uniform(rng) << " " << 0.3 * uniform(rng) << " "
-      << 0.3 * uniform(rng) << "\" rpy=\"" << kPi * uniform(rng) << " " << kPi * uniform(rng)
-      << " " << kPi * uniform(rng) << "\"/>\n";
+      << 0.3 * uniform(rng) << "\" rpy=\"" << kPi * uniform(rng) << " " << kPi * uniform(rng) << " "
+      << kPi * uniform(rng) << "\"/>\n";
     s << "    <axis xyz=\"" << axis.x() << " " << axis.y() << " " << axis.z() << "\"/>\n";
     s << "    <limit lower=\"-3.1\" upper=\"3.1\" effort=\"100\" velocity=\"10\"/>\n";
     s << "  </joint>\n";
@@ -199,9 +198,8 @@ std::string MakeRandomChainUrdf(int n, unsigned seed) {
 // full pose (end effector) and constraint rows q1..q(n−6). Reset at a random q; the reference is
 // the task values there plus 0.01 per row, at rest.
 std::unique_ptr<TickCase> MakeRandomCase(int n, unsigned seed) {
-  KinematicChain chain =
-      KinematicChain::FromUrdfString(MakeRandomChainUrdf(n, seed), "base_link", "tip_link",
-                                     "random chain n=" + std::to_string(n));
+  KinematicChain chain = KinematicChain::FromUrdfString(
+      MakeRandomChainUrdf(n, seed), "base_link", "tip_link", "random chain n=" + std::to_string(n));
   std::vector<TaskRow> rows;
   if (n == 2) {
     rows.push_back(ParseTaskRow("x", TaskPriority::kEndEffector));
@@ -273,8 +271,7 @@ Trajectory MakeTrajectory(const std::string& file, int ticks) {
 
 // Configurations q0 + s·d, d = (1, …, 1)/√n, s from −amplitude to +amplitude in `steps` steps:
 // a slow motion that keeps q near q0 (in or out of the singular region) while J changes.
-std::vector<VectorQ> MakeSweep(const std::vector<double>& q0, int steps, double amplitude) {
-  const VectorQ base = ToVectorQ(q0);
+std::vector<VectorQ> MakeSweep(const VectorQ& base, int steps, double amplitude) {
   const VectorQ d = VectorQ::Ones(base.size()) / std::sqrt(static_cast<double>(base.size()));
   std::vector<VectorQ> qs;
   for (int k = 0; k < steps; ++k) {
@@ -440,8 +437,8 @@ KDL::Chain MakePuma7KdlChain() {
   const double d[7] = {0.0, 0.0, 1.0, 0.0, 1.0, 0.0, 0.3};
   KDL::Chain chain;
   for (int i = 0; i < 7; ++i) {
-    chain.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::RotZ),
-                                  KDL::Frame::DH(0.0, alpha[i], d[i], 0.0)));
+    chain.addSegment(
+        KDL::Segment(KDL::Joint(KDL::Joint::RotZ), KDL::Frame::DH(0.0, alpha[i], d[i], 0.0)));
   }
   return chain;
 }
@@ -772,8 +769,7 @@ class WdlsVariant {
   }
 
   bool Solve(const Eigen::Ref<const MatrixJ>& J, const Eigen::Ref<const VectorX>& is_constraint,
-             const Eigen::Ref<const VectorX>& dx, double lambda, double w,
-             VectorQ* dq) noexcept {
+             const Eigen::Ref<const VectorX>& dx, double lambda, double w, VectorQ* dq) noexcept {
     for (int r = 0; r < rows_; ++r) {
       const double weight = 1.0 + is_constraint[r] * (w - 1.0);
       Jw_.row(r) = weight * J.row(r);
@@ -844,7 +840,8 @@ class ZAxisChain {
  public:
   ZAxisChain(std::vector<Eigen::Isometry3d> X_PJ, const Eigen::Isometry3d& X_LE)
       : n_(static_cast<int>(X_PJ.size())), X_LE_(X_LE) {
-    for (int i = 0; i < n_; ++i) X_PJ_[static_cast<std::size_t>(i)] = X_PJ[static_cast<std::size_t>(i)];
+    for (int i = 0; i < n_; ++i)
+      X_PJ_[static_cast<std::size_t>(i)] = X_PJ[static_cast<std::size_t>(i)];
   }
 
   void CalcPoseAndJacobian(const Eigen::Ref<const VectorQ>& q, Eigen::Isometry3d* X_WE,
@@ -982,7 +979,8 @@ class FixedSigmaEstimator {
       for (int k = 0; k < m / 2; ++k) {
         const int a = p[static_cast<std::size_t>(k)];
         const int b = p[static_cast<std::size_t>(m - 1 - k)];
-        if (a < N && b < N) pairs_[static_cast<std::size_t>(k_pair++)] = {std::min(a, b), std::max(a, b)};
+        if (a < N && b < N)
+          pairs_[static_cast<std::size_t>(k_pair++)] = {std::min(a, b), std::max(a, b)};
       }
       round_end_[static_cast<std::size_t>(r)] = k_pair;
       std::rotate(p.begin() + 1, p.begin() + m - 1, p.begin() + m);
@@ -1282,8 +1280,9 @@ ExperimentChecks CheckExperiments(const Trajectory& t, const AugmentedTaskSolver
     Jacobian6 J_b = Jacobian6::Zero(6, 7);
     puma.chain().CalcPoseAndJacobian(t.q[k], &X_a, &J_a);
     zchain.CalcPoseAndJacobian(t.q[k], &X_b, &J_b);
-    out.fk_max_error = std::max({out.fk_max_error, (X_a.matrix() - X_b.matrix()).cwiseAbs().maxCoeff(),
-                                 (J_a - J_b).cwiseAbs().maxCoeff()});
+    out.fk_max_error =
+        std::max({out.fk_max_error, (X_a.matrix() - X_b.matrix()).cwiseAbs().maxCoeff(),
+                  (J_a - J_b).cwiseAbs().maxCoeff()});
     // σ̂ against the exact σ_n.
     const double exact = CalcExactSigmaMin(t.J[k]);
     const double scale = std::max(exact, eps);
@@ -1306,8 +1305,8 @@ ExperimentChecks CheckExperiments(const Trajectory& t, const AugmentedTaskSolver
     wdls7.Solve(Wdls7::Matrix7d(J), Wdls7::Vector7d(puma.task().constraint_mask()),
                 Wdls7::Vector7d(dx), sch.lambda, sch.w, &dq2);
     const double norm0 = std::max(dq0.norm(), 1e-300);
-    out.wdls_max_error = std::max({out.wdls_max_error, (dq1 - dq0).norm() / norm0,
-                                   (dq2 - dq0).norm() / norm0});
+    out.wdls_max_error =
+        std::max({out.wdls_max_error, (dq1 - dq0).norm() / norm0, (dq2 - dq0).norm() / norm0});
     // Whole tick.
     reference_solver.Tick(t.q[k], t.sample[k], &r_ref);
     tick_variant.Tick(t.q[k], t.sample[k], &r_var);
@@ -1335,8 +1334,8 @@ class MedianCollector : public benchmark::ConsoleReporter {
     benchmark::ConsoleReporter::ReportRuns(reports);
     for (const Run& run : reports) {
       if (run.error_occurred) continue;
-      const double ns = run.GetAdjustedRealTime() * 1e9 / benchmark::GetTimeUnitMultiplier(
-                                                              run.time_unit);
+      const double ns =
+          run.GetAdjustedRealTime() * 1e9 / benchmark::GetTimeUnitMultiplier(run.time_unit);
       const std::string& name = run.run_name.function_name;
       if (run.run_type == Run::RT_Aggregate) {
         if (run.aggregate_name == "median") median_ns_[name] = ns;
@@ -1434,17 +1433,18 @@ int PrintSummary(const MedianCollector& r, int repetitions, const ExperimentChec
   PrintLine("", p2_near, "us", "", "");
   PrintLine("planar2, far / near, moving", p2_far_mov, "us", "", "");
   PrintLine("", p2_near_mov, "us", "", "");
-  PrintLine("random chain, n = 2  (x, y)", us("tick/random/n=2"), "us", "", "");
-  PrintLine("random chain, n = 7  (pose + q1)", us("tick/random/n=7"), "us", "", "");
-  PrintLine("random chain, n = 14 (pose + q1..q8)", us("tick/random/n=14"), "us", "", "");
+  for (const char* n : {"2", "7", "14"}) {
+    const std::string name = std::string("tick/random/n=") + n;
+    const std::string what = std::string("random chain, n = ") + n + ", static / moving";
+    PrintLine(what.c_str(), us(name), "us", "", "");
+    PrintLine("", us(name + "/moving"), "us", "", "");
+  }
   std::printf(" parts of the puma7 tick, each alone\n");
   PrintLine("FK + geometric + augmented Jacobian", us("part/fk_jacobian/puma7"), "us", "", "");
-  PrintLine("task values and errors (copy of the code)", us("part/task_error/puma7"), "us", "",
-            "");
-  PrintLine("sigma estimator Update, static J", us("part/sigma_update/puma7/static"), "us", "",
-            "");
-  PrintLine("sigma estimator Update, run replay J", us("part/sigma_update/puma7/trajectory"),
-            "us", "", "");
+  PrintLine("task values and errors (copy of the code)", us("part/task_error/puma7"), "us", "", "");
+  PrintLine("sigma estimator Update, static J", us("part/sigma_update/puma7/static"), "us", "", "");
+  PrintLine("sigma estimator Update, run replay J", us("part/sigma_update/puma7/trajectory"), "us",
+            "", "");
   PrintLine("WDLS Solve (eq. 12)", us("part/wdls_solve/puma7"), "us", "", "");
   PrintLine("CalcSchedule, far / near (eqs. 19-20)", us("part/schedule/far"), "us", "", "");
   PrintLine("", us("part/schedule/near"), "us", "", "");
@@ -1456,8 +1456,8 @@ int PrintSummary(const MedianCollector& r, int repetitions, const ExperimentChec
   std::printf(" experiments (candidate optimisations, not the controller's code)\n");
   PrintLine("7 x (sin + cos)", us("experiment/sincos7"), "us", "", "");
   PrintLine("FK + Jacobians, z-axis chain", us("experiment/fk_jacobian_zaxis"), "us", "", "");
-  PrintLine("sigma Update, lazy product, run replay",
-            us("experiment/sigma_update_lazy/trajectory"), "us", "", "");
+  PrintLine("sigma Update, lazy product, run replay", us("experiment/sigma_update_lazy/trajectory"),
+            "us", "", "");
   PrintLine("sigma Update, lazy + round-robin, run replay",
             us("experiment/sigma_update_lazy_round_robin/trajectory"), "us", "", "");
   PrintLine("sigma Update, fixed 7x7 + round-robin, run replay",
@@ -1468,14 +1468,15 @@ int PrintSummary(const MedianCollector& r, int repetitions, const ExperimentChec
             us("experiment/tick_variant/puma7/trajectory"));
   tick_line("tick: z-axis FK, fixed 7x7 sigma and WDLS, replay",
             us("experiment/tick7_variant/puma7/trajectory"));
-  std::printf("   checks over the 1000 replayed ticks: FK/J max |diff| %.1e;"
-              " sigma max |err|/max(sigma,eps): original %.1e, round-robin %.1e,"
-              " fixed 7x7 %.1e;\n"
-              "   WDLS variants max |d dq|/|dq| %.1e; tick variants max |d dq|/max|dq| %.1e"
-              " (bounded), %.1e (fixed 7x7)\n",
-              checks.fk_max_error, checks.sigma_orig_max_error, checks.sigma_rr_max_error,
-              checks.sigma_fixed_max_error, checks.wdls_max_error, checks.tick_max_error,
-              checks.tick7_max_error);
+  std::printf(
+      "   checks over the 1000 replayed ticks: FK/J max |diff| %.1e;"
+      " sigma max |err|/max(sigma,eps): original %.1e, round-robin %.1e,"
+      " fixed 7x7 %.1e;\n"
+      "   WDLS variants max |d dq|/|dq| %.1e; tick variants max |d dq|/max|dq| %.1e"
+      " (bounded), %.1e (fixed 7x7)\n",
+      checks.fk_max_error, checks.sigma_orig_max_error, checks.sigma_rr_max_error,
+      checks.sigma_fixed_max_error, checks.wdls_max_error, checks.tick_max_error,
+      checks.tick7_max_error);
   return 0;
 }
 
@@ -1511,8 +1512,9 @@ int main(int argc, char** argv) {
   std::unique_ptr<KdlCase> kdl_near;
   std::vector<std::unique_ptr<EigenCase>> eigen_cases;
   Trajectory trajectory;
+  // Benchmarks keep pointers to the sweeps: reserve so that they never move.
   std::vector<std::vector<VectorQ>> sweeps;
-  sweeps.reserve(4);
+  sweeps.reserve(16);
   ExperimentChecks checks;
   try {
     const auto add = [&](std::unique_ptr<TickCase> c) {
@@ -1528,10 +1530,10 @@ int main(int argc, char** argv) {
     TickCase* puma_near_moving = add(MakeScenarioCase("puma7_artificial.yaml", kPuma7Near));
     TickCase* planar_far_moving = add(MakeScenarioCase("planar2_line.yaml", kPlanar2Far));
     TickCase* planar_near_moving = add(MakeScenarioCase("planar2_line.yaml", kPlanar2Near));
-    sweeps.push_back(MakeSweep(kPuma7Far, 200, 5e-4));
-    sweeps.push_back(MakeSweep(kPuma7Near, 200, 5e-4));
-    sweeps.push_back(MakeSweep(kPlanar2Far, 200, 5e-4));
-    sweeps.push_back(MakeSweep(kPlanar2Near, 200, 5e-4));
+    sweeps.push_back(MakeSweep(ToVectorQ(kPuma7Far), 200, 5e-4));
+    sweeps.push_back(MakeSweep(ToVectorQ(kPuma7Near), 200, 5e-4));
+    sweeps.push_back(MakeSweep(ToVectorQ(kPlanar2Far), 200, 5e-4));
+    sweeps.push_back(MakeSweep(ToVectorQ(kPlanar2Near), 200, 5e-4));
     // The first second of puma7_artificial: leaves the wrist singularity, follows the triangle.
     trajectory = MakeTrajectory("puma7_artificial.yaml", 1000);
     // Every case's result from one tick, so that the counters and parts below see real values.
@@ -1552,9 +1554,14 @@ int main(int argc, char** argv) {
     benchmark::RegisterBenchmark("tick/planar2/near_moving", BM_TickMoving, &sweeps[3],
                                  planar_near_moving);
     for (int n : {2, 7, 14}) {
-      TickCase* c = add(MakeRandomCase(n, 2024u + static_cast<unsigned>(n)));
+      const unsigned seed = 2024u + static_cast<unsigned>(n);
+      TickCase* c = add(MakeRandomCase(n, seed));
       c->solver->Tick(c->q, c->sample, &c->result);
       benchmark::RegisterBenchmark(("tick/random/n=" + std::to_string(n)).c_str(), BM_Tick, c);
+      TickCase* moving = add(MakeRandomCase(n, seed));
+      sweeps.push_back(MakeSweep(moving->q, 200, 5e-4));
+      benchmark::RegisterBenchmark(("tick/random/n=" + std::to_string(n) + "/moving").c_str(),
+                                   BM_TickMoving, &sweeps.back(), moving);
     }
 
     const Scenario puma = LoadScenario(ScenarioPath("puma7_artificial.yaml"));
@@ -1571,8 +1578,7 @@ int main(int argc, char** argv) {
 
     benchmark::RegisterBenchmark("part/fk_jacobian/puma7", BM_FkJacobian, puma_far);
     benchmark::RegisterBenchmark("part/task_error/puma7", BM_TaskError, puma_far);
-    benchmark::RegisterBenchmark("part/sigma_update/puma7/static", BM_SigmaUpdateStatic,
-                                 puma_far);
+    benchmark::RegisterBenchmark("part/sigma_update/puma7/static", BM_SigmaUpdateStatic, puma_far);
     benchmark::RegisterBenchmark("part/sigma_update/puma7/trajectory", BM_SigmaUpdateTrajectory,
                                  &trajectory);
     benchmark::RegisterBenchmark("part/wdls_solve/puma7", BM_WdlsSolve, puma_near);

@@ -12,7 +12,7 @@ int main(int argc, char** argv) {
       "augtask-controller: for every joint_state_t from augtask-plant, runs one fixed-time tick "
       "of weighted damped least-squares (paper eq. 12, with damping and weight from the "
       "incremental sigma estimate, eqs. 19-20) and publishes joint_command_t at once."};
-  std::string scenario_path, url, prefix, summary, csv;
+  std::string scenario_path, url, prefix, summary, csv, hist;
   double duration = -1.0;
   bool forever = false, quiet = false;
   app.add_option("--scenario", scenario_path, "scenario YAML file")->required();
@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   app.add_flag("--forever", forever, "keep controlling until Ctrl-C");
   app.add_option("--summary-json", summary, "write the final summary to this JSON file");
   app.add_option("--csv", csv, "write the run CSV of this controller's ticks here at exit");
+  app.add_option("--histograms", hist, "write the tick compute-time histogram (CSV) here");
   app.add_flag("--quiet", quiet, "print errors only");
   int rt_priority = 80, cpu = 1;
   bool no_mlock = false;
@@ -43,6 +44,7 @@ int main(int argc, char** argv) {
   o.duration = forever ? 0.0 : (duration > 0 ? duration : s.duration);
   o.summary_json = summary;
   o.csv = csv;
+  o.histograms_csv = hist;
   o.quiet = quiet;
   o.rt = {!no_mlock, rt_priority, cpu};
   return augtask::RunController(s, o);

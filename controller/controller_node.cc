@@ -245,6 +245,10 @@ class ControllerNode {
 
   void PrintSummary() {
     WriteCsv();
+    if (!o_.histograms_csv.empty() &&
+        !WriteHistogramsCsv(o_.histograms_csv, {{"compute", &compute_}})) {
+      std::fprintf(stderr, "augtask-controller: cannot write %s\n", o_.histograms_csv.c_str());
+    }
     char text[1536];
     std::snprintf(
         text, sizeof text,

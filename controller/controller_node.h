@@ -17,6 +17,7 @@ struct ControllerOptions {
   /// Write the run CSV of this controller's own ticks here at exit (optional): the same rows
   /// augtask-log2csv makes from a complete log (records are kept in storage reserved at start).
   std::string csv;
+  std::string histograms_csv;   ///< write the tick compute-time histogram here (optional)
   RtSettings rt;            ///< mlockall, SCHED_FIFO, CPU affinity (reported, never fatal)
   bool quiet = false;
 };

@@ -12,7 +12,7 @@ int main(int argc, char** argv) {
       "augtask-plant: simulates the scenario's arm in MuJoCo 2.2 and serves it over LCM at the "
       "scenario's rate (1 kHz): publishes joint_state_t every tick, applies the controller's "
       "joint_command_t, holds the arm when commands stop (watchdog)."};
-  std::string scenario_path, url, prefix, mode, summary;
+  std::string scenario_path, url, prefix, mode, summary, hist;
   double duration = -1.0, watchdog = -1.0, timeout = -1.0;
   bool forever = false, quiet = false;
   app.add_option("--scenario", scenario_path, "scenario YAML file")->required();
@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
   app.add_option("--watchdog", watchdog, "seconds without a valid command before holding");
   app.add_option("--lockstep-timeout", timeout, "seconds to wait for each command (lockstep)");
   app.add_option("--summary-json", summary, "write the final counters to this JSON file");
+  app.add_option("--histograms", hist, "write period/wake-up/round-trip histograms (CSV) here");
   app.add_flag("--quiet", quiet, "print errors only");
   int rt_priority = 80, cpu = 0;
   bool no_mlock = false;
@@ -54,6 +55,7 @@ int main(int argc, char** argv) {
   o.watchdog = watchdog > 0 ? watchdog : s.watchdog;
   o.lockstep_timeout = timeout > 0 ? timeout : s.lockstep_timeout;
   o.summary_json = summary;
+  o.histograms_csv = hist;
   o.quiet = quiet;
   o.rt = {!no_mlock, rt_priority, cpu};
   return augtask::RunPlant(s, o);

@@ -101,6 +101,8 @@ class PlantNode {
         WaitUntil(next_ns);
         const int64_t wake = MonotonicNs();
         wakeup_.Add(wake - next_ns);
+        stalled_ = stalled_now_;
+        stalled_now_ = wake - next_ns > period_ns_ / 2;
         period_.Add(wake - last_wake_ns);
         last_wake_ns = wake;
         if (wake - next_ns >= period_ns_) {
@@ -196,11 +198,16 @@ class PlantNode {
         if (was_engaged && !o_.quiet) std::printf("augtask-plant: command received, resuming at seq %" PRId64 "\n", seq_);
       }
     }
-    if (engaged_ && !holding_) {
+    if (!engaged_ || holding_) {
+      ++holding_ticks_;
+    } else {
       if (on_time) {
         ++on_time_;
       } else {
         ++misses_;
+        // A miss at a tick where the plant itself woke > half a period late (or the tick
+        // before) coincides with a machine stall; the rest are the loop's own.
+        if (stalled_now_ || stalled_) ++misses_in_stall_;
       }
     }
     // Watchdog (realtime; lockstep waits for every command instead): no valid command for
@@ -266,7 +273,7 @@ class PlantNode {
 
   void PrintSummary(int code) {
     FillStatus();
-    char text[2048];
+    char text[3072];
     std::snprintf(
         text, sizeof text,
         "{\"scenario\": \"%s\", \"timing\": \"%s\", \"servo\": \"%s\", \"exit_code\": %d, "
@@ -276,6 +283,8 @@ class PlantNode {
         ", \"rejected_wrong_session\": %" PRId64 ", \"rejected_decode\": %" PRId64
         ", \"watchdog_trips\": %" PRId64 ", \"holding_at_exit\": %d"
         ", \"mlock_ok\": %d, \"fifo_ok\": %d, \"affinity_ok\": %d"
+        ", \"deadline_misses_in_stall\": %" PRId64 ", \"ticks_holding\": %" PRId64
+        ", \"rt_setup\": \"%s\""
         ", \"period_p50_ns\": %d, \"period_p99_ns\": %d, \"period_max_ns\": %d"
         ", \"wakeup_p50_ns\": %d, \"wakeup_p99_ns\": %d, \"wakeup_max_ns\": %d"
         ", \"rtt_samples\": %" PRId64 ", \"rtt_p50_us\": %d, \"rtt_p99_us\": %d, \"rtt_max_us\": %d}",
@@ -285,6 +294,7 @@ class PlantNode {
         rejected_by_[static_cast<int>(Reject::kWrongSession)],
         rejected_by_[static_cast<int>(Reject::kDecode)], status_.watchdog_trips,
         status_.holding, status_.mlock_ok, status_.fifo_ok, status_.affinity_ok,
+        misses_in_stall_, holding_ticks_, rt_.Summary().c_str(),
         status_.period_p50_ns, status_.period_p99_ns, status_.period_max_ns,
         status_.wakeup_p50_ns, status_.wakeup_p99_ns, status_.wakeup_max_ns, rtt_.count(),
         status_.rtt_p50_us, status_.rtt_p99_us, status_.rtt_max_us);
@@ -293,6 +303,11 @@ class PlantNode {
       std::ofstream out(o_.summary_json);
       out << text << "\n";
       if (!out) std::fprintf(stderr, "augtask-plant: cannot write %s\n", o_.summary_json.c_str());
+    }
+    if (!o_.histograms_csv.empty() &&
+        !WriteHistogramsCsv(o_.histograms_csv,
+                            {{"period", &period_}, {"wakeup", &wakeup_}, {"rtt", &rtt_}})) {
+      std::fprintf(stderr, "augtask-plant: cannot write %s\n", o_.histograms_csv.c_str());
     }
   }
 
@@ -329,6 +344,9 @@ class PlantNode {
   int64_t watchdog_trips_ = 0;
   RtReport rt_;
   LatencyHistogram period_, wakeup_, rtt_;
+  bool stalled_ = false, stalled_now_ = false;
+  int64_t misses_in_stall_ = 0;
+  int64_t holding_ticks_ = 0;  // ticks without a bound controller (before the first command, or held)
 };
 
 }  // namespace

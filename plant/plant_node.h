@@ -16,6 +16,7 @@ struct PlantOptions {
   double watchdog = 0.05;  ///< s without a valid command before holding
   double lockstep_timeout = 2.0;  ///< s to wait for each command in lockstep (10× for the first)
   std::string summary_json;       ///< write the final counters here as JSON (optional)
+  std::string histograms_csv;     ///< write the period, wake-up and round-trip histograms here
   RtSettings rt;            ///< mlockall, SCHED_FIFO, CPU affinity (reported, never fatal)
   bool quiet = false;
 };

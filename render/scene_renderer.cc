@@ -13,7 +13,7 @@ namespace {
 
 constexpr int kMaxSceneGeoms = 4000;
 constexpr float kFloorRgba[4] = {0.78f, 0.80f, 0.82f, 1.0f};
-constexpr float kGridRgba[4] = {0.45f, 0.47f, 0.50f, 1.0f};
+constexpr float kGridRgba[4] = {0.30f, 0.32f, 0.35f, 1.0f};
 constexpr float kDesiredRgba[4] = {0.10f, 0.85f, 0.20f, 0.75f};
 constexpr float kTrailRgb[3] = {1.0f, 0.85f, 0.10f};
 

@@ -10,7 +10,6 @@
 #include <fstream>
 #include <iterator>
 #include <lcm/lcm-cpp.hpp>
-#include <regex>
 #include <string>
 #include <thread>
 #include <vector>
@@ -75,13 +74,10 @@ std::vector<fs::path> Frames(const fs::path& out) {
 
 // Numbers of the summary line "frames written W, dropped D, slots S".
 bool ParseSummary(const std::string& output, long* written, long* dropped, long* slots) {
-  std::smatch m;
-  const std::regex re("frames written (\\d+), dropped (\\d+), slots (\\d+)");
-  if (!std::regex_search(output, m, re)) return false;
-  *written = std::stol(m[1]);
-  *dropped = std::stol(m[2]);
-  *slots = std::stol(m[3]);
-  return true;
+  const size_t at = output.find("frames written ");
+  if (at == std::string::npos) return false;
+  return std::sscanf(output.c_str() + at, "frames written %ld, dropped %ld, slots %ld", written,
+                     dropped, slots) == 3;
 }
 
 // No frames and no temporaries left in the output folder after a failure.

@@ -1,0 +1,131 @@
+#!/usr/bin/python3
+"""Writes out/demo/index.md and index.html for the demo's runs (scripts/demo), or with
+--update-docs copies a few figures and frames into docs/ for the README."""
+import argparse
+import csv
+import html
+import os
+import re
+import shutil
+import sys
+
+FIGURES = {
+    "planar_line": [("fig2_path.png", "Fig. 2: end-point path in the plane"),
+                    ("fig3_sigma_lambda.png", "Fig. 3: sigma-hat_2 and lambda")],
+    "artificial_singularity": [("fig5_q3_q5_q7.png", "Fig. 5: q3 (and q5, q7) through the artificial singularity"),
+                               ("fig6_sigma_lambda.png", "Fig. 6: sigma-hat_7 and lambda")],
+    "kinematic_singularity": [("fig7_q3.png", "Fig. 7: q3 from the kinematic singularity"),
+                              ("fig8_sigma_first_0.5s.png", "Fig. 8: sigma_7, sigma-hat_7 and lambda, first 0.5 s")],
+}
+
+
+def scenario_keys(path):
+    text = open(path).read()
+    get = lambda key: (re.search(rf"^\s*{key}:\s*\"?([^\"#\n]+?)\"?\s*(#.*)?$", text, re.M) or [None, ""])[1]
+    return {"claims": get("claims"), "description": get("description"),
+            "epsilon": float(get("epsilon") or 0.0)}
+
+
+def singular_moment(run_csv, epsilon):
+    """Sim time of the first sigma-hat < epsilon after the first 10% of the run (else the first)."""
+    rows = list(csv.DictReader(open(run_csv)))
+    times = [float(r["t"]) for r in rows if float(r["sigma_hat"]) < epsilon]
+    if not times:
+        return None
+    late = [t for t in times if t > 0.1 * float(rows[-1]["t"])]
+    return (late or times)[0]
+
+
+def frames_for(run_dir, t_singular, fps=30):
+    frames = sorted(f for f in os.listdir(os.path.join(run_dir, "frames")) if f.endswith(".png")) \
+        if os.path.isdir(os.path.join(run_dir, "frames")) else []
+    if not frames:
+        return []
+    picks = [("start", frames[0])]
+    if t_singular is not None:
+        k = min(int(round(t_singular * fps)), len(frames) - 1)
+        picks.append((f"singular moment, t = {t_singular:.3f} s", frames[k]))
+    picks.append(("end", frames[-1]))
+    return picks
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__)
+    ap.add_argument("--out", required=True, help="demo output folder (holds one folder per scenario)")
+    ap.add_argument("--mode", default="lockstep")
+    ap.add_argument("--commit", default="unknown")
+    ap.add_argument("--update-docs", metavar="DOCS", help="copy README pictures into this folder")
+    ap.add_argument("scenarios", nargs="+")
+    a = ap.parse_args()
+    root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+    if a.update_docs:
+        os.makedirs(a.update_docs, exist_ok=True)
+        for name in a.scenarios:
+            run_dir = os.path.join(a.out, name)
+            keys = scenario_keys(os.path.join(root, "scenarios", name + ".yaml"))
+            for fig, _ in FIGURES.get(keys["claims"], []):
+                src = os.path.join(run_dir, "figures", fig)
+                if os.path.exists(src):
+                    shutil.copy(src, os.path.join(a.update_docs, f"{name}_{fig}"))
+            picks = frames_for(run_dir, singular_moment(os.path.join(run_dir, "run.csv"), keys["epsilon"]))
+            if len(picks) >= 2:
+                shutil.copy(os.path.join(run_dir, "frames", picks[1][1]), os.path.join(a.update_docs, f"{name}_frame.png"))
+        with open(os.path.join(a.update_docs, "SOURCE.md"), "w") as f:
+            f.write(f"Made by `scripts/demo --update-docs` (the only way to make them) from commit {a.commit}.\n")
+        print(f"make_index: updated {a.update_docs}")
+        return 0
+
+    md = [f"# augtask demo ({a.mode})", "",
+          f"The paper's case studies run through `augtask-plant` and `augtask-controller` over LCM "
+          f"(commit {a.commit}). Every claim is computed from this run's CSV.", ""]
+    body = []
+    for name in a.scenarios:
+        run_dir = os.path.join(a.out, name)
+        keys = scenario_keys(os.path.join(root, "scenarios", name + ".yaml"))
+        report = open(os.path.join(run_dir, "report.md")).read().strip() \
+            if os.path.exists(os.path.join(run_dir, "report.md")) else "(no report)"
+        figs = [(f, cap) for f, cap in FIGURES.get(keys["claims"], [])] + [("errors.png", "errors, weight w, and sigma-hat - sigma")]
+        picks = frames_for(run_dir, singular_moment(os.path.join(run_dir, "run.csv"), keys["epsilon"]))
+        md += [f"## {name}", "", keys["description"], "", report, ""]
+        for f, cap in figs:
+            if os.path.exists(os.path.join(run_dir, "figures", f)):
+                md += [f"![{cap}]({name}/figures/{f})", ""]
+        if os.path.exists(os.path.join(run_dir, "video.mp4")):
+            md += [f"Video: [{name}/video.mp4]({name}/video.mp4)", ""]
+        for cap, frame in picks:
+            md += [f"![{cap}]({name}/frames/{frame})", ""]
+        md += [f"Run directory: `{name}/` (log.lcm, run.csv, states.csv, summary.json, logs).", ""]
+        body.append((name, keys, report, figs, picks))
+    with open(os.path.join(a.out, "index.md"), "w") as f:
+        f.write("\n".join(md) + "\n")
+
+    h = ["<!doctype html><meta charset='utf-8'><title>augtask demo</title>",
+         "<style>body{font-family:sans-serif;max-width:1000px;margin:auto}table{border-collapse:collapse}"
+         "td,th{border:1px solid #aaa;padding:3px 6px}img{max-width:640px;display:block;margin:6px 0}"
+         ".FAIL{color:#b00;font-weight:bold}</style>",
+         f"<h1>augtask demo ({html.escape(a.mode)})</h1><p>Commit {html.escape(a.commit)}.</p>"]
+    for name, keys, report, figs, picks in body:
+        h.append(f"<h2>{html.escape(name)}</h2><p>{html.escape(keys['description'])}</p><table>")
+        for line in report.splitlines():
+            cells = [c.strip() for c in line.strip().strip("|").split("|")]
+            if set(line) <= set("|- "):
+                continue
+            tag = "th" if cells and cells[0] == "claim" else "td"
+            h.append("<tr>" + "".join(f"<{tag} class='{html.escape(c)}'>{html.escape(c)}</{tag}>" for c in cells) + "</tr>")
+        h.append("</table>")
+        for f, cap in figs:
+            if os.path.exists(os.path.join(a.out, name, "figures", f)):
+                h.append(f"<p>{html.escape(cap)}</p><img src='{name}/figures/{f}'>")
+        if os.path.exists(os.path.join(a.out, name, "video.mp4")):
+            h.append(f"<video controls src='{name}/video.mp4' width='640'></video>")
+        for cap, frame in picks:
+            h.append(f"<p>{html.escape(cap)}</p><img src='{name}/frames/{frame}'>")
+    with open(os.path.join(a.out, "index.html"), "w") as f:
+        f.write("\n".join(h) + "\n")
+    print(f"make_index: {os.path.join(a.out, 'index.md')} and index.html")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
