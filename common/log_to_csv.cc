@@ -42,7 +42,7 @@ LogContents ReadRunLog(const Scenario& s, const std::string& prefix, const std::
     std::fprintf(states_out.get(), "t,seq,holding");
     for (int i = 0; i < n; ++i) std::fprintf(states_out.get(), ",q%d", i + 1);
     for (int i = 0; i < n; ++i) std::fprintf(states_out.get(), ",v%d", i + 1);
-    std::fprintf(states_out.get(), ",utime_wall\n");
+    std::fprintf(states_out.get(), ",utime_wall,session\n");
   }
   if (commands_out) {
     std::fprintf(commands_out.get(), "seq_answered,utime_wall,hold");
@@ -79,7 +79,8 @@ LogContents ReadRunLog(const Scenario& s, const std::string& prefix, const std::
                      static_cast<long long>(state.seq), state.holding);
         for (int i = 0; i < n; ++i) std::fprintf(states_out.get(), ",%.15g", state.position[i]);
         for (int i = 0; i < n; ++i) std::fprintf(states_out.get(), ",%.15g", state.velocity[i]);
-        std::fprintf(states_out.get(), ",%lld\n", static_cast<long long>(state.utime_wall));
+        std::fprintf(states_out.get(), ",%lld,%lld\n", static_cast<long long>(state.utime_wall),
+                     static_cast<long long>(state.session_id));
       }
     } else if (channel == ch.controller_status) {
       if (Decode(ev->data, ev->datalen, &status) != Reject::kNone || status.num_rows != rows) {

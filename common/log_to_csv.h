@@ -23,7 +23,7 @@ struct LogContents {
 /// a RunRecord: t = (seq − first seq) · period, q from the state, task values, σ̂, λ, w and
 /// status from the status, and the exact σ_n recomputed from q (diagnostics). The result is
 /// directly comparable with RunIdeal's records. Also writes `states_csv` (every state: t, seq,
-/// holding, q, v) and `commands_csv` (every command: seq answered, wall time, hold, q) if
+/// holding, q, v, wall time, session id: forged states on the channel are in it too) and `commands_csv` (every command: seq answered, wall time, hold, q) if
 /// not empty.
 /// @throws std::runtime_error naming the log if it cannot be opened or is truncated mid-event.
 LogContents ReadRunLog(const Scenario& scenario, const std::string& prefix,

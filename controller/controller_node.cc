@@ -32,6 +32,11 @@ class ControllerNode {
         n_(solver_.num_joints()),
         rows_(solver_.num_rows()),
         result_(solver_.MakeResult()) {
+    silence_ns_ = static_cast<int64_t>(o.plant_silence * 1e9);
+    for (int i = 0; i < n_; ++i) {
+      lower_[i] = solver_.chain().limits(i).lower;
+      upper_[i] = solver_.chain().limits(i).upper;
+    }
     q_.setZero(n_);
     x0_.setZero(rows_);
     sample_.value.setZero(rows_);
@@ -51,28 +56,24 @@ class ControllerNode {
       std::fflush(stdout);
     }
     const long ticks_to_run = o_.duration > 0 ? std::lround(o_.duration / s_.solver.period) : -1;
-    int64_t last_state_ns = MonotonicNs();
     while (!g_stop) {
-      if (!bus_.WaitAndDrain(50)) {
-        if (bound_ && MonotonicNs() - last_state_ns > static_cast<int64_t>(o_.plant_silence * 1e9)) {
-          // Plant gone: stop commanding; re-initialise on the next plant's first state.
-          bound_ = false;
-          ++plant_losses_;
-          if (!o_.quiet) {
-            std::printf("augtask-controller: plant silent for %.1f s; waiting for a plant\n",
-                        o_.plant_silence);
-            std::fflush(stdout);
-          }
+      const bool got = bus_.WaitAndDrain(50);
+      if (bound_ && MonotonicNs() - last_bound_state_ns_ > silence_ns_) {
+        // Plant gone: stop commanding; re-initialise on the next plant's first state.
+        bound_ = false;
+        ++plant_losses_;
+        if (!o_.quiet) {
+          std::printf("augtask-controller: plant silent for %.1f s; waiting for a plant\n",
+                      o_.plant_silence);
+          std::fflush(stdout);
         }
-        continue;
       }
-      if (!have_new_) continue;
+      if (!got || !have_new_) continue;
       have_new_ = false;
-      last_state_ns = MonotonicNs();
       const augtask_msgs::joint_state_t& st = newest_;
 
       // (Re)initialise on a new plant run or when its seq goes backwards.
-      if (!bound_ || st.session_id != session_id_ || st.seq < last_seq_) {
+      if (!bound_ || st.session_id != session_id_) {
         Initialise(st);
       } else if (st.seq == last_seq_) {
         // Same state again (lockstep re-send): answer with the same command.
@@ -113,6 +114,33 @@ class ControllerNode {
       ++states_rejected_;
       return;
     }
+    // Bound to one plant run: another session's states are ignored while ours is alive (a
+    // restarted plant is taken on once the old one has been silent for plant_silence).
+    const int64_t now = MonotonicNs();
+    if (bound_ && incoming_.session_id != session_id_) {
+      if (now - last_bound_state_ns_ <= silence_ns_) {
+        ++states_rejected_;
+        ++states_wrong_session_;
+        return;
+      }
+    } else if (bound_) {
+      // Same run: seq only grows (a restarted plant has a new session id), and not by more
+      // than a second's worth at once; anything else is a duplicate or a forgery.
+      if (incoming_.seq < last_seq_ || incoming_.seq > last_seq_ + kMaxSeqJump) {
+        ++states_rejected_;
+        ++states_bad_seq_;
+        return;
+      }
+      last_bound_state_ns_ = now;
+    }
+    // Positions beyond the joint limits (more than the plant's clamping margin) are garbage.
+    for (int i = 0; i < n_; ++i) {
+      if (incoming_.position[i] < lower_[i] - 0.1 || incoming_.position[i] > upper_[i] + 0.1) {
+        ++states_rejected_;
+        ++states_out_of_limits_;
+        return;
+      }
+    }
     if (have_new_) ++states_skipped_;  // superseded before we acted on it
     newest_ = incoming_;
     have_new_ = true;
@@ -129,6 +157,7 @@ class ControllerNode {
     }
     ++initialisations_;
     bound_ = true;
+    last_bound_state_ns_ = MonotonicNs();
     session_id_ = st.session_id;
     seq0_ = st.seq;
     last_seq_ = st.seq - 1;
@@ -249,18 +278,21 @@ class ControllerNode {
         !WriteHistogramsCsv(o_.histograms_csv, {{"compute", &compute_}})) {
       std::fprintf(stderr, "augtask-controller: cannot write %s\n", o_.histograms_csv.c_str());
     }
-    char text[1536];
+    char text[2048];
     std::snprintf(
         text, sizeof text,
         "{\"scenario\": \"%s\", \"finished\": %s, \"ticks\": %" PRId64
         ", \"max_e_pos_m\": %.6g, \"max_e_rot_rad\": %.6g, \"max_e_c\": %.6g"
         ", \"failed_ticks\": %" PRId64 ", \"states_rejected\": %" PRId64
+        ", \"states_wrong_session\": %" PRId64 ", \"states_bad_seq\": %" PRId64
+        ", \"states_out_of_limits\": %" PRId64
         ", \"states_skipped\": %" PRId64 ", \"seq_gaps\": %" PRId64
         ", \"initialisations\": %" PRId64 ", \"plant_losses\": %" PRId64
         ", \"compute_p50_ns\": %" PRId64 ", \"compute_p99_ns\": %" PRId64
         ", \"compute_p999_ns\": %" PRId64 ", \"compute_max_ns\": %" PRId64 "}",
         s_.name.c_str(), done_ ? "true" : "false", ticks_, max_e_pos_, max_e_rot_, max_e_c_,
-        failed_ticks_, states_rejected_, states_skipped_, seq_gaps_, initialisations_,
+        failed_ticks_, states_rejected_, states_wrong_session_, states_bad_seq_,
+        states_out_of_limits_, states_skipped_, seq_gaps_, initialisations_,
         plant_losses_, compute_.PercentileNs(0.5), compute_.PercentileNs(0.99),
         compute_.PercentileNs(0.999), compute_.max_ns());
     if (!o_.quiet) {
@@ -307,6 +339,14 @@ class ControllerNode {
   int64_t session_id_ = 0;
   int64_t seq0_ = 0;
   int64_t last_seq_ = -1;
+  int64_t last_bound_state_ns_ = 0;
+  int64_t silence_ns_ = 500000000;
+  int64_t states_wrong_session_ = 0;
+  int64_t states_bad_seq_ = 0;
+  int64_t states_out_of_limits_ = 0;
+  double lower_[kWireCapacity] = {};
+  double upper_[kWireCapacity] = {};
+  static constexpr int64_t kMaxSeqJump = 1000;
 
   int64_t ticks_ = 0, failed_ticks_ = 0, states_rejected_ = 0, states_skipped_ = 0;
   int64_t seq_gaps_ = 0, initialisations_ = 0, plant_losses_ = 0;

@@ -25,10 +25,13 @@ struct ControllerOptions {
 /// Runs the controller: event-driven on joint_state_t. For each new state it runs one
 /// fixed-time tick (AugmentedTaskSolver::Tick) and publishes joint_command_t at once (echoing
 /// the state's seq and session id), then controller_status_t. It drains LCM's queue and acts on
-/// the newest state; a repeated seq gets the cached command again (lockstep re-sends). It
-/// initialises from the first state and re-initialises from the new plant's first state when the
-/// session id changes or seq goes backwards (plant restarted), so that nothing jumps. After
-/// `duration` it commands a hold and exits with a one-screen summary.
+/// the newest state; a repeated seq gets the cached command again (lockstep re-sends).
+/// It binds to the first plant run (session id) it sees and initialises from its state. States
+/// of another session are dropped while the bound plant is alive; once it has been silent for
+/// `plant_silence` s the controller stops commanding and re-initialises from the next plant's
+/// first state, so that nothing jumps. Within a session, seq must grow by at most 1000 at a
+/// time, and positions must be within the joint limits (+0.1): other states are dropped and
+/// counted. After `duration` it commands a hold and exits with a one-screen summary.
 /// @return the process exit code: 0 done, 1 set-up error.
 int RunController(const Scenario& scenario, const ControllerOptions& options);
 

@@ -281,6 +281,9 @@ class PlantNode {
         ", \"deadline_misses\": %" PRId64 ", \"skipped_cycles\": %" PRId64
         ", \"late_commands\": %" PRId64 ", \"rejected_commands\": %" PRId64
         ", \"rejected_wrong_session\": %" PRId64 ", \"rejected_decode\": %" PRId64
+        ", \"rejected_joint_count\": %" PRId64 ", \"rejected_non_finite\": %" PRId64
+        ", \"rejected_future_seq\": %" PRId64 ", \"rejected_stale\": %" PRId64
+        ", \"rejected_out_of_limits\": %" PRId64
         ", \"watchdog_trips\": %" PRId64 ", \"holding_at_exit\": %d"
         ", \"mlock_ok\": %d, \"fifo_ok\": %d, \"affinity_ok\": %d"
         ", \"deadline_misses_in_stall\": %" PRId64 ", \"ticks_holding\": %" PRId64
@@ -292,7 +295,12 @@ class PlantNode {
         status_.ticks, status_.ticks_on_time, status_.deadline_misses, status_.skipped_cycles,
         status_.late_commands, status_.rejected_commands,
         rejected_by_[static_cast<int>(Reject::kWrongSession)],
-        rejected_by_[static_cast<int>(Reject::kDecode)], status_.watchdog_trips,
+        rejected_by_[static_cast<int>(Reject::kDecode)],
+        rejected_by_[static_cast<int>(Reject::kJointCount)],
+        rejected_by_[static_cast<int>(Reject::kNonFinite)],
+        rejected_by_[static_cast<int>(Reject::kFutureSeq)],
+        rejected_by_[static_cast<int>(Reject::kStale)],
+        rejected_by_[static_cast<int>(Reject::kOutOfLimits)], status_.watchdog_trips,
         status_.holding, status_.mlock_ok, status_.fifo_ok, status_.affinity_ok,
         misses_in_stall_, holding_ticks_, rt_.Summary().c_str(),
         status_.period_p50_ns, status_.period_p99_ns, status_.period_max_ns,

@@ -3,6 +3,11 @@
 #include <stdexcept>
 #include <string>
 
+// Mesa's OSMesa keeps each framebuffer made by OSMesaMakeCurrent in a global list for the life of
+// the process (480 bytes per context, in Mesa 22): tell LeakSanitizer (sanitizer builds, see
+// AUGTASK_SANITIZE) that this is not ours. Without ASan the function is simply never called.
+extern "C" const char* __lsan_default_suppressions() { return "leak:libOSMesa.so\n"; }
+
 namespace augtask {
 
 OsMesaContext::OsMesaContext(int width, int height) : width_(width), height_(height) {
@@ -21,6 +26,10 @@ OsMesaContext::OsMesaContext(int width, int height) : width_(width), height_(hei
   }
 }
 
-OsMesaContext::~OsMesaContext() { OSMesaDestroyContext(context_); }
+OsMesaContext::~OsMesaContext() {
+  // Unbind first: Mesa frees the framebuffer made by OSMesaMakeCurrent only when released.
+  OSMesaMakeCurrent(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0);
+  OSMesaDestroyContext(context_);
+}
 
 }  // namespace augtask

@@ -1,5 +1,7 @@
 #include "render/render_run.h"
 
+#include <lcm/lcm.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -192,18 +194,23 @@ class LiveInbox {
   LiveInbox(int num_joints, RenderJob* job) : num_joints_(num_joints), job_(job) {
     states_.reserve(4096);
   }
-  void OnState(const lcm::ReceiveBuffer* buffer, const std::string&) {
+  // LCM C callbacks (the C API: its C++ wrapper trips UBSan's vptr check in LCM 1.3.1).
+  static void OnState(const lcm_recv_buf_t* buffer, const char*, void* user) {
+    auto* self = static_cast<LiveInbox*>(user);
     StateSample sample;
-    const int64_t newest = states_.empty() ? last_utime_ : states_.back().utime_sim;
-    if (DecodeState(buffer->data, static_cast<int>(buffer->data_size), num_joints_, &sample) &&
+    const int64_t newest =
+        self->states_.empty() ? self->last_utime_ : self->states_.back().utime_sim;
+    if (DecodeState(buffer->data, static_cast<int>(buffer->data_size), self->num_joints_,
+                    &sample) &&
         sample.utime_sim > newest) {
-      states_.push_back(std::move(sample));
+      self->states_.push_back(std::move(sample));
     } else {
-      ++job_->summary.states_rejected;
+      ++self->job_->summary.states_rejected;
     }
   }
-  void OnStatus(const lcm::ReceiveBuffer* buffer, const std::string&) {
-    job_->OnStatus(buffer->data, static_cast<int>(buffer->data_size));
+  static void OnStatus(const lcm_recv_buf_t* buffer, const char*, void* user) {
+    auto* self = static_cast<LiveInbox*>(user);
+    self->job_->OnStatus(buffer->data, static_cast<int>(buffer->data_size));
   }
   std::vector<StateSample>& states() { return states_; }
   void Clear() {
@@ -218,16 +225,31 @@ class LiveInbox {
   int64_t last_utime_ = -1;
 };
 
+// Owns an lcm_t.
+struct LcmHandle {
+  explicit LcmHandle(const std::string& url) : lcm(lcm_create(url.c_str())) {
+    if (lcm == nullptr) throw std::runtime_error("LCM: cannot open URL '" + url + "'");
+  }
+  ~LcmHandle() { lcm_destroy(lcm); }
+  LcmHandle(const LcmHandle&) = delete;
+  LcmHandle& operator=(const LcmHandle&) = delete;
+  lcm_t* lcm;
+};
+
 void RenderLive(const std::string& url, const std::string& state_channel,
                 const std::string& status_channel, const RenderOptions& options, RenderJob* job) {
-  lcm::LCM lcm(url);
-  if (!lcm.good()) throw std::runtime_error("LCM: cannot open URL '" + url + "'");
+  LcmHandle lcm(url);
   LiveInbox inbox(job->renderer.num_joints(), job);
-  lcm::Subscription* state_sub = lcm.subscribe(state_channel, &LiveInbox::OnState, &inbox);
-  lcm::Subscription* status_sub = lcm.subscribe(status_channel, &LiveInbox::OnStatus, &inbox);
+  lcm_subscription_t* state_sub =
+      lcm_subscribe(lcm.lcm, state_channel.c_str(), &LiveInbox::OnState, &inbox);
+  lcm_subscription_t* status_sub =
+      lcm_subscribe(lcm.lcm, status_channel.c_str(), &LiveInbox::OnStatus, &inbox);
+  if (state_sub == nullptr || status_sub == nullptr) {
+    throw std::runtime_error("LCM: cannot subscribe to '" + state_channel + "' at '" + url + "'");
+  }
   // Large queues: LCM drops the newest messages when a queue is full, and we want the newest.
-  state_sub->setQueueCapacity(5000);
-  status_sub->setQueueCapacity(5000);
+  lcm_subscription_set_queue_capacity(state_sub, 5000);
+  lcm_subscription_set_queue_capacity(status_sub, 5000);
 
   g_stop_requested = 0;
   std::signal(SIGINT, RequestStop);
@@ -243,8 +265,10 @@ void RenderLive(const std::string& url, const std::string& state_channel,
 
   while (!g_stop_requested) {
     // Wait for traffic (bounded), then drain the queue without blocking.
-    if (lcm.handleTimeout(50) < 0) throw std::runtime_error("LCM: receive failed on '" + url + "'");
-    while (lcm.handleTimeout(0) > 0) {
+    if (lcm_handle_timeout(lcm.lcm, 50) < 0) {
+      throw std::runtime_error("LCM: receive failed on '" + url + "'");
+    }
+    while (lcm_handle_timeout(lcm.lcm, 0) > 0) {
     }
     if (inbox.states().empty()) {
       const double idle = Seconds(Clock::now() - last_state_wall);

@@ -16,11 +16,21 @@ import os
 import re
 import sys
 
-import matplotlib
+import numpy as np
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402  (after the backend is chosen)
-import numpy as np  # noqa: E402
+_plt = None
+
+
+def pyplot():
+    """matplotlib.pyplot with the Agg backend, imported on first use (so that bad input is
+    reported fast, before the slow matplotlib import)."""
+    global _plt
+    if _plt is None:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot
+        _plt = matplotlib.pyplot
+    return _plt
 
 FIGSIZE = (6.4, 4.8)  # inches; at DPI this gives 640x480 px
 DPI = 100
@@ -55,6 +65,9 @@ def parser(prog, description, epsilon=False):
     p.add_argument("--scenario", metavar="YAML",
                    help="scenario YAML (for epsilon and the scenario name)")
     p.add_argument("--title", metavar="TEXT", help="figure title (default: a descriptive one)")
+    p.add_argument("--name", metavar="NAME",
+                   help="run name in the default title (default: the scenario's name, else "
+                        "the CSV file name)")
     if epsilon:
         p.add_argument("--epsilon", type=float, metavar="EPS",
                        help="size of the singular region epsilon (default: solver.epsilon "
@@ -200,6 +213,8 @@ def epsilon_of(prog, args, required=True):
 
 
 def scenario_name(prog, args, run):
+    if getattr(args, "name", None):
+        return args.name
     if args.scenario:
         n = load_scenario(prog, args.scenario).name
         if n:
@@ -257,7 +272,7 @@ def positive_for_log(y, floor=LOG_FLOOR):
 
 
 def new_figure(nrows=1, height=None, sharex=True, **kw):
-    fig, axes = plt.subplots(nrows, 1, figsize=(FIGSIZE[0], height or FIGSIZE[1]),
+    fig, axes = pyplot().subplots(nrows, 1, figsize=(FIGSIZE[0], height or FIGSIZE[1]),
                              dpi=DPI, sharex=sharex, squeeze=False, **kw)
     return fig, list(axes[:, 0])
 
@@ -272,12 +287,12 @@ def save(prog, fig, out):
     except (OSError, ValueError) as e:
         fail(prog, "cannot write %s: %s" % (out, getattr(e, "strerror", None) or e))
     finally:
-        plt.close(fig)
+        pyplot().close(fig)
 
 
 def finish_time_axis(ax, t0=None, t1=None):
     ax.set_xlabel("t (s)")
-    if t0 is not None:
+    if t0 is not None and t1 is not None and t1 > t0:
         ax.set_xlim(t0, t1)
     ax.grid(True, alpha=0.3)
 

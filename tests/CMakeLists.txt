@@ -35,3 +35,5 @@ target_link_libraries(tick_alloc_test PRIVATE augtask_malloc_counter Eigen3::Eig
                       ${urdfdom_LIBRARIES} yaml-cpp)
 add_subdirectory(processes)
 add_subdirectory(render)
+add_subdirectory(scripts)
+add_subdirectory(faults)

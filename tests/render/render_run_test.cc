@@ -74,7 +74,7 @@ std::vector<fs::path> Frames(const fs::path& out) {
 
 // Numbers of the summary line "frames written W, dropped D, slots S".
 bool ParseSummary(const std::string& output, long* written, long* dropped, long* slots) {
-  const size_t at = output.find("frames written ");
+  const size_t at = output.rfind("frames written ");  // the summary is the last such line
   if (at == std::string::npos) return false;
   return std::sscanf(output.c_str() + at, "frames written %ld, dropped %ld, slots %ld", written,
                      dropped, slots) == 3;

@@ -1,0 +1,9 @@
+# Fault tests: real processes over real LCM, each on its own port; they measure timing, so
+# they run alone.
+function(augtask_fault_test name script)
+  add_test(NAME ${name} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${script} ${ARGN})
+  set_tests_properties(${name} PROPERTIES
+    ENVIRONMENT "AUGTASK_SOURCE_DIR=${CMAKE_SOURCE_DIR};AUGTASK_BUILD=${CMAKE_BINARY_DIR}"
+    LABELS faults TIMEOUT 120 RUN_SERIAL TRUE)
+endfunction()
+augtask_fault_test(fault_garbage_on_every_channel garbage_test.sh 7741)

@@ -1,0 +1,57 @@
+#!/usr/bin/env bash
+# Garbage on every channel the plant and controller subscribe to: each kind is dropped, counted
+# and never applied; both processes keep running and the loop keeps its deadlines.
+source "$(dirname "$0")/lib.sh"
+scenario=$SRC/scenarios/puma7_kinematic.yaml
+url=$(url_for "$1")
+start_logger "$url"
+start_plant "$scenario" "$url" 9
+start_controller "$scenario" "$url"
+sleep 1
+kinds=(random other-type wrong-joints nan inf out-of-limits future-seq stale-seq stranger)
+for target in command state; do
+  for k in "${kinds[@]}"; do
+    "$INJECT" --lcm-url "$url" --target $target --kind $k --count 200 --rate 1000 --joints 7 > /dev/null
+  done
+done
+wait $plant || fail "plant exited non-zero"
+kill -INT $controller; wait $controller || fail "controller exited non-zero"
+stop_logger
+to_csv "$scenario"
+$PY - "$work" <<'PY'
+import csv, json, sys
+w = sys.argv[1]
+p = json.load(open(f"{w}/plant.json")); c = json.load(open(f"{w}/controller.json"))
+# The plant's own states: the log also holds the forged ones injected on the state channel
+# (log2csv already drops those that do not decode, have 8 joints or non-finite values); keep the
+# plant's session, positions within the limits (pi + 0.1) and the seq chain 0, 1, 2, ...
+rows, want = [], 0
+for r in csv.DictReader(open(f"{w}/states.csv")):
+    if int(r["session"]) != p["session_id"] or int(r["seq"]) != want:
+        continue
+    if max(abs(float(r[f"q{j+1}"])) for j in range(7)) > 3.25:
+        continue
+    rows.append(r)
+    want += 1
+assert len(rows) >= 8000, f"only {len(rows)} of the plant's states found in the log"
+q = [[float(r[f"q{j+1}"]) for j in range(7)] for r in rows]
+step = max(max(abs(a - b) for a, b in zip(q[k], q[k-1])) for k in range(1, len(q)))
+engaged = p["ticks_on_time"] + p["deadline_misses"]
+print(f"plant rejected: decode {p['rejected_decode']} (random + other type: 400 sent), joint count "
+      f"{p['rejected_joint_count']} (200), non-finite {p['rejected_non_finite']} (400), out of limits "
+      f"{p['rejected_out_of_limits']} (200), future seq {p['rejected_future_seq']} (200), stale "
+      f"{p['rejected_stale']} + late {p['late_commands']} (200), wrong session {p['rejected_wrong_session']} (200)")
+print(f"controller rejected states: {c['states_rejected']} (1800 sent: wrong session {c['states_wrong_session']}, "
+      f"bad seq {c['states_bad_seq']}, out of limits {c['states_out_of_limits']}); initialisations {c['initialisations']}")
+print(f"largest joint step per tick {step:.2e} rad (an applied forgery would be 5e-2); on time "
+      f"{100 * p['ticks_on_time'] / max(engaged, 1):.2f}%, watchdog trips {p['watchdog_trips']}")
+assert p["rejected_decode"] >= 400 and p["rejected_joint_count"] >= 200
+assert p["rejected_non_finite"] >= 400 and p["rejected_out_of_limits"] >= 200
+assert p["rejected_future_seq"] >= 200 and p["rejected_wrong_session"] >= 200
+assert p["rejected_stale"] + p["late_commands"] >= 200
+assert c["states_rejected"] >= 1800 - 5, "the controller took forged states"
+assert c["initialisations"] == 1, "a forged state re-initialised the controller"
+assert step < 5e-3, f"a forged command moved the arm ({step} rad in one tick)"
+assert p["watchdog_trips"] == 0, "the loop stalled into the watchdog"
+assert p["ticks_on_time"] / max(engaged, 1) >= 0.95, "deadlines not kept"
+PY

@@ -1,0 +1,61 @@
+#!/usr/bin/env bash
+# plot_all on an augtask-offline run of planar2_line writes fig2_path.png, fig3_sigma_lambda.png
+# and errors.png into RUN_DIR/figures/ (valid PNGs > 10 kB, 640 px wide) and prints their paths;
+# with an unknown claims: key it makes errors.png only, with a warning.
+set -euo pipefail
+SRC=${AUGTASK_SOURCE_DIR:?}
+BUILD=${AUGTASK_BUILD:?}
+PY=/usr/bin/python3
+work=$(mktemp -d /tmp/augtask-plot-test.XXXXXX)
+trap 'rm -rf "$work"' EXIT
+fail() { echo "FAIL: $*" >&2; exit 1; }
+
+offline=$BUILD/controller/augtask-offline
+[ -x "$offline" ] || fail "$offline missing: build it (ninja -C $BUILD augtask-offline)"
+scenario=$SRC/scenarios/planar2_line.yaml
+run=$work/planar2_line
+mkdir -p "$run"
+"$offline" --scenario "$scenario" --csv "$run/run.csv" --quiet
+
+out=$("$PY" "$SRC/scripts/plot_all.py" --run-dir "$run" --scenario "$scenario" --name planar2_line)
+want="$run/figures/fig2_path.png
+$run/figures/fig3_sigma_lambda.png
+$run/figures/errors.png"
+[ "$out" = "$want" ] || fail "plot_all printed:
+$out
+want:
+$want"
+check_png() {
+  local f=$1 size
+  [ -f "$f" ] || fail "no $f"
+  size=$(stat -c %s "$f")
+  [ "$size" -gt 10000 ] || fail "$f is only $size bytes"
+  [ "$(head -c 8 "$f" | od -An -tx1 | tr -d ' \n')" = 89504e470d0a1a0a ] || fail "$f is not a PNG"
+  echo "ok: $f ($size bytes)"
+}
+while read -r f; do check_png "$f"; done <<< "$out"
+n=$(find "$run/figures" -type f | wc -l)
+[ "$n" = 3 ] || fail "figures/ has $n files, want 3"
+
+# Image size: 6.4 x 4.8 in at 100 dpi (errors.png is taller: 6.4 x 7.2 in).
+"$PY" - "$run/figures" <<'PY'
+import struct, sys, os
+d = sys.argv[1]
+for name, want in (("fig2_path.png", (640, 480)), ("fig3_sigma_lambda.png", (640, 480)),
+                   ("errors.png", (640, 720))):
+    with open(os.path.join(d, name), "rb") as f:
+        head = f.read(24)
+    wh = struct.unpack(">II", head[16:24])
+    if wh != want:
+        sys.exit("FAIL: %s is %dx%d px, want %dx%d" % ((name,) + wh + want))
+    print("ok: %s %dx%d px" % ((name,) + wh))
+PY
+
+# A scenario with an unknown claims key: errors.png only, with a warning.
+sed 's/^claims:.*/claims: something_else/' "$scenario" > "$work/other.yaml"
+rm -rf "$run/figures"
+err=$("$PY" "$SRC/scripts/plot_all.py" --run-dir "$run" --scenario "$work/other.yaml" \
+  --name other 2>&1 >/dev/null)
+grep -qF "warning" <<< "$err" || fail "no warning for unknown claims: $err"
+[ "$(ls "$run/figures")" = errors.png ] || fail "unknown claims made: $(ls "$run/figures")"
+echo "PASS"

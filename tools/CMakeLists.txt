@@ -1,0 +1,2 @@
+add_executable(augtask-inject inject_main.cc)
+target_link_libraries(augtask-inject PRIVATE augtask_comm CLI11::CLI11)

@@ -1,0 +1,127 @@
+// augtask-inject: publishes faults on an augtask LCM channel, for the fault tests and for
+// trying the processes' defences by hand. A stranger on the network, in other words.
+#include <lcm/lcm.h>
+#include <poll.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "common/lcm_bus.h"
+#include "common/messages.h"
+#include "common/timing_stats.h"
+
+namespace {
+
+struct Sniffed {
+  bool have = false;
+  augtask_msgs::joint_state_t state{};
+};
+
+void OnState(const lcm_recv_buf_t* rbuf, const char*, void* user) {
+  auto* s = static_cast<Sniffed*>(user);
+  augtask_msgs::joint_state_t st{};
+  if (augtask::Decode(rbuf->data, rbuf->data_size, &st) == augtask::Reject::kNone) {
+    s->state = st;
+    s->have = true;
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "augtask-inject: publishes garbage or forged messages on an augtask channel. Command kinds "
+      "sniff the plant's state first so that a forged command carries the right session id and "
+      "seq (only the fault under test is wrong)."};
+  std::string url = "udpm://239.255.76.67:7667?ttl=0", prefix = "augtask/", target = "command",
+              kind;
+  int count = 100, joints = 7;
+  double rate = 1000.0;
+  app.add_option("--lcm-url", url, "LCM URL");
+  app.add_option("--channel-prefix", prefix, "channel prefix");
+  app.add_option("--target", target, "channel: command or state")
+      ->check(CLI::IsMember({"command", "state"}));
+  app.add_option("--kind", kind,
+                 "random | other-type | wrong-joints | nan | inf | out-of-limits | future-seq | "
+                 "stale-seq | stranger (valid-looking, another session)")
+      ->required()
+      ->check(CLI::IsMember({"random", "other-type", "wrong-joints", "nan", "inf",
+                             "out-of-limits", "future-seq", "stale-seq", "stranger"}));
+  app.add_option("--count", count, "messages to send");
+  app.add_option("--rate", rate, "messages per second");
+  app.add_option("--joints", joints, "the robot's joint count");
+  CLI11_PARSE(app, argc, argv);
+
+  augtask::LcmBus bus(url);
+  const augtask::Channels ch(prefix);
+  const std::string& channel = target == "command" ? ch.command : ch.state;
+  Sniffed sniffed;
+  bus.Subscribe(ch.state, &OnState, &sniffed);
+  const bool needs_sniff = kind != "random" && kind != "other-type";
+  for (int i = 0; needs_sniff && !sniffed.have && i < 200; ++i) bus.WaitAndDrain(10);
+  if (needs_sniff && !sniffed.have) {
+    std::fprintf(stderr, "augtask-inject: no state seen on %s within 2 s\n", ch.state.c_str());
+    return 1;
+  }
+
+  std::mt19937 rng(12345);
+  std::vector<uint8_t> buf(augtask::kMaxMessageBytes);
+  const int64_t period_ns = static_cast<int64_t>(1e9 / rate);
+  int64_t next = augtask::MonotonicNs();
+  int sent = 0;
+  for (int i = 0; i < count; ++i) {
+    bus.Drain();  // keep the sniffed seq fresh
+    int size = 0;
+    if (kind == "random") {
+      size = 1 + static_cast<int>(rng() % 600);
+      for (int b = 0; b < size; ++b) buf[b] = static_cast<uint8_t>(rng());
+    } else if (kind == "other-type") {
+      augtask_msgs::plant_status_t other{};
+      other.ticks = i;
+      size = other.getEncodedSize();
+      other.encode(buf.data(), 0, size);
+    } else if (target == "command") {
+      augtask_msgs::joint_command_t c{};
+      const auto& st = sniffed.state;
+      c.utime_wall = augtask::MonotonicUs();
+      c.seq_answered = st.seq;
+      c.utime_sim_answered = st.utime_sim;
+      c.session_id = st.session_id;
+      c.num_joints = joints;
+      for (int j = 0; j < joints; ++j) c.position[j] = st.position[j] + 0.05;  // a visible jump
+      if (kind == "wrong-joints") c.num_joints = joints + 1;
+      if (kind == "nan") c.position[i % joints] = std::nan("");
+      if (kind == "inf") c.velocity[i % joints] = (i % 2 ? 1 : -1) * INFINITY;
+      if (kind == "out-of-limits") c.position[i % joints] = 100.0;
+      if (kind == "future-seq") c.seq_answered = st.seq + 1000000;
+      if (kind == "stale-seq") c.seq_answered = st.seq > 100 ? st.seq - 100 : -1;
+      if (kind == "stranger") c.session_id = st.session_id ^ 0x5a5a5a5a5a5aLL;
+      size = c.getEncodedSize();
+      c.encode(buf.data(), 0, size);
+    } else {
+      augtask_msgs::joint_state_t s = sniffed.state;
+      for (int j = 0; j < joints; ++j) s.position[j] += 0.05;
+      if (kind == "wrong-joints") s.num_joints = joints + 1;
+      if (kind == "nan") s.position[i % joints] = std::nan("");
+      if (kind == "inf") s.velocity[i % joints] = INFINITY;
+      if (kind == "out-of-limits") s.position[i % joints] = 100.0;
+      if (kind == "future-seq") s.seq += 1000000;
+      if (kind == "stale-seq") s.seq = 0;
+      if (kind == "stranger") s.session_id ^= 0x5a5a5a5a5a5aLL;
+      size = s.getEncodedSize();
+      s.encode(buf.data(), 0, size);
+    }
+    if (lcm_publish(bus.get(), channel.c_str(), buf.data(), static_cast<unsigned>(size)) == 0) ++sent;
+    next += period_ns;
+    while (augtask::MonotonicNs() < next) {
+    }
+  }
+  std::printf("augtask-inject: %s on %s: sent %d\n", kind.c_str(), channel.c_str(), sent);
+  return 0;
+}
