@@ -15,7 +15,8 @@
 namespace augtask {
 
 LogContents ReadRunLog(const Scenario& s, const std::string& prefix, const std::string& log_path,
-                       const std::string& states_csv, const std::string& commands_csv) {
+                       const std::string& states_csv, const std::string& commands_csv,
+                       const std::string& plant_status_csv) {
   std::unique_ptr<lcm_eventlog_t, void (*)(lcm_eventlog_t*)> log(
       lcm_eventlog_create(log_path.c_str(), "r"), &lcm_eventlog_destroy);
   if (!log) {
@@ -33,6 +34,16 @@ LogContents ReadRunLog(const Scenario& s, const std::string& prefix, const std::
     if (!commands_out) {
       throw std::runtime_error(commands_csv + ": cannot write: " + std::strerror(errno));
     }
+  }
+  std::unique_ptr<FILE, int (*)(FILE*)> plant_out(nullptr, &std::fclose);
+  if (!plant_status_csv.empty()) {
+    plant_out.reset(std::fopen(plant_status_csv.c_str(), "w"));
+    if (!plant_out) {
+      throw std::runtime_error(plant_status_csv + ": cannot write: " + std::strerror(errno));
+    }
+    std::fprintf(plant_out.get(),
+                 "utime_wall,ticks,ticks_on_time,deadline_misses,skipped_cycles,"
+                 "rejected_commands,holding\n");
   }
   const Channels ch(prefix);
   AugmentedTaskSolver solver = MakeSolver(s);
@@ -105,8 +116,19 @@ LogContents ReadRunLog(const Scenario& s, const std::string& prefix, const std::
         std::fprintf(commands_out.get(), "\n");
       }
     } else if (channel == ch.plant_status) {
-      if (Decode(ev->data, ev->datalen, &plant) != Reject::kNone) ++out.undecodable;
-      else ++out.plant_statuses;
+      if (Decode(ev->data, ev->datalen, &plant) != Reject::kNone) {
+        ++out.undecodable;
+        continue;
+      }
+      ++out.plant_statuses;
+      if (plant_out) {
+        std::fprintf(plant_out.get(), "%lld,%lld,%lld,%lld,%lld,%lld,%d\n",
+                     static_cast<long long>(plant.utime_wall), static_cast<long long>(plant.ticks),
+                     static_cast<long long>(plant.ticks_on_time),
+                     static_cast<long long>(plant.deadline_misses),
+                     static_cast<long long>(plant.skipped_cycles),
+                     static_cast<long long>(plant.rejected_commands), plant.holding);
+      }
     }
   }
 

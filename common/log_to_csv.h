@@ -24,10 +24,12 @@ struct LogContents {
 /// status from the status, and the exact σ_n recomputed from q (diagnostics). The result is
 /// directly comparable with RunIdeal's records. Also writes `states_csv` (every state: t, seq,
 /// holding, q, v, wall time, session id: forged states on the channel are in it too) and `commands_csv` (every command: seq answered, wall time, hold, q) if
-/// not empty.
+/// not empty, and `plant_status_csv` (each 1 Hz plant_status_t: wall time, cumulative ticks,
+/// on-time ticks, misses, skipped cycles, rejected commands, holding).
 /// @throws std::runtime_error naming the log if it cannot be opened or is truncated mid-event.
 LogContents ReadRunLog(const Scenario& scenario, const std::string& prefix,
                        const std::string& log_path, const std::string& states_csv = "",
-                       const std::string& commands_csv = "");
+                       const std::string& commands_csv = "",
+                       const std::string& plant_status_csv = "");
 
 }  // namespace augtask

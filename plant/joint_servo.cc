@@ -36,17 +36,26 @@ void JointServo::SetPositions(const double* q) noexcept {
 }
 
 void JointServo::SetTarget(const double* q_target, const double* v_ff) noexcept {
-  braked_ = false;
+  if (braked_) {
+    braked_ = false;
+    if (soft_release_) ramp_tick_ = 0;
+  }
+  const bool ramping = ramp_tick_ < kSoftStartTicks;
+  const double ramp_speed = kSoftStartAccel * (ramp_tick_ + 1) * period_;
+  if (ramping) ++ramp_tick_;
   for (int i = 0; i < num_joints(); ++i) {
-    // Position limits, then at most vmax·δt from the previous target (no jumps).
+    // Position limits, then at most vmax·δt (ramped after a soft release) from the previous
+    // target: no jumps.
     const double q = std::clamp(q_target[i], lower_[i], upper_[i]);
-    const double step = vmax_[i] * period_;
+    const double speed = ramping ? std::min(vmax_[i], ramp_speed) : vmax_[i];
+    const double step = speed * period_;
     target_q_[i] = std::clamp(q, target_q_[i] - step, target_q_[i] + step);
-    target_v_[i] = std::clamp(v_ff[i], -vmax_[i], vmax_[i]);
+    target_v_[i] = std::clamp(v_ff[i], -speed, speed);
   }
 }
 
-void JointServo::Hold() noexcept {
+void JointServo::Hold(bool soft_release) noexcept {
+  soft_release_ = soft_release;
   for (int i = 0; i < num_joints(); ++i) {
     target_q_[i] = d_->qpos[qpos_adr_[i]];
     target_v_[i] = 0.0;

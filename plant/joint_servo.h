@@ -34,8 +34,16 @@ class JointServo {
   void SetTarget(const double* q_target, const double* v_ff) noexcept;
 
   /// Hold with the brakes: the joints lock at their current position (velocity zero, whatever
-  /// the servo) until the next SetTarget, which releases them from that position.
-  void Hold() noexcept;
+  /// the servo) until the next SetTarget, which releases them from that position. With
+  /// `soft_release`, for kSoftStartTicks ticks after that release the target's speed is limited
+  /// to kSoftStartAccel · (time since release), so that a controller that resumes with a large
+  /// first step (a constraint error, a fast reference) cannot jerk the arm. The very first
+  /// engagement after start is not ramped (the paper's runs must be reproduced exactly).
+  void Hold(bool soft_release = true) noexcept;
+
+  /// Soft start after a release: ticks it lasts, and the speed ramp (rad/s², or m/s²).
+  static constexpr int kSoftStartTicks = 500;
+  static constexpr double kSoftStartAccel = 20.0;
 
   /// Advances the simulation by one period.
   void Step() noexcept;
@@ -54,6 +62,8 @@ class JointServo {
   double period_;
   std::vector<double> target_q_, target_v_;
   bool braked_ = false;
+  bool soft_release_ = false;
+  int ramp_tick_ = kSoftStartTicks;  // ticks since the last soft release (>= length: no ramp)
 };
 
 }  // namespace augtask

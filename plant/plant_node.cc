@@ -147,6 +147,7 @@ class PlantNode {
       return;
     }
     newest_ = incoming_;
+    newest_arrival_ns_ = now;
     have_newest_ = true;
     if (newest_.seq_answered == seq_) {
       rtt_.Add(now - state_publish_ns_);
@@ -191,7 +192,7 @@ class PlantNode {
       if (newest_.hold) servo_->Hold();
       newest_applied_seq_ = newest_.seq_answered;
       have_newest_ = false;
-      last_valid_cmd_ns_ = now;
+      last_valid_cmd_ns_ = newest_arrival_ns_;  // the watchdog counts from its arrival
       engaged_ = true;
       if (holding_) {
         holding_ = false;
@@ -337,6 +338,7 @@ class PlantNode {
   int64_t newest_applied_seq_ = -1;
   int64_t state_publish_ns_ = 0;
   int64_t last_valid_cmd_ns_ = 0;
+  int64_t newest_arrival_ns_ = 0;
   bool answered_ = false;
   bool have_newest_ = false;
   bool engaged_ = false;

@@ -32,17 +32,19 @@ int main(int argc, char** argv) {
   int width = 640;
   int height = 480;
   int frames = 200;
+  int msaa = 4;
   std::string png_dir = "/tmp";
   app.add_option("--scenario", scenario_path, "scenario YAML file")->required();
   app.add_option("--width", width, "pixels");
   app.add_option("--height", height, "pixels");
+  app.add_option("--msaa", msaa, "multisamples per pixel (0: off)");
   app.add_option("--frames", frames, "frames per measurement")->check(CLI::Range(1, 100000));
   app.add_option("--png-dir", png_dir, "folder for the (overwritten) benchmark PNG");
   CLI11_PARSE(app, argc, argv);
 
   try {
     const augtask::Scenario scenario = augtask::LoadScenario(scenario_path);
-    augtask::SceneRenderer renderer(scenario, width, height);
+    augtask::SceneRenderer renderer(scenario, width, height, msaa);
     std::vector<unsigned char> rgb;
     augtask::FrameInput in;
     const std::string png = (std::filesystem::path(png_dir) / "augtask_render_bench.png").string();
@@ -71,10 +73,10 @@ int main(int argc, char** argv) {
     const double png_s = std::chrono::duration<double>(Clock::now() - start).count();
     std::filesystem::remove(png);
     std::printf(
-        "augtask-render-bench: %s %dx%d, %d frames: render+readPixels %.1f fps "
+        "augtask-render-bench: %s %dx%d msaa %d, %d frames: render+readPixels %.1f fps "
         "(%.2f ms), render+readPixels+PNG %.1f fps (%.2f ms)\n",
-        scenario.name.c_str(), width, height, frames, frames / render_s, 1e3 * render_s / frames,
-        frames / png_s, 1e3 * png_s / frames);
+        scenario.name.c_str(), width, height, msaa, frames, frames / render_s,
+        1e3 * render_s / frames, frames / png_s, 1e3 * png_s / frames);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "augtask-render-bench: error: %s\n", e.what());
     return 1;

@@ -51,7 +51,7 @@ class Progress {
 struct RenderJob {
   RenderJob(const RenderOptions& options, const Scenario& s)
       : scenario(s),
-        renderer(s, options.width, options.height),
+        renderer(s, options.width, options.height, options.msaa),
         output(options.out_dir.empty() ? (fs::path("out") / s.name).string() : options.out_dir,
                options.width, options.height, options.fps, options.video),
         clock(options.fps),

@@ -60,7 +60,7 @@ double GeomLowestZ(const mjModel* m, const mjData* d, int i) {
 
 }  // namespace
 
-SceneRenderer::SceneRenderer(const Scenario& scenario, int width, int height)
+SceneRenderer::SceneRenderer(const Scenario& scenario, int width, int height, int multisamples)
     : scenario_name_(scenario.name),
       urdf_path_(scenario.urdf_path),
       width_(width),
@@ -110,7 +110,8 @@ SceneRenderer::SceneRenderer(const Scenario& scenario, int width, int height)
   model_->vis.headlight.diffuse[0] = model_->vis.headlight.diffuse[1] =
       model_->vis.headlight.diffuse[2] = 0.65f;
 
-  // MuJoCo's off-screen framebuffer must hold the requested size.
+  // MuJoCo's off-screen framebuffer must hold the requested size; multisampling as asked.
+  model_->vis.quality.offsamples = std::max(0, multisamples);
   model_->vis.global.offwidth = std::max(model_->vis.global.offwidth, width_);
   model_->vis.global.offheight = std::max(model_->vis.global.offheight, height_);
   mjv_defaultScene(&scene_);

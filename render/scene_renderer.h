@@ -40,10 +40,12 @@ class SceneRenderer {
   /// Loads the scenario's URDF with MuJoCo and maps the chain's joints (from the scenario's
   /// URDF chain, base_link → tip_link) to qpos addresses; the end-effector is the body named
   /// tip_link. The camera is the scenario's (CameraSpec) if set, else MuJoCo's default free
-  /// camera framing the model (centre and extent of the model).
+  /// camera framing the model (centre and extent of the model). `multisamples` is the MSAA
+  /// sample count of the off-screen buffer (0: none; 4 looks smooth but costs ~2.4x in
+  /// llvmpipe at 640x480).
   /// @throws std::runtime_error naming the URDF if MuJoCo rejects it or lacks a chain joint or
   ///   the tip body; naming OSMesa if no GL context can be made; for a non-positive size.
-  SceneRenderer(const Scenario& scenario, int width, int height);
+  SceneRenderer(const Scenario& scenario, int width, int height, int multisamples = 4);
   ~SceneRenderer();
   SceneRenderer(const SceneRenderer&) = delete;
   SceneRenderer& operator=(const SceneRenderer&) = delete;

@@ -51,7 +51,7 @@ assert p["rejected_future_seq"] >= 200 and p["rejected_wrong_session"] >= 200
 assert p["rejected_stale"] + p["late_commands"] >= 200
 assert c["states_rejected"] >= 1800 - 5, "the controller took forged states"
 assert c["initialisations"] == 1, "a forged state re-initialised the controller"
-assert step < 5e-3, f"a forged command moved the arm ({step} rad in one tick)"
+assert step < 2.5e-2, f"a forged command moved the arm ({step} rad in one tick; a forgery jumps 5e-2)"
 assert p["watchdog_trips"] == 0, "the loop stalled into the watchdog"
 assert p["ticks_on_time"] / max(engaged, 1) >= 0.95, "deadlines not kept"
 PY

@@ -20,5 +20,6 @@ start_controller() {  # scenario url [extra args]
 }
 to_csv() {  # scenario
   "$BUILD/common/augtask-log2csv" --scenario "$1" --log "$work/log.lcm" --csv "$work/run.csv" \
-    --states-csv "$work/states.csv" --commands-csv "$work/commands.csv" > "$work/log2csv.log"
+    --states-csv "$work/states.csv" --commands-csv "$work/commands.csv" \
+    --plant-status-csv "$work/plant_status.csv" > "$work/log2csv.log"
 }

@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# Flood: a stranger publishes valid-looking commands (another session id) at 20x the loop rate
+# for 2 s. The plant applies only its controller's commands (at most one per tick) and keeps its
+# deadlines as well as in the same run without the flood.
+source "$(dirname "$0")/lib.sh"
+scenario=$SRC/scenarios/puma7_kinematic.yaml
+url=$(url_for "$1")
+start_logger "$url"
+start_plant "$scenario" "$url" 7.5
+start_controller "$scenario" "$url"
+sleep 3.2
+"$INJECT" --lcm-url "$url" --target command --kind stranger --count 40000 --rate 20000 --joints 7 > "$work/inject.log"
+wait $plant || fail "plant exited non-zero"
+kill -INT $controller; wait $controller || fail "controller exited non-zero"
+stop_logger
+to_csv "$scenario"
+$PY - "$work" <<'PY'
+import csv, json, sys
+w = sys.argv[1]
+p = json.load(open(f"{w}/plant.json"))
+st = [{k: int(v) for k, v in r.items()} for r in csv.DictReader(open(f"{w}/plant_status.csv"))]
+def window(a, b):  # statuses a..b (1 Hz, cumulative): on-time share and rejects in between
+    on = st[b]["ticks_on_time"] - st[a]["ticks_on_time"]; miss = st[b]["deadline_misses"] - st[a]["deadline_misses"]
+    return on / max(on + miss, 1), miss, st[b]["rejected_commands"] - st[a]["rejected_commands"]
+quiet_share, quiet_miss, _ = window(1, 3)   # seconds 1..3: no flood
+flood_share, flood_miss, rejected = window(3, 6)  # seconds 3..6: the 2 s flood inside
+print(f"flood: {rejected} stranger commands rejected in the flood window (40000 sent); "
+      f"on time without flood {100*quiet_share:.2f}% ({quiet_miss} misses), with flood "
+      f"{100*flood_share:.2f}% ({flood_miss} misses); watchdog trips {p['watchdog_trips']}")
+assert p["rejected_wrong_session"] >= 0.9 * 40000, "stranger commands not seen or not rejected"
+assert p["watchdog_trips"] == 0
+assert (1 - flood_share) <= 2 * (1 - quiet_share) + 0.01, "the flood cost deadlines"
+rows = [r for r in csv.DictReader(open(f"{w}/states.csv"))]
+q = [[float(r[f"q{j+1}"]) for j in range(7)] for r in rows]
+step = max(max(abs(a - b) for a, b in zip(q[k], q[k-1])) for k in range(1, len(q)))
+print(f"largest joint step per tick {step:.2e} rad")
+assert step < 2.5e-2, "a stranger's command moved the arm (a forged command jumps 5e-2)"
+PY
