@@ -262,16 +262,20 @@ def threads_not_rt(rows, label):
                and r["policy"] not in ("SCHED_FIFO", "SCHED_RR"))
 
 
-def rt_probe_ok(rows, label, cpus_expected, prio):
-    """True when every FIFO thread of the process has the priority and CPU expected, at least
-    len(cpus_expected) threads are FIFO, and memory is locked (VmLck > 0)."""
+def rt_probe_ok(rows, label, cpus_expected, prio, main_thread=False):
+    """True when memory is locked (VmLck > 0) and the measuring threads run SCHED_FIFO at prio,
+    pinned as expected: the main thread on cpus_expected[0] (main_thread=True: plant,
+    controller), or one FIFO thread on each of cpus_expected (cyclictest)."""
     threads = [r for r in rows if r["label"] == label and r["policy"] != "gone"]
-    fifo = [r for r in threads if r["policy"] == "SCHED_FIFO" and r["rt_priority"] == str(prio)]
-    if len(fifo) < len(cpus_expected) or not threads:
+    if not threads:
         return False
-    got = sorted(r["cpus"] for r in fifo)
     locked = all(r["vmlck_kb"].isdigit() and int(r["vmlck_kb"]) > 0 for r in threads)
-    return got == sorted(str(c) for c in cpus_expected) and locked
+    fifo = [r for r in threads if r["policy"] == "SCHED_FIFO" and r["rt_priority"] == str(prio)]
+    if main_thread:
+        main = [r for r in fifo if r["tid"] == r["pid"]]
+        return locked and len(main) == 1 and main[0]["cpus"] == str(cpus_expected[0])
+    got = sorted(r["cpus"] for r in fifo)
+    return locked and got == sorted(str(c) for c in cpus_expected)
 
 
 def self_reported_rt(log_path, prefix):
@@ -459,8 +463,8 @@ def aggregate_loop(dirs, case, prio, cpu_plant, cpu_controller):
             "plant_threads_not_rt": threads_not_rt(rows, "plant"),
             "controller_threads_not_rt": threads_not_rt(rows, "controller"),
             "ok": bool(p["mlock_ok"] and p["fifo_ok"] and p["affinity_ok"]
-                       and rt_probe_ok(rows, "plant", [cpu_plant], prio)
-                       and rt_probe_ok(rows, "controller", [cpu_controller], prio)),
+                       and rt_probe_ok(rows, "plant", [cpu_plant], prio, True)
+                       and rt_probe_ok(rows, "controller", [cpu_controller], prio, True)),
         })
         engaged = p["ticks_on_time"] + p["deadline_misses"]
         per_slice.append({"engaged_ticks": engaged, "deadline_misses": p["deadline_misses"],
@@ -602,7 +606,10 @@ def markdown(rep):
     lines.append(f"`{suite.get('command', 'scripts/jitter')}`: {suite['slices']} slice(s) of "
                  f"{suite['slice_s']} s per case, interleaved; {suite.get('kernel', '')}, "
                  f"{suite.get('nproc', '?')} CPUs; load average at start {suite.get('loadavg_begin')}"
-                 f", at end {suite.get('loadavg_end')}.")
+                 f", at end {suite.get('loadavg_end')}."
+                 + (" Plant and controller started under `chrt -f`/`taskset` "
+                    "(`--rt-all-threads`): every thread real-time and pinned."
+                    if suite.get("rt_all_threads") else ""))
     lines.append("")
     lines.append("Latencies in µs (1 µs bins; percentiles exact to the bin). The last column "
                  "counts samples ≥ 1 ms (periods ≥ 2 ms).")
@@ -680,6 +687,15 @@ def markdown(rep):
                   + (f"; render: {pr['render_probed']}" if pr.get("render_probed") else "") + ")")
     lines.append("Real-time settings that took effect (read from /proc half-way through each "
                  "case): " + "; ".join(rt) + ".")
+    not_rt = sum(pr.get("plant_threads_not_rt", 0) + pr.get("controller_threads_not_rt", 0)
+                 for c in cases for pr in rep[c]["rt_effective"]["probed"])
+    if not_rt:
+        lines.append("The plant's and the controller's other thread is LCM's UDP receive thread "
+                     "(LCM 1.3's udpm provider starts it at the first subscribe, before the "
+                     "processes switch to SCHED_FIFO): it stays SCHED_OTHER on all CPUs, so "
+                     "every state and command passes through a normal-priority thread. "
+                     "`scripts/jitter --rt-all-threads` measures what making it real-time is "
+                     "worth.")
     lines.append("")
     lines.append(HOW_TO_READ)
     lines.append("")
@@ -719,17 +735,17 @@ def plot_all(root, hists, rep):
     def step(ax, h, label, style="-"):
         if not h:
             return
-        xs = sorted(h)
-        # Bin b covers [b, b+1) µs; on a log axis bin 0 is drawn from 0.5 µs.
-        edges, counts = [], []
-        for b in xs:
-            edges.append(max(b, 0.5))
-            counts.append(h[b])
-        ax.step(edges, counts, where="post", linestyle=style, label=label, linewidth=1)
+        # Every 1 µs bin [b, b+1) from the first to the last non-empty one, empty ones at 0
+        # (drawn as drops to the bottom of the log axis); bin 0 is drawn from 0.5 µs.
+        lo, hi = min(h), max(h)
+        edges = [max(b, 0.5) for b in range(lo, hi + 2)]
+        counts = [h.get(b, 0) for b in range(lo, hi + 1)]
+        ax.stairs(counts, edges, linestyle=style, label=label, linewidth=0.8)
 
     def finish(ax, fig, title, name, marks=True):
         ax.set_xscale("log")
         ax.set_yscale("log")
+        ax.set_ylim(bottom=0.7)
         ax.set_xlabel("µs (1 µs bins)")
         ax.set_ylabel("count")
         ax.set_title(title)
