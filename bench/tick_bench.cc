@@ -961,8 +961,10 @@ class TickVariant {
 
 // (f) The σ̂ estimator with compile-time sizes R×N (what a solver templated on the size, or
 // dispatching to a 7×7 instance at construction, would run): unrolled column operations, lazy
-// product, round-robin order, σ̂ from squared norms.
-template <int R, int N>
+// product, round-robin order, σ̂ from squared norms. With kTrackNorms, the squared column norms
+// of B are computed once per tick and then updated through each rotation from α, β, γ
+// (‖c bᵢ − s bⱼ‖² = c²α − 2csγ + s²β, …), so that a pair costs one dot product instead of three.
+template <int R, int N, bool kTrackNorms = false>
 class FixedSigmaEstimator {
  public:
   using MatJ = Eigen::Matrix<double, R, N>;
@@ -996,6 +998,8 @@ class FixedSigmaEstimator {
 
   double Update(const MatJ& J) noexcept {
     B_.noalias() = J.lazyProduct(V_);
+    Eigen::Matrix<double, 1, N> norms2;
+    if constexpr (kTrackNorms) norms2 = B_.colwise().squaredNorm();
     constexpr double kEps2 =
         std::numeric_limits<double>::epsilon() * std::numeric_limits<double>::epsilon();
     constexpr int m = N + N % 2;
@@ -1004,11 +1008,13 @@ class FixedSigmaEstimator {
       const int end = round_end_[static_cast<std::size_t>(r)];
       std::array<double, m / 2> cs{};
       std::array<double, m / 2> sn{};
+      std::array<double, m / 2> gammas{};
       for (int k = begin; k < end; ++k) {
         const auto [i, j] = pairs_[static_cast<std::size_t>(k)];
-        const double alpha = B_.col(i).squaredNorm();
-        const double beta = B_.col(j).squaredNorm();
+        const double alpha = kTrackNorms ? norms2[i] : B_.col(i).squaredNorm();
+        const double beta = kTrackNorms ? norms2[j] : B_.col(j).squaredNorm();
         const double gamma = B_.col(i).dot(B_.col(j));
+        gammas[static_cast<std::size_t>(k - begin)] = gamma;
         double c = 1.0;
         double s = 0.0;
         if (gamma * gamma > kEps2 * alpha * beta && gamma != 0.0) {
@@ -1035,6 +1041,13 @@ class FixedSigmaEstimator {
         const Eigen::Matrix<double, N, 1> vi = V_.col(i);
         V_.col(i) = c * vi - s * V_.col(j);
         V_.col(j) = s * vi + c * V_.col(j);
+        if constexpr (kTrackNorms) {
+          const double alpha = norms2[i];
+          const double beta = norms2[j];
+          const double two_csg = 2.0 * c * s * gammas[static_cast<std::size_t>(k - begin)];
+          norms2[i] = c * c * alpha - two_csg + s * s * beta;
+          norms2[j] = s * s * alpha + two_csg + c * c * beta;
+        }
       }
       begin = end;
     }
@@ -1055,6 +1068,7 @@ class FixedSigmaEstimator {
 };
 
 // (g) The whole puma7 tick with compile-time 7×7 sizes: (d) z-axis FK, (f) estimator, (c) solve.
+template <bool kTrackNorms>
 class Tick7Variant {
  public:
   using Matrix7d = Eigen::Matrix<double, 7, 7>;
@@ -1117,7 +1131,7 @@ class Tick7Variant {
   ZAxisChain chain_;
   AugmentedTask task_;
   SolverParams params_;
-  FixedSigmaEstimator<7, 7> estimator_;
+  FixedSigmaEstimator<7, 7, kTrackNorms> estimator_;
   Wdls7 wdls_;
   Eigen::Matrix3d R_W0_ = Eigen::Matrix3d::Identity();
   Jacobian6 J_WE_;
@@ -1126,9 +1140,10 @@ class Tick7Variant {
   Vector7d mask_;
 };
 
+template <bool kTrackNorms>
 void BM_FixedSigmaTrajectory(benchmark::State& state, const Trajectory* t) {
   std::vector<Eigen::Matrix<double, 7, 7>> Js(t->J.begin(), t->J.end());
-  FixedSigmaEstimator<7, 7> estimator;
+  FixedSigmaEstimator<7, 7, kTrackNorms> estimator;
   estimator.Reset(Js[0]);
   PingPong index(static_cast<int>(Js.size()));
   for (auto _ : state) {
@@ -1136,8 +1151,9 @@ void BM_FixedSigmaTrajectory(benchmark::State& state, const Trajectory* t) {
   }
 }
 
+template <bool kTrackNorms>
 void BM_Tick7VariantTrajectory(benchmark::State& state, const Trajectory* t, TickCase* c) {
-  Tick7Variant variant(*c->solver);
+  Tick7Variant<kTrackNorms> variant(*c->solver);
   variant.Reset(t->q[0]);
   TickResult result = c->solver->MakeResult();
   PingPong index(static_cast<int>(t->q.size()));
@@ -1244,6 +1260,8 @@ struct ExperimentChecks {
   double tick_max_error = 0.0;        // TickVariant vs AugmentedTaskSolver, max |Δδq| / max |δq|
   double sigma_fixed_max_error = 0.0;  // as sigma_rr_max_error for FixedSigmaEstimator<7, 7>
   double tick7_max_error = 0.0;        // as tick_max_error for Tick7Variant
+  double sigma_norms_max_error = 0.0;  // FixedSigmaEstimator<7, 7, true>
+  double tick7_norms_max_error = 0.0;  // Tick7Variant<true>
 };
 
 ExperimentChecks CheckExperiments(const Trajectory& t, const AugmentedTaskSolver& puma) {
@@ -1259,16 +1277,22 @@ ExperimentChecks CheckExperiments(const Trajectory& t, const AugmentedTaskSolver
   Wdls7 wdls7;
   AugmentedTaskSolver reference_solver = puma;
   TickVariant tick_variant(puma);
-  Tick7Variant tick7_variant(puma);
+  Tick7Variant<false> tick7_variant(puma);
+  Tick7Variant<true> tick7n_variant(puma);
   FixedSigmaEstimator<7, 7> fixed_estimator;
+  FixedSigmaEstimator<7, 7, true> norms_estimator;
   fixed_estimator.Reset(t.J[0]);
+  norms_estimator.Reset(t.J[0]);
   VectorX x0;
   reference_solver.Reset(t.q[0], true, &x0);
   tick_variant.Reset(t.q[0]);
   tick7_variant.Reset(t.q[0]);
+  tick7n_variant.Reset(t.q[0]);
   TickResult r_ref = reference_solver.MakeResult();
   TickResult r_var = reference_solver.MakeResult();
   TickResult r_var7 = reference_solver.MakeResult();
+  TickResult r_var7n = reference_solver.MakeResult();
+  double dq7n_diff = 0.0;
   double dq_scale = 0.0;
   double dq_diff = 0.0;
   double dq7_diff = 0.0;
@@ -1293,6 +1317,9 @@ ExperimentChecks CheckExperiments(const Trajectory& t, const AugmentedTaskSolver
     out.sigma_fixed_max_error =
         std::max(out.sigma_fixed_max_error,
                  std::abs(fixed_estimator.Update(Wdls7::Matrix7d(t.J[k])) - exact) / scale);
+    out.sigma_norms_max_error =
+        std::max(out.sigma_norms_max_error,
+                 std::abs(norms_estimator.Update(Wdls7::Matrix7d(t.J[k])) - exact) / scale);
     // WDLS solves on the same input.
     const MatrixJ J = t.J[k];
     const VectorX dx = VectorX::Constant(7, 1e-3);
@@ -1311,12 +1338,15 @@ ExperimentChecks CheckExperiments(const Trajectory& t, const AugmentedTaskSolver
     reference_solver.Tick(t.q[k], t.sample[k], &r_ref);
     tick_variant.Tick(t.q[k], t.sample[k], &r_var);
     tick7_variant.Tick(t.q[k], t.sample[k], &r_var7);
+    tick7n_variant.Tick(t.q[k], t.sample[k], &r_var7n);
+    dq7n_diff = std::max(dq7n_diff, (r_ref.dq - r_var7n.dq).cwiseAbs().maxCoeff());
     dq_scale = std::max(dq_scale, r_ref.dq.cwiseAbs().maxCoeff());
     dq_diff = std::max(dq_diff, (r_ref.dq - r_var.dq).cwiseAbs().maxCoeff());
     dq7_diff = std::max(dq7_diff, (r_ref.dq - r_var7.dq).cwiseAbs().maxCoeff());
   }
   out.tick_max_error = dq_diff / std::max(dq_scale, 1e-300);
   out.tick7_max_error = dq7_diff / std::max(dq_scale, 1e-300);
+  out.tick7_norms_max_error = dq7n_diff / std::max(dq_scale, 1e-300);
   return out;
 }
 
@@ -1462,21 +1492,28 @@ int PrintSummary(const MedianCollector& r, int repetitions, const ExperimentChec
             us("experiment/sigma_update_lazy_round_robin/trajectory"), "us", "", "");
   PrintLine("sigma Update, fixed 7x7 + round-robin, run replay",
             us("experiment/sigma_update_fixed7/trajectory"), "us", "", "");
+  PrintLine("  ... and norms updated through rotations",
+            us("experiment/sigma_update_fixed7_norms/trajectory"), "us", "", "");
   PrintLine("WDLS Solve, lazy product", us("experiment/wdls_lazy"), "us", "", "");
   PrintLine("WDLS Solve, fixed 7x7", us("experiment/wdls_fixed7"), "us", "", "");
   tick_line("tick: z-axis FK, lazy+RR sigma, lazy WDLS, replay",
             us("experiment/tick_variant/puma7/trajectory"));
   tick_line("tick: z-axis FK, fixed 7x7 sigma and WDLS, replay",
             us("experiment/tick7_variant/puma7/trajectory"));
+  tick_line("  ... and sigma norms updated, replay",
+            us("experiment/tick7_norms_variant/puma7/trajectory"));
   std::printf(
-      "   checks over the 1000 replayed ticks: FK/J max |diff| %.1e;"
-      " sigma max |err|/max(sigma,eps): original %.1e, round-robin %.1e,"
-      " fixed 7x7 %.1e;\n"
-      "   WDLS variants max |d dq|/|dq| %.1e; tick variants max |d dq|/max|dq| %.1e"
-      " (bounded), %.1e (fixed 7x7)\n",
+      "   checks over the 1000 replayed ticks (variant vs original):\n"
+      "     FK/J max |diff| %.1e\n"
+      "     sigma max |sigma_hat - sigma| / max(sigma, eps): original %.1e,\n"
+      "       bounded round-robin %.1e,"
+      "       fixed 7x7 %.1e, fixed 7x7 with norm updates %.1e\n"
+      "     WDLS variants max |d dq|/|dq| %.1e\n"
+      "     tick variants max |d dq|/max|dq|: bounded %.1e, fixed 7x7 %.1e,\n"
+      "       fixed 7x7 with norm updates %.1e\n",
       checks.fk_max_error, checks.sigma_orig_max_error, checks.sigma_rr_max_error,
-      checks.sigma_fixed_max_error, checks.wdls_max_error, checks.tick_max_error,
-      checks.tick7_max_error);
+      checks.sigma_fixed_max_error, checks.sigma_norms_max_error, checks.wdls_max_error,
+      checks.tick_max_error, checks.tick7_max_error, checks.tick7_norms_max_error);
   return 0;
 }
 
@@ -1602,11 +1639,15 @@ int main(int argc, char** argv) {
     benchmark::RegisterBenchmark("experiment/wdls_lazy", BM_WdlsVariant, puma_near);
     benchmark::RegisterBenchmark("experiment/wdls_fixed7", BM_Wdls7, puma_near);
     benchmark::RegisterBenchmark("experiment/sigma_update_fixed7/trajectory",
-                                 BM_FixedSigmaTrajectory, &trajectory);
+                                 BM_FixedSigmaTrajectory<false>, &trajectory);
+    benchmark::RegisterBenchmark("experiment/sigma_update_fixed7_norms/trajectory",
+                                 BM_FixedSigmaTrajectory<true>, &trajectory);
     benchmark::RegisterBenchmark("experiment/tick_variant/puma7/trajectory",
                                  BM_TickVariantTrajectory, &trajectory, puma_far);
     benchmark::RegisterBenchmark("experiment/tick7_variant/puma7/trajectory",
-                                 BM_Tick7VariantTrajectory, &trajectory, puma_far);
+                                 BM_Tick7VariantTrajectory<false>, &trajectory, puma_far);
+    benchmark::RegisterBenchmark("experiment/tick7_norms_variant/puma7/trajectory",
+                                 BM_Tick7VariantTrajectory<true>, &trajectory, puma_far);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "tick_bench: set-up failed: %s\n", e.what());
     return 1;

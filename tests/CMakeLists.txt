@@ -28,11 +28,13 @@ target_link_libraries(scenario_test PRIVATE augtask_common)
 
 # The allocation test compiles the core with Eigen's EIGEN_RUNTIME_NO_MALLOC guard (every TU
 # that uses Eigen in this binary must agree on it), and links the malloc interposer.
+if(NOT AUGTASK_SANITIZE)  # the malloc interposer and ASan both replace malloc
 augtask_test(tick_alloc_test controller/tick_alloc_test.cc
              ${AUGTASK_CORE_SOURCES} ${AUGTASK_COMMON_SOURCES})
 target_compile_definitions(tick_alloc_test PRIVATE EIGEN_RUNTIME_NO_MALLOC)
 target_link_libraries(tick_alloc_test PRIVATE augtask_malloc_counter Eigen3::Eigen
                       ${urdfdom_LIBRARIES} yaml-cpp)
+endif()
 add_subdirectory(processes)
 add_subdirectory(render)
 add_subdirectory(scripts)

@@ -10,7 +10,7 @@ if ! mount -t tmpfs -o size=200k tmpfs "$full" 2> /dev/null; then
   echo "SKIP: cannot mount a small tmpfs here (needs root outside a restricted container)"
   exit 0
 fi
-trap 'umount "$full" 2>/dev/null; [ -n "${KEEP_WORK:-}" ] || rm -rf "$work"' EXIT
+trap 'kill $(jobs -p) 2>/dev/null || true; umount "$full" "$work/ro" 2>/dev/null || true; [ -n "${KEEP_WORK:-}" ] || rm -rf "$work"' EXIT
 # Disk full under the logger while the loop runs.
 lcm-logger -f --lcm-url="$url" --channel="augtask/.*" "$full/log.lcm" > "$work/logger.log" 2>&1 & logger=$!
 sleep 0.3
