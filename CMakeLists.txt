@@ -21,6 +21,9 @@ if(AUGTASK_STRICT)
 endif()
 if(AUGTASK_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  # GCC 12 reports false -Wmaybe-uninitialized inside libstdc++ (std::function, std::regex)
+  # when instrumenting; keep it out of -Werror for this build only.
+  add_compile_options(-Wno-maybe-uninitialized)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

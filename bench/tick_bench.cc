@@ -7,16 +7,23 @@
 // It also times the parts of the tick alone (FK + Jacobian, task errors, σ̂ update, WDLS solve),
 // and the tick for random chains of n = 2, 7 and 14 joints to show how the cost grows.
 //
-// Usage: tick_bench [Google Benchmark flags]. Without --benchmark_repetitions it repeats every
-// benchmark 5 times; the summary printed at the end uses the median of the repetitions (real
-// time) and checks the targets of the issue: puma7 tick median ≤ 1.0 µs, ≥ 8× faster than the
-// KDL pipeline, near/far cost ratio ≤ 1.05.
+// Usage: tick_bench [Google Benchmark flags]. Unless told otherwise it repeats every benchmark
+// 5 times in random order (--benchmark_repetitions=5 --benchmark_enable_random_interleaving=true
+// --benchmark_min_warmup_time=0.1); the summary printed at the end uses the median of the
+// repetitions (real time) and checks the targets of the issue: puma7 tick median ≤ 1.0 µs, ≥ 8×
+// faster than the KDL pipeline, near/far cost ratio ≤ 1.05.
 //
 // "Near" is a configuration inside the singular region (σ̂ < ε, damping active), "far" a
-// well-conditioned one. The static cases tick again and again at the same q with a fixed
-// reference sample after one Reset; the "trajectory" cases replay the q sequence of the
-// puma7_artificial ideal run (forth and back), so that the warm-started σ̂ estimator really
-// rotates every tick, as it does in a run.
+// well-conditioned one. Three ways to feed the tick:
+//   - static:     the same q and reference sample every tick after one Reset (the issue's
+//                 method). Beware: at a fixed J the warm-started σ̂ estimator converges, and its
+//                 rotations then take the cheap identity branch (SigmaEstimator::Sweep), so this
+//                 is a best case, not the cost in a run;
+//   - moving:     q sweeps slowly (±0.5 mrad) around the near or far configuration;
+//   - trajectory: the q and reference sequence of the first second of the puma7_artificial
+//                 ideal run, replayed forth and back (what the controller really sees).
+// The section "Experiments" at the end times candidate optimisations of the tick (copies of the
+// controller's code with changes, checked against the original); controller/ is not changed.
 
 #include <benchmark/benchmark.h>
 #include <unistd.h>
@@ -961,10 +968,8 @@ class TickVariant {
 
 // (f) The σ̂ estimator with compile-time sizes R×N (what a solver templated on the size, or
 // dispatching to a 7×7 instance at construction, would run): unrolled column operations, lazy
-// product, round-robin order, σ̂ from squared norms. With kTrackNorms, the squared column norms
-// of B are computed once per tick and then updated through each rotation from α, β, γ
-// (‖c bᵢ − s bⱼ‖² = c²α − 2csγ + s²β, …), so that a pair costs one dot product instead of three.
-template <int R, int N, bool kTrackNorms = false>
+// product, round-robin order, σ̂ from squared norms.
+template <int R, int N>
 class FixedSigmaEstimator {
  public:
   using MatJ = Eigen::Matrix<double, R, N>;
@@ -998,8 +1003,6 @@ class FixedSigmaEstimator {
 
   double Update(const MatJ& J) noexcept {
     B_.noalias() = J.lazyProduct(V_);
-    Eigen::Matrix<double, 1, N> norms2;
-    if constexpr (kTrackNorms) norms2 = B_.colwise().squaredNorm();
     constexpr double kEps2 =
         std::numeric_limits<double>::epsilon() * std::numeric_limits<double>::epsilon();
     constexpr int m = N + N % 2;
@@ -1008,13 +1011,11 @@ class FixedSigmaEstimator {
       const int end = round_end_[static_cast<std::size_t>(r)];
       std::array<double, m / 2> cs{};
       std::array<double, m / 2> sn{};
-      std::array<double, m / 2> gammas{};
       for (int k = begin; k < end; ++k) {
         const auto [i, j] = pairs_[static_cast<std::size_t>(k)];
-        const double alpha = kTrackNorms ? norms2[i] : B_.col(i).squaredNorm();
-        const double beta = kTrackNorms ? norms2[j] : B_.col(j).squaredNorm();
+        const double alpha = B_.col(i).squaredNorm();
+        const double beta = B_.col(j).squaredNorm();
         const double gamma = B_.col(i).dot(B_.col(j));
-        gammas[static_cast<std::size_t>(k - begin)] = gamma;
         double c = 1.0;
         double s = 0.0;
         if (gamma * gamma > kEps2 * alpha * beta && gamma != 0.0) {
@@ -1041,13 +1042,6 @@ class FixedSigmaEstimator {
         const Eigen::Matrix<double, N, 1> vi = V_.col(i);
         V_.col(i) = c * vi - s * V_.col(j);
         V_.col(j) = s * vi + c * V_.col(j);
-        if constexpr (kTrackNorms) {
-          const double alpha = norms2[i];
-          const double beta = norms2[j];
-          const double two_csg = 2.0 * c * s * gammas[static_cast<std::size_t>(k - begin)];
-          norms2[i] = c * c * alpha - two_csg + s * s * beta;
-          norms2[j] = s * s * alpha + two_csg + c * c * beta;
-        }
       }
       begin = end;
     }
@@ -1067,14 +1061,70 @@ class FixedSigmaEstimator {
   std::array<int, N + N % 2> round_end_{};
 };
 
-// (g) The whole puma7 tick with compile-time 7×7 sizes: (d) z-axis FK, (f) estimator, (c) solve.
-template <bool kTrackNorms>
-class Tick7Variant {
+// (h) Task values and errors as CalcTaskValuesAndErrors, with unit quaternions instead of 3×3
+// matrices and AngleAxis conversions: one matrix→quaternion conversion of R_WE per tick
+// (q_W0 is kept from Reset), quaternion products, and log(q) = 2 atan2(|v|, w) v/|v| (w ≥ 0).
+Eigen::Vector3d LogQuaternion(Eigen::Quaterniond q) {
+  if (q.w() < 0.0) q.coeffs() = -q.coeffs();
+  const double n = q.vec().norm();
+  if (n < 1e-300) return 2.0 * q.vec();
+  return (2.0 * std::atan2(n, q.w()) / n) * q.vec();
+}
+
+Eigen::Quaterniond ExpQuaternion(const Eigen::Vector3d& r) {
+  const double angle = r.norm();
+  if (angle < 1e-300) return Eigen::Quaterniond::Identity();
+  const double half = 0.5 * angle;
+  Eigen::Quaterniond q;
+  q.w() = std::cos(half);
+  q.vec() = (std::sin(half) / angle) * r;
+  return q;
+}
+
+void CalcTaskValuesAndErrorsQuaternion(const AugmentedTask& task, const Eigen::Isometry3d& X_WE,
+                                       const Eigen::Quaterniond& q_W0,
+                                       const Eigen::Ref<const VectorQ>& q,
+                                       const ReferenceSample& ref, VectorX* x, VectorX* e) {
+  const Eigen::Quaterniond q_WE(X_WE.linear());
+  Eigen::Vector3d r_W0E = Eigen::Vector3d::Zero();
+  if (task.has_orientation_rows()) r_W0E = LogQuaternion(q_WE * q_W0.conjugate());
+  for (int i = 0; i < task.num_rows(); ++i) {
+    const TaskRow& row = task.row(i);
+    const int c = static_cast<int>(row.component);
+    if (row.component == TaskComponent::kJoint) {
+      (*x)[i] = q[row.joint];
+    } else if (c < 3) {
+      (*x)[i] = X_WE.translation()[c];
+    } else {
+      (*x)[i] = r_W0E[c - 3];
+    }
+  }
+  *e = ref.value - *x;
+  if (task.has_orientation_rows()) {
+    Eigen::Vector3d r_d = Eigen::Vector3d::Zero();
+    for (int i = 0; i < task.num_rows(); ++i) {
+      if (IsOrientation(task.row(i).component)) {
+        r_d[static_cast<int>(task.row(i).component) - 3] = ref.value[i];
+      }
+    }
+    const Eigen::Vector3d e_R = LogQuaternion(ExpQuaternion(r_d) * q_W0 * q_WE.conjugate());
+    for (int i = 0; i < task.num_rows(); ++i) {
+      if (IsOrientation(task.row(i).component)) {
+        (*e)[i] = e_R[static_cast<int>(task.row(i).component) - 3];
+      }
+    }
+  }
+}
+
+// (g) The whole puma7 tick with compile-time 7×7 sizes: (d) z-axis FK, (f) estimator, (c) solve;
+// with kQuaternionErrors also (h).
+template <bool kQuaternionErrors>
+class Tick7VariantT {
  public:
   using Matrix7d = Eigen::Matrix<double, 7, 7>;
   using Vector7d = Eigen::Matrix<double, 7, 1>;
 
-  explicit Tick7Variant(const AugmentedTaskSolver& original)
+  explicit Tick7VariantT(const AugmentedTaskSolver& original)
       : chain_(MakePuma7ZAxisChain()), task_(original.task()), params_(original.params()) {
     J_WE_.setZero(6, 7);
     for (int i = 0; i < 7; ++i) {
@@ -1087,6 +1137,7 @@ class Tick7Variant {
     Eigen::Isometry3d X_WE;
     chain_.CalcPoseAndJacobian(q, &X_WE, &J_WE_);
     R_W0_ = X_WE.linear();
+    q_W0_ = Eigen::Quaterniond(R_W0_);
     BuildJ();
     estimator_.Reset(J_);
   }
@@ -1102,7 +1153,11 @@ class Tick7Variant {
     chain_.CalcPoseAndJacobian(q, &X_WE, &J_WE_);
     BuildJ();
     out->x_desired = ref.value;
-    CalcTaskValuesAndErrors(task_, X_WE, R_W0_, q, ref, &out->x_actual, &out->error);
+    if constexpr (kQuaternionErrors) {
+      CalcTaskValuesAndErrorsQuaternion(task_, X_WE, q_W0_, q, ref, &out->x_actual, &out->error);
+    } else {
+      CalcTaskValuesAndErrors(task_, X_WE, R_W0_, q, ref, &out->x_actual, &out->error);
+    }
     const Vector7d dx =
         params_.period * (Vector7d(ref.rate) + gain_.cwiseProduct(Vector7d(out->error)));
     out->sigma_hat = estimator_.Update(J_);
@@ -1131,37 +1186,26 @@ class Tick7Variant {
   ZAxisChain chain_;
   AugmentedTask task_;
   SolverParams params_;
-  FixedSigmaEstimator<7, 7, kTrackNorms> estimator_;
+  FixedSigmaEstimator<7, 7> estimator_;
   Wdls7 wdls_;
   Eigen::Matrix3d R_W0_ = Eigen::Matrix3d::Identity();
+  Eigen::Quaterniond q_W0_ = Eigen::Quaterniond::Identity();
   Jacobian6 J_WE_;
   Matrix7d J_;
   Vector7d gain_;
   Vector7d mask_;
 };
 
-template <bool kTrackNorms>
+using Tick7Variant = Tick7VariantT<false>;
+using Tick7QuaternionVariant = Tick7VariantT<true>;
+
 void BM_FixedSigmaTrajectory(benchmark::State& state, const Trajectory* t) {
   std::vector<Eigen::Matrix<double, 7, 7>> Js(t->J.begin(), t->J.end());
-  FixedSigmaEstimator<7, 7, kTrackNorms> estimator;
+  FixedSigmaEstimator<7, 7> estimator;
   estimator.Reset(Js[0]);
   PingPong index(static_cast<int>(Js.size()));
   for (auto _ : state) {
     benchmark::DoNotOptimize(estimator.Update(Js[static_cast<std::size_t>(index.Next())]));
-  }
-}
-
-template <bool kTrackNorms>
-void BM_Tick7VariantTrajectory(benchmark::State& state, const Trajectory* t, TickCase* c) {
-  Tick7Variant<kTrackNorms> variant(*c->solver);
-  variant.Reset(t->q[0]);
-  TickResult result = c->solver->MakeResult();
-  PingPong index(static_cast<int>(t->q.size()));
-  for (auto _ : state) {
-    const std::size_t k = static_cast<std::size_t>(index.Next());
-    variant.Tick(t->q[k], t->sample[k], &result);
-    benchmark::DoNotOptimize(result.dq.data());
-    benchmark::ClobberMemory();
   }
 }
 
@@ -1238,8 +1282,38 @@ void BM_Wdls7(benchmark::State& state, TickCase* c) {
   }
 }
 
-void BM_TickVariantTrajectory(benchmark::State& state, const Trajectory* t, TickCase* c) {
-  TickVariant variant(*c->solver);
+void BM_TaskErrorQuaternion(benchmark::State& state, TickCase* c) {
+  const AugmentedTaskSolver& s = *c->solver;
+  Eigen::Isometry3d X_WE;
+  s.chain().CalcPose(c->q, &X_WE);
+  const Eigen::Quaterniond q_W0(c->R_W0);
+  VectorX x = VectorX::Zero(s.num_rows());
+  VectorX e = VectorX::Zero(s.num_rows());
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(X_WE.data());
+    CalcTaskValuesAndErrorsQuaternion(s.task(), X_WE, q_W0, c->q, c->sample, &x, &e);
+    benchmark::DoNotOptimize(e.data());
+    benchmark::ClobberMemory();
+  }
+}
+
+// A tick variant at the case's static q and fixed sample, as BM_Tick.
+template <class Variant>
+void BM_VariantStatic(benchmark::State& state, TickCase* c) {
+  Variant variant(*c->solver);
+  variant.Reset(c->q);
+  TickResult result = c->solver->MakeResult();
+  for (auto _ : state) {
+    variant.Tick(c->q, c->sample, &result);
+    benchmark::DoNotOptimize(result.dq.data());
+    benchmark::ClobberMemory();
+  }
+}
+
+// A tick variant along the replayed run, as BM_TickTrajectory.
+template <class Variant>
+void BM_VariantTrajectory(benchmark::State& state, const Trajectory* t, TickCase* c) {
+  Variant variant(*c->solver);
   variant.Reset(t->q[0]);
   TickResult result = c->solver->MakeResult();
   PingPong index(static_cast<int>(t->q.size()));
@@ -1260,8 +1334,9 @@ struct ExperimentChecks {
   double tick_max_error = 0.0;        // TickVariant vs AugmentedTaskSolver, max |Δδq| / max |δq|
   double sigma_fixed_max_error = 0.0;  // as sigma_rr_max_error for FixedSigmaEstimator<7, 7>
   double tick7_max_error = 0.0;        // as tick_max_error for Tick7Variant
-  double sigma_norms_max_error = 0.0;  // FixedSigmaEstimator<7, 7, true>
-  double tick7_norms_max_error = 0.0;  // Tick7Variant<true>
+  double tick7q_max_error = 0.0;       // as tick_max_error for Tick7QuaternionVariant
+  double task_error_max_diff = 0.0;    // (h) vs the tick's task values and errors (max abs)
+  double kdl_max_error = 0.0;          // KDL chain vs KinematicChain, pose and J_WE (max abs)
 };
 
 ExperimentChecks CheckExperiments(const Trajectory& t, const AugmentedTaskSolver& puma) {
@@ -1277,22 +1352,20 @@ ExperimentChecks CheckExperiments(const Trajectory& t, const AugmentedTaskSolver
   Wdls7 wdls7;
   AugmentedTaskSolver reference_solver = puma;
   TickVariant tick_variant(puma);
-  Tick7Variant<false> tick7_variant(puma);
-  Tick7Variant<true> tick7n_variant(puma);
+  Tick7Variant tick7_variant(puma);
+  Tick7QuaternionVariant tick7q_variant(puma);
   FixedSigmaEstimator<7, 7> fixed_estimator;
-  FixedSigmaEstimator<7, 7, true> norms_estimator;
   fixed_estimator.Reset(t.J[0]);
-  norms_estimator.Reset(t.J[0]);
   VectorX x0;
   reference_solver.Reset(t.q[0], true, &x0);
   tick_variant.Reset(t.q[0]);
   tick7_variant.Reset(t.q[0]);
-  tick7n_variant.Reset(t.q[0]);
+  tick7q_variant.Reset(t.q[0]);
   TickResult r_ref = reference_solver.MakeResult();
   TickResult r_var = reference_solver.MakeResult();
   TickResult r_var7 = reference_solver.MakeResult();
-  TickResult r_var7n = reference_solver.MakeResult();
-  double dq7n_diff = 0.0;
+  TickResult r_var7q = reference_solver.MakeResult();
+  double dq7q_diff = 0.0;
   double dq_scale = 0.0;
   double dq_diff = 0.0;
   double dq7_diff = 0.0;
@@ -1317,9 +1390,6 @@ ExperimentChecks CheckExperiments(const Trajectory& t, const AugmentedTaskSolver
     out.sigma_fixed_max_error =
         std::max(out.sigma_fixed_max_error,
                  std::abs(fixed_estimator.Update(Wdls7::Matrix7d(t.J[k])) - exact) / scale);
-    out.sigma_norms_max_error =
-        std::max(out.sigma_norms_max_error,
-                 std::abs(norms_estimator.Update(Wdls7::Matrix7d(t.J[k])) - exact) / scale);
     // WDLS solves on the same input.
     const MatrixJ J = t.J[k];
     const VectorX dx = VectorX::Constant(7, 1e-3);
@@ -1338,15 +1408,40 @@ ExperimentChecks CheckExperiments(const Trajectory& t, const AugmentedTaskSolver
     reference_solver.Tick(t.q[k], t.sample[k], &r_ref);
     tick_variant.Tick(t.q[k], t.sample[k], &r_var);
     tick7_variant.Tick(t.q[k], t.sample[k], &r_var7);
-    tick7n_variant.Tick(t.q[k], t.sample[k], &r_var7n);
-    dq7n_diff = std::max(dq7n_diff, (r_ref.dq - r_var7n.dq).cwiseAbs().maxCoeff());
+    tick7q_variant.Tick(t.q[k], t.sample[k], &r_var7q);
+    dq7q_diff = std::max(dq7q_diff, (r_ref.dq - r_var7q.dq).cwiseAbs().maxCoeff());
+    out.task_error_max_diff =
+        std::max({out.task_error_max_diff, (r_ref.error - r_var7q.error).cwiseAbs().maxCoeff(),
+                  (r_ref.x_actual - r_var7q.x_actual).cwiseAbs().maxCoeff()});
     dq_scale = std::max(dq_scale, r_ref.dq.cwiseAbs().maxCoeff());
     dq_diff = std::max(dq_diff, (r_ref.dq - r_var.dq).cwiseAbs().maxCoeff());
     dq7_diff = std::max(dq7_diff, (r_ref.dq - r_var7.dq).cwiseAbs().maxCoeff());
   }
   out.tick_max_error = dq_diff / std::max(dq_scale, 1e-300);
+  // The KDL baseline's chain (from the DH table) against the URDF chain.
+  const KDL::Chain kdl_chain = MakePuma7KdlChain();
+  KDL::ChainFkSolverPos_recursive kdl_fk(kdl_chain);
+  KDL::ChainJntToJacSolver kdl_jac(kdl_chain);
+  KDL::JntArray kdl_q(7);
+  KDL::Jacobian kdl_J(7);
+  for (std::size_t k = 0; k < t.q.size(); k += 10) {
+    for (int i = 0; i < 7; ++i) kdl_q(i) = t.q[k][i];
+    KDL::Frame F;
+    kdl_fk.JntToCart(kdl_q, F);
+    kdl_jac.JntToJac(kdl_q, kdl_J);
+    Eigen::Isometry3d X;
+    Jacobian6 J_WE = Jacobian6::Zero(6, 7);
+    puma.chain().CalcPoseAndJacobian(t.q[k], &X, &J_WE);
+    for (int r = 0; r < 3; ++r) {
+      out.kdl_max_error = std::max(out.kdl_max_error, std::abs(F.p(r) - X.translation()[r]));
+      for (int col = 0; col < 3; ++col) {
+        out.kdl_max_error = std::max(out.kdl_max_error, std::abs(F.M(r, col) - X.linear()(r, col)));
+      }
+    }
+    out.kdl_max_error = std::max(out.kdl_max_error, (kdl_J.data - J_WE).cwiseAbs().maxCoeff());
+  }
   out.tick7_max_error = dq7_diff / std::max(dq_scale, 1e-300);
-  out.tick7_norms_max_error = dq7n_diff / std::max(dq_scale, 1e-300);
+  out.tick7q_max_error = dq7q_diff / std::max(dq_scale, 1e-300);
   return out;
 }
 
@@ -1445,6 +1540,8 @@ int PrintSummary(const MedianCollector& r, int repetitions, const ExperimentChec
   PrintLine("KDL pipeline, near", kdl_near, "us", "", "");
   PrintLine("Eigen JacobiSVD + LDLT, far", eig_far, "us", "", "");
   PrintLine("Eigen JacobiSVD + LDLT, near", eig_near, "us", "", "");
+  std::printf("   (KDL chain vs URDF chain over the replay: pose and J max |diff| %.1e)\n",
+              checks.kdl_max_error);
   std::printf(" ratios\n");
   ratio_line("speed-up vs KDL, far, static", kdl_far / far, 8.0);
   ratio_line("speed-up vs KDL, near, static", kdl_near / near, 8.0);
@@ -1492,28 +1589,33 @@ int PrintSummary(const MedianCollector& r, int repetitions, const ExperimentChec
             us("experiment/sigma_update_lazy_round_robin/trajectory"), "us", "", "");
   PrintLine("sigma Update, fixed 7x7 + round-robin, run replay",
             us("experiment/sigma_update_fixed7/trajectory"), "us", "", "");
-  PrintLine("  ... and norms updated through rotations",
-            us("experiment/sigma_update_fixed7_norms/trajectory"), "us", "", "");
   PrintLine("WDLS Solve, lazy product", us("experiment/wdls_lazy"), "us", "", "");
   PrintLine("WDLS Solve, fixed 7x7", us("experiment/wdls_fixed7"), "us", "", "");
-  tick_line("tick: z-axis FK, lazy+RR sigma, lazy WDLS, replay",
-            us("experiment/tick_variant/puma7/trajectory"));
-  tick_line("tick: z-axis FK, fixed 7x7 sigma and WDLS, replay",
-            us("experiment/tick7_variant/puma7/trajectory"));
-  tick_line("  ... and sigma norms updated, replay",
-            us("experiment/tick7_norms_variant/puma7/trajectory"));
+  PrintLine("task values and errors with quaternions", us("experiment/task_error_quaternion"), "us",
+            "", "");
+  std::printf("   tick (e) z-axis FK + lazy/round-robin sigma + lazy WDLS, bounded sizes:\n");
+  tick_line("  far, static q", us("experiment/tick_variant/puma7/far"));
+  tick_line("  near, static q", us("experiment/tick_variant/puma7/near"));
+  tick_line("  run replay", us("experiment/tick_variant/puma7/trajectory"));
+  std::printf("   tick (g) z-axis FK + fixed 7x7 sigma and WDLS:\n");
+  tick_line("  far, static q", us("experiment/tick7_variant/puma7/far"));
+  tick_line("  near, static q", us("experiment/tick7_variant/puma7/near"));
+  tick_line("  run replay", us("experiment/tick7_variant/puma7/trajectory"));
+  std::printf("   tick (g) + quaternion task errors (h):\n");
+  tick_line("  far, static q", us("experiment/tick7q_variant/puma7/far"));
+  tick_line("  near, static q", us("experiment/tick7q_variant/puma7/near"));
+  tick_line("  run replay", us("experiment/tick7q_variant/puma7/trajectory"));
   std::printf(
       "   checks over the 1000 replayed ticks (variant vs original):\n"
       "     FK/J max |diff| %.1e\n"
       "     sigma max |sigma_hat - sigma| / max(sigma, eps): original %.1e,\n"
-      "       bounded round-robin %.1e,"
-      "       fixed 7x7 %.1e, fixed 7x7 with norm updates %.1e\n"
+      "       bounded round-robin %.1e, fixed 7x7 %.1e\n"
       "     WDLS variants max |d dq|/|dq| %.1e\n"
-      "     tick variants max |d dq|/max|dq|: bounded %.1e, fixed 7x7 %.1e,\n"
-      "       fixed 7x7 with norm updates %.1e\n",
+      "     quaternion task values/errors max |diff| %.1e\n"
+      "     tick variants max |d dq|/max|dq|: (e) %.1e, (g) %.1e, (g)+(h) %.1e\n",
       checks.fk_max_error, checks.sigma_orig_max_error, checks.sigma_rr_max_error,
-      checks.sigma_fixed_max_error, checks.sigma_norms_max_error, checks.wdls_max_error,
-      checks.tick_max_error, checks.tick7_max_error, checks.tick7_norms_max_error);
+      checks.sigma_fixed_max_error, checks.wdls_max_error, checks.task_error_max_diff,
+      checks.tick_max_error, checks.tick7_max_error, checks.tick7q_max_error);
   return 0;
 }
 
@@ -1523,21 +1625,26 @@ int PrintSummary(const MedianCollector& r, int repetitions, const ExperimentChec
 int main(int argc, char** argv) {
   using namespace augtask;  // NOLINT(build/namespaces): a benchmark's main
 
-  // Default to 5 repetitions unless the user chose.
+  // Defaults unless the user chose: 5 repetitions, in random order (so that a slow spell of this
+  // shared machine spreads over many benchmarks instead of spoiling every repetition of one),
+  // each after 0.1 s of warm-up.
+  std::vector<std::string> defaults = {"--benchmark_repetitions=5",
+                                       "--benchmark_enable_random_interleaving=true",
+                                       "--benchmark_min_warmup_time=0.1"};
   std::vector<char*> args(argv, argv + argc);
-  std::string default_reps = "--benchmark_repetitions=5";
-  bool has_reps = false;
-  int repetitions = 1;
-  for (int i = 1; i < argc; ++i) {
-    if (std::strncmp(argv[i], "--benchmark_repetitions", 23) == 0) {
-      has_reps = true;
-      const char* eq = std::strchr(argv[i], '=');
-      if (eq != nullptr) repetitions = std::max(1, std::atoi(eq + 1));
+  for (std::string& flag : defaults) {
+    const std::string key = flag.substr(0, flag.find('='));
+    bool given = false;
+    for (int i = 1; i < argc; ++i) {
+      given = given || std::strncmp(argv[i], key.c_str(), key.size()) == 0;
     }
+    if (!given) args.push_back(flag.data());
   }
-  if (!has_reps) {
-    args.push_back(default_reps.data());
-    repetitions = 5;
+  int repetitions = 1;
+  for (char* arg : args) {
+    if (std::strncmp(arg, "--benchmark_repetitions=", 24) == 0) {
+      repetitions = std::max(1, std::atoi(arg + 24));
+    }
   }
   int args_count = static_cast<int>(args.size());
   benchmark::Initialize(&args_count, args.data());
@@ -1639,15 +1746,28 @@ int main(int argc, char** argv) {
     benchmark::RegisterBenchmark("experiment/wdls_lazy", BM_WdlsVariant, puma_near);
     benchmark::RegisterBenchmark("experiment/wdls_fixed7", BM_Wdls7, puma_near);
     benchmark::RegisterBenchmark("experiment/sigma_update_fixed7/trajectory",
-                                 BM_FixedSigmaTrajectory<false>, &trajectory);
-    benchmark::RegisterBenchmark("experiment/sigma_update_fixed7_norms/trajectory",
-                                 BM_FixedSigmaTrajectory<true>, &trajectory);
+                                 BM_FixedSigmaTrajectory, &trajectory);
     benchmark::RegisterBenchmark("experiment/tick_variant/puma7/trajectory",
-                                 BM_TickVariantTrajectory, &trajectory, puma_far);
+                                 BM_VariantTrajectory<TickVariant>, &trajectory, puma_far);
     benchmark::RegisterBenchmark("experiment/tick7_variant/puma7/trajectory",
-                                 BM_Tick7VariantTrajectory<false>, &trajectory, puma_far);
-    benchmark::RegisterBenchmark("experiment/tick7_norms_variant/puma7/trajectory",
-                                 BM_Tick7VariantTrajectory<true>, &trajectory, puma_far);
+                                 BM_VariantTrajectory<Tick7Variant>, &trajectory, puma_far);
+    benchmark::RegisterBenchmark("experiment/tick7q_variant/puma7/trajectory",
+                                 BM_VariantTrajectory<Tick7QuaternionVariant>, &trajectory,
+                                 puma_far);
+    benchmark::RegisterBenchmark("experiment/tick7q_variant/puma7/far",
+                                 BM_VariantStatic<Tick7QuaternionVariant>, puma_far);
+    benchmark::RegisterBenchmark("experiment/tick7q_variant/puma7/near",
+                                 BM_VariantStatic<Tick7QuaternionVariant>, puma_near);
+    benchmark::RegisterBenchmark("experiment/task_error_quaternion", BM_TaskErrorQuaternion,
+                                 puma_far);
+    benchmark::RegisterBenchmark("experiment/tick_variant/puma7/far", BM_VariantStatic<TickVariant>,
+                                 puma_far);
+    benchmark::RegisterBenchmark("experiment/tick_variant/puma7/near",
+                                 BM_VariantStatic<TickVariant>, puma_near);
+    benchmark::RegisterBenchmark("experiment/tick7_variant/puma7/far",
+                                 BM_VariantStatic<Tick7Variant>, puma_far);
+    benchmark::RegisterBenchmark("experiment/tick7_variant/puma7/near",
+                                 BM_VariantStatic<Tick7Variant>, puma_near);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "tick_bench: set-up failed: %s\n", e.what());
     return 1;

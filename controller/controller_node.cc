@@ -46,8 +46,7 @@ class ControllerNode {
     if (!o.csv.empty() && o.duration > 0) records_.reserve(static_cast<std::size_t>(s.num_ticks()) + 1);
   }
 
-  int Run() {
-    const RtReport rt = ApplyRtSettings(o_.rt);
+  int Run(const RtReport& rt) {
     if (!o_.quiet) std::printf("augtask-controller: real-time set-up: %s\n", rt.Summary().c_str());
     if (!o_.quiet) {
       std::printf("augtask-controller: %s, %d joints, %d task rows, LCM %s, channels %s*; "
@@ -360,6 +359,9 @@ class ControllerNode {
 int RunController(const Scenario& scenario, const ControllerOptions& options) {
   signal(SIGINT, OnSignal);
   signal(SIGTERM, OnSignal);
+  // Real-time set-up first: LCM's receive thread, started below, inherits the scheduling
+  // policy and CPU affinity.
+  const RtReport rt = ApplyRtSettings(options.rt);
   std::unique_ptr<ControllerNode> node;
   try {
     node = std::make_unique<ControllerNode>(scenario, options);
@@ -367,7 +369,7 @@ int RunController(const Scenario& scenario, const ControllerOptions& options) {
     std::fprintf(stderr, "augtask-controller: error: %s\n", e.what());
     return 1;
   }
-  return node->Run();
+  return node->Run(rt);
 }
 
 }  // namespace augtask

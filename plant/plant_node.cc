@@ -62,8 +62,8 @@ class PlantNode {
     bus_.Subscribe(channels_.command, &PlantNode::OnCommandThunk, this);
   }
 
-  int Run() {
-    rt_ = ApplyRtSettings(o_.rt);
+  int Run(const RtReport& rt) {
+    rt_ = rt;
     if (!o_.quiet) std::printf("augtask-plant: real-time set-up: %s\n", rt_.Summary().c_str());
     if (!o_.quiet) {
       std::printf("augtask-plant: %s, %d joints, servo %s, %s, %.0f Hz, session %" PRId64
@@ -364,6 +364,9 @@ class PlantNode {
 int RunPlant(const Scenario& scenario, const PlantOptions& options) {
   signal(SIGINT, OnSignal);
   signal(SIGTERM, OnSignal);
+  // Real-time set-up first: LCM's receive thread, started below, inherits the scheduling
+  // policy and CPU affinity.
+  const RtReport rt = ApplyRtSettings(options.rt);
   std::unique_ptr<PlantNode> node;
   try {
     node = std::make_unique<PlantNode>(scenario, options);
@@ -371,7 +374,7 @@ int RunPlant(const Scenario& scenario, const PlantOptions& options) {
     std::fprintf(stderr, "augtask-plant: error: %s\n", e.what());
     return 1;
   }
-  return node->Run();
+  return node->Run(rt);
 }
 
 }  // namespace augtask

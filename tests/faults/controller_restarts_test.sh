@@ -17,25 +17,26 @@ done
 wait $plant || fail "plant exited non-zero"
 stop_logger
 to_csv "$scenario"
-$PY - "$work" <<'PY'
+$PY - "$work" "$(dirname "$0")" <<'PY'
 import csv, json, sys
 w = sys.argv[1]
 p = json.load(open(f"{w}/plant.json"))
-rows = list(csv.DictReader(open(f"{w}/states.csv")))
+sys.path.insert(0, sys.argv[2])
+from states import plant_states, steps_per_tick
+rows = plant_states(f"{w}/states.csv", session=p["session_id"])
 cmd_wall = sorted(int(r["utime_wall"]) for r in csv.DictReader(open(f"{w}/commands.csv")))
-wall = [int(r["utime_wall"]) for r in rows]; hold = [int(r["holding"]) for r in rows]
-q = [[float(r[f"q{j+1}"]) for j in range(7)] for r in rows]
-onsets, drift, steps, resume = [], 0.0, [], []
+step_at = dict(steps_per_tick(rows))
 import bisect
-for k in range(1, len(rows)):
-    steps.append(max(abs(a - b) for a, b in zip(q[k], q[k-1])))
-    if hold[k] and not hold[k-1]:
-        last = cmd_wall[bisect.bisect_left(cmd_wall, wall[k]) - 1]
-        onsets.append((wall[k] - last) / 1e3)
-    if hold[k-1] and not hold[k]:  # released: the next 20 ticks must start smoothly
-        resume.append(max(max(abs(a - b) for a, b in zip(q[i], q[i-1])) for i in range(k, min(k + 20, len(q)))))
-    if hold[k] and hold[k-1]:
-        drift = max(drift, max(abs(a - b) for a, b in zip(q[k], q[k-1])))
+onsets, drift, resume = [], 0.0, []
+for a, b in zip(rows, rows[1:]):
+    if b["holding"] and not a["holding"]:
+        last = cmd_wall[bisect.bisect_left(cmd_wall, b["wall"]) - 1]
+        onsets.append((b["wall"] - last) / 1e3)
+    if a["holding"] and not b["holding"]:  # released: the next 20 ticks must start smoothly
+        resume.append(max(step_at.get(s, 0.0) for s in range(b["seq"], b["seq"] + 20)))
+    if a["holding"] and b["holding"]:
+        drift = max(drift, step_at[b["seq"]])
+steps = list(step_at.values())
 print(f"controller restarts: {p['watchdog_trips']} watchdog holds, onset after the last command "
       f"max {max(onsets):.1f} ms; largest joint step in the 20 ticks after each resume {max(resume):.2e} rad "
       f"(largest anywhere {max(steps):.2e}); drift per tick while holding {drift:.1e} rad")

@@ -14,7 +14,7 @@ wait $plant || fail "plant exited non-zero"
 kill -INT $controller; wait $controller || fail "controller exited non-zero"
 stop_logger
 to_csv "$scenario"
-$PY - "$work" <<'PY'
+$PY - "$work" "$(dirname "$0")" <<'PY'
 import csv, json, sys
 w = sys.argv[1]
 p = json.load(open(f"{w}/plant.json"))
@@ -30,9 +30,9 @@ print(f"flood: {rejected} stranger commands rejected in the flood window (40000 
 assert p["rejected_wrong_session"] >= 0.9 * 40000, "stranger commands not seen or not rejected"
 assert p["watchdog_trips"] == 0
 assert (1 - flood_share) <= 2 * (1 - quiet_share) + 0.01, "the flood cost deadlines"
-rows = [r for r in csv.DictReader(open(f"{w}/states.csv"))]
-q = [[float(r[f"q{j+1}"]) for j in range(7)] for r in rows]
-step = max(max(abs(a - b) for a, b in zip(q[k], q[k-1])) for k in range(1, len(q)))
+sys.path.insert(0, sys.argv[2])
+from states import plant_states, steps_per_tick
+step = max(s for _, s in steps_per_tick(plant_states(f"{w}/states.csv", session=p["session_id"])))
 print(f"largest joint step per tick {step:.2e} rad")
 assert step < 2.5e-2, "a stranger's command moved the arm (a forged command jumps 5e-2)"
 PY

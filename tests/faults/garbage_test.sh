@@ -18,24 +18,15 @@ wait $plant || fail "plant exited non-zero"
 kill -INT $controller; wait $controller || fail "controller exited non-zero"
 stop_logger
 to_csv "$scenario"
-$PY - "$work" <<'PY'
+$PY - "$work" "$(dirname "$0")" <<'PY'
 import csv, json, sys
 w = sys.argv[1]
 p = json.load(open(f"{w}/plant.json")); c = json.load(open(f"{w}/controller.json"))
-# The plant's own states: the log also holds the forged ones injected on the state channel
-# (log2csv already drops those that do not decode, have 8 joints or non-finite values); keep the
-# plant's session, positions within the limits (pi + 0.1) and the seq chain 0, 1, 2, ...
-rows, want = [], 0
-for r in csv.DictReader(open(f"{w}/states.csv")):
-    if int(r["session"]) != p["session_id"] or int(r["seq"]) != want:
-        continue
-    if max(abs(float(r[f"q{j+1}"])) for j in range(7)) > 3.25:
-        continue
-    rows.append(r)
-    want += 1
+sys.path.insert(0, sys.argv[2])
+from states import plant_states, steps_per_tick
+rows = plant_states(f"{w}/states.csv", session=p["session_id"])
 assert len(rows) >= 8000, f"only {len(rows)} of the plant's states found in the log"
-q = [[float(r[f"q{j+1}"]) for j in range(7)] for r in rows]
-step = max(max(abs(a - b) for a, b in zip(q[k], q[k-1])) for k in range(1, len(q)))
+step = max(s for _, s in steps_per_tick(rows))
 engaged = p["ticks_on_time"] + p["deadline_misses"]
 print(f"plant rejected: decode {p['rejected_decode']} (random + other type: 400 sent), joint count "
       f"{p['rejected_joint_count']} (200), non-finite {p['rejected_non_finite']} (400), out of limits "

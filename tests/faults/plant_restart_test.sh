@@ -15,7 +15,7 @@ wait $plant || fail "second plant exited non-zero"
 kill -INT $controller; wait $controller || fail "controller exited non-zero"
 stop_logger
 to_csv "$scenario"
-$PY - "$work" <<'PY'
+$PY - "$work" "$(dirname "$0")" <<'PY'
 import csv, json, sys
 w = sys.argv[1]
 p = json.load(open(f"{w}/plant.json")); c = json.load(open(f"{w}/controller.json"))
@@ -24,9 +24,9 @@ sessions = []
 for r in rows:
     if not sessions or sessions[-1] != r["session"]:
         sessions.append(r["session"])
-second = [r for r in rows if r["session"] == sessions[-1]]
-q = [[float(r[f"q{j+1}"]) for j in range(7)] for r in second]
-step = max(max(abs(a - b) for a, b in zip(q[k], q[k-1])) for k in range(1, len(q)))
+sys.path.insert(0, sys.argv[2])
+from states import plant_states, steps_per_tick
+step = max(s for _, s in steps_per_tick(plant_states(f"{w}/states.csv", session=int(sessions[-1]))))
 engaged = p["ticks_on_time"] + p["deadline_misses"]
 print(f"plant restart: controller plant losses {c['plant_losses']}, initialisations {c['initialisations']}; "
       f"new plant: {p['ticks_on_time']} of {p['ticks']} ticks answered on time; largest step {step:.2e} rad")

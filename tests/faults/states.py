@@ -1,0 +1,32 @@
+"""The plant's own states from a states.csv written by augtask-log2csv (sourced by the fault
+tests). The log may also hold forged states (injected on the state channel) and may have lost
+some of the plant's (UDP under load), so: keep one session, positions within the limits, and
+seq increasing by at most max_jump (a forged state may claim a far-future seq); motion per tick is |dq| / dseq between consecutive kept states."""
+import csv
+
+
+def plant_states(path, session=None, limit=3.25, max_jump=1000):
+    rows, last = [], -1
+    for r in csv.DictReader(open(path)):
+        if session is not None and int(r["session"]) != session:
+            continue
+        seq = int(r["seq"])
+        if seq <= last or (last >= 0 and seq > last + max_jump):
+            continue
+        n = sum(1 for k in r if k.startswith("q"))
+        q = [float(r[f"q{j+1}"]) for j in range(n)]
+        if max(abs(x) for x in q) > limit:
+            continue
+        rows.append({"seq": seq, "q": q, "holding": int(r["holding"]), "wall": int(r["utime_wall"]),
+                     "session": int(r["session"])})
+        last = seq
+    return rows
+
+
+def steps_per_tick(rows):
+    """(seq, max_j |q_j(k) - q_j(k-1)| / (seq(k) - seq(k-1))) for consecutive kept states."""
+    out = []
+    for a, b in zip(rows, rows[1:]):
+        d = b["seq"] - a["seq"]
+        out.append((b["seq"], max(abs(x - y) for x, y in zip(a["q"], b["q"])) / d))
+    return out
