@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# demo_smoke: scripts/demo --only planar2_line in lockstep finishes, every file the index links
+# to exists (figures non-empty and of plausible size, video probed by ffprobe), and every row of
+# the report table passes.
+source "$(dirname "$0")/../processes/lib.sh"
+export AUGTASK_DEMO_OUT=$work/demo AUGTASK_DEMO_PORT=$1
+"$SRC/scripts/demo" --only planar2_line --skip-build > "$work/demo.log" 2>&1 || { tail -20 "$work/demo.log"; fail "scripts/demo failed"; }
+index=$work/demo/index.md
+[ -s "$index" ] && [ -s "$work/demo/index.html" ] || fail "no index"
+grep -q "| FAIL |" "$index" && fail "a claim failed: $(grep '| FAIL |' "$index")"
+rows=$(grep -c "| pass |" "$index")
+[ "$rows" -ge 6 ] || fail "only $rows claim rows"
+links=$(grep -oE '\]\([^)]+\)' "$index" | sed 's/^](//; s/)$//')
+n=0
+for l in $links; do
+  f=$work/demo/$l
+  [ -s "$f" ] || fail "index links to missing or empty $l"
+  case "$l" in
+    *figures/*.png) [ "$(stat -c %s "$f")" -gt 10000 ] || fail "figure $l is implausibly small" ;;
+    *.mp4)
+      info=$(ffprobe -v error -count_frames -select_streams v:0 \
+        -show_entries stream=nb_read_frames,width,height -of csv=p=0 "$f")
+      echo "video $l: $info (frames, width, height... as ffprobe prints them)"
+      [ -n "$info" ] || fail "ffprobe cannot read $l" ;;
+  esac
+  n=$((n + 1))
+done
+echo "demo_smoke: $rows claims pass; $n linked files present"
