@@ -2,6 +2,7 @@
 
 #include <sys/stat.h>
 
+#include <cmath>
 #include <fstream>
 #include <limits>
 #include <sstream>
@@ -93,6 +94,7 @@ KinematicChain KinematicChain::FromUrdfString(const std::string& urdf_xml,
     const Eigen::Vector3d axis(joint.axis.x, joint.axis.y, joint.axis.z);
     if (!(axis.norm() > 1e-9)) Fail(source_name, "joint '" + joint.name + "' has a zero axis");
     segment.axis_J = axis.normalized();
+    segment.about_z = segment.axis_J == Eigen::Vector3d::UnitZ();
 
     JointLimits& limits = chain.limits_[chain.n_];
     constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -114,17 +116,28 @@ KinematicChain KinematicChain::FromUrdfString(const std::string& urdf_xml,
   return chain;
 }
 
+void KinematicChain::ApplyJointMotion(const Segment& s, double q,
+                                      Eigen::Isometry3d* X_WL) noexcept {
+  if (s.type == JointType::kPrismatic) {
+    X_WL->translation() += X_WL->linear() * (s.axis_J * q);
+  } else if (s.about_z) {
+    // R · Rz(q): rotate the first two columns.
+    const double c = std::cos(q), sn = std::sin(q);
+    const Eigen::Vector3d x = X_WL->linear().col(0), y = X_WL->linear().col(1);
+    X_WL->linear().col(0) = c * x + sn * y;
+    X_WL->linear().col(1) = c * y - sn * x;
+  } else {
+    X_WL->linear() = X_WL->linear() * Eigen::AngleAxisd(q, s.axis_J).toRotationMatrix();
+  }
+}
+
 void KinematicChain::CalcPose(const Eigen::Ref<const VectorQ>& q,
                               Eigen::Isometry3d* X_WE) const noexcept {
   Eigen::Isometry3d X_WL = Eigen::Isometry3d::Identity();
   for (int i = 0; i < n_; ++i) {
     const Segment& s = segments_[i];
     X_WL = X_WL * s.X_PJ;
-    if (s.type == JointType::kRevolute) {
-      X_WL.linear() = X_WL.linear() * Eigen::AngleAxisd(q[i], s.axis_J).toRotationMatrix();
-    } else {
-      X_WL.translation() += X_WL.linear() * (s.axis_J * q[i]);
-    }
+    ApplyJointMotion(s, q[i], &X_WL);
   }
   *X_WE = X_WL * X_LE_;
 }
@@ -141,11 +154,7 @@ void KinematicChain::CalcPoseAndJacobian(const Eigen::Ref<const VectorQ>& q,
     X_WL = X_WL * s.X_PJ;
     z_W[i] = X_WL.linear() * s.axis_J;
     p_WJ[i] = X_WL.translation();
-    if (s.type == JointType::kRevolute) {
-      X_WL.linear() = X_WL.linear() * Eigen::AngleAxisd(q[i], s.axis_J).toRotationMatrix();
-    } else {
-      X_WL.translation() += z_W[i] * q[i];
-    }
+    ApplyJointMotion(s, q[i], &X_WL);
   }
   *X_WE = X_WL * X_LE_;
 

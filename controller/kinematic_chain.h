@@ -64,7 +64,11 @@ class KinematicChain {
     Eigen::Isometry3d X_PJ = Eigen::Isometry3d::Identity();  // previous joint's child → this joint
     Eigen::Vector3d axis_J = Eigen::Vector3d::UnitZ();       // unit axis in the joint frame
     JointType type = JointType::kRevolute;
+    bool about_z = false;  // axis is exactly +z: FK rotates two columns (DH-built chains)
   };
+
+  // X_WL ← X_WL · (joint motion of segment s by q).
+  static void ApplyJointMotion(const Segment& s, double q, Eigen::Isometry3d* X_WL) noexcept;
 
   KinematicChain() = default;
 

@@ -31,7 +31,7 @@ double SigmaEstimator::Reset(const Eigen::Ref<const MatrixJ>& J) noexcept {
 
 double SigmaEstimator::Update(const Eigen::Ref<const MatrixJ>& J) noexcept {
   // Warm start: columns of B are J applied to last tick's right singular vectors.
-  B_.noalias() = J * V_;
+  B_.noalias() = J.lazyProduct(V_);  // coefficient-based: small sizes, no GEMM packing
   // A fixed number of sweeps; then the estimate from all columns.
   for (int s = 0; s < sweeps_; ++s) Sweep();
   double sigma = std::numeric_limits<double>::infinity();
@@ -58,17 +58,17 @@ void SigmaEstimator::Sweep() noexcept {
       const double alpha = B_.col(i).squaredNorm();
       const double beta = B_.col(j).squaredNorm();
       const double gamma = B_.col(i).dot(B_.col(j));
-      // Rotation that diagonalises it (Golub & Van Loan, Alg. 8.4.1); identity when the pair
-      // is already orthogonal to working precision or a column is zero.
-      double c = 1.0;
-      double s = 0.0;
-      if (gamma * gamma > kEps2 * alpha * beta && gamma != 0.0) {
-        const double zeta = (beta - alpha) / (2.0 * gamma);
-        // For huge |zeta| the square root overflows to inf and t → 0: still well defined.
-        const double t = std::copysign(1.0, zeta) / (std::abs(zeta) + std::sqrt(1.0 + zeta * zeta));
-        c = 1.0 / std::sqrt(1.0 + t * t);
-        s = c * t;
-      }
+      // Rotation that diagonalises it (Golub & Van Loan, Alg. 8.4.1). Computed for every pair,
+      // whatever the data (fixed work); the identity is selected when the pair is already
+      // orthogonal to working precision or a column is zero, so nothing divides by zero.
+      const bool rotate = gamma * gamma > kEps2 * alpha * beta && gamma != 0.0;
+      const double g = rotate ? gamma : 1.0;
+      const double zeta = (beta - alpha) / (2.0 * g);
+      // For huge |zeta| the square root overflows to inf and t → 0: still well defined.
+      const double t = std::copysign(1.0, zeta) / (std::abs(zeta) + std::sqrt(1.0 + zeta * zeta));
+      const double c_rot = 1.0 / std::sqrt(1.0 + t * t);
+      const double c = rotate ? c_rot : 1.0;
+      const double s = rotate ? c_rot * t : 0.0;
       // Apply to B and V columns i, j.
       for (int r = 0; r < rows_; ++r) {
         const double bi = B_(r, i);

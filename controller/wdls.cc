@@ -40,7 +40,7 @@ bool WdlsSolver::Solve(const Eigen::Ref<const MatrixJ>& J,
     dxw_[r] = weight * dx[r];
   }
   // Normal equations of eq. (11): A = J̃ᵀJ̃ + λ²I, b = J̃ᵀ W δx.
-  A_.noalias() = Jw_.transpose() * Jw_;
+  A_.noalias() = Jw_.transpose().lazyProduct(Jw_);  // small sizes: no GEMM packing
   A_.diagonal().array() += lambda * lambda;
   b_.noalias() = Jw_.transpose() * dxw_;
   // Cholesky solve, eq. (12).
