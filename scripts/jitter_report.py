@@ -339,15 +339,22 @@ def clk_tck():
 
 def env_summary(envs):
     """Load averages and steal time (ms per CPU) over the slices of one case."""
-    steal = {}
-    for e in envs:
-        for cpu, j in e.get("steal_jiffies", {}).items():
-            steal[cpu] = steal.get(cpu, 0) + j
+    def total(key):
+        out = {}
+        for e in envs:
+            for cpu, j in e.get(key, {}).items():
+                out[cpu] = out.get(cpu, 0) + j
+        return dict(sorted(out.items()))
+    steal, busy, idle = total("steal_jiffies"), total("busy_jiffies"), total("idle_jiffies")
     tck = clk_tck()
+    # Busy share of each CPU (everything: the case's own processes and any neighbour).
+    busy_pct = {cpu: 100.0 * busy[cpu] / (busy[cpu] + idle.get(cpu, 0) + steal.get(cpu, 0))
+                for cpu in busy if busy[cpu] + idle.get(cpu, 0) + steal.get(cpu, 0) > 0}
     return {
         "loadavg_begin": [e.get("loadavg_begin") for e in envs],
         "loadavg_end": [e.get("loadavg_end") for e in envs],
-        "steal_ms": {cpu: j * 1000.0 / tck for cpu, j in sorted(steal.items())},
+        "steal_ms": {cpu: j * 1000.0 / tck for cpu, j in steal.items()},
+        "cpu_busy_pct": busy_pct,
         "wall_s": sum(e.get("wall_s", 0.0) for e in envs),
     }
 
@@ -609,7 +616,9 @@ def markdown(rep):
                  f", at end {suite.get('loadavg_end')}."
                  + (" Plant and controller started under `chrt -f`/`taskset` "
                     "(`--rt-all-threads`): every thread real-time and pinned."
-                    if suite.get("rt_all_threads") else ""))
+                    if suite.get("rt_all_threads") else "")
+                 + (" /dev/cpu_dma_latency held at 0 during all cases (`--pm-qos`)."
+                    if suite.get("pm_qos") else ""))
     lines.append("")
     lines.append("Latencies in µs (1 µs bins; percentiles exact to the bin). The last column "
                  "counts samples ≥ 1 ms (periods ≥ 2 ms).")
@@ -685,6 +694,15 @@ def markdown(rep):
         rt.append(f"{CASE_TITLES[c]} " + ("ok" if rep[c]["rt_effective"]["ok"] else "NOT as asked")
                   + f" (plant: {pr['plant_probed']}; controller: {pr['controller_probed']}"
                   + (f"; render: {pr['render_probed']}" if pr.get("render_probed") else "") + ")")
+    env = []
+    for c in ["baseline"] + cases:
+        e = rep[c]["environment"]
+        busy = ", ".join(f"CPU {k[3:]} {v:.0f}%" for k, v in e.get("cpu_busy_pct", {}).items())
+        st = ", ".join(f"CPU {k[3:]} {v:.0f} ms" for k, v in e.get("steal_ms", {}).items())
+        env.append(f"{CASE_TITLES[c]}: busy {busy or '?'}; steal {st or '?'}")
+    lines.append("CPU time during each case (its own processes included) and the hypervisor's "
+                 "steal time, over all slices: " + "; ".join(env) + ".")
+    lines.append("")
     lines.append("Real-time settings that took effect (read from /proc half-way through each "
                  "case): " + "; ".join(rt) + ".")
     not_rt = sum(pr.get("plant_threads_not_rt", 0) + pr.get("controller_threads_not_rt", 0)

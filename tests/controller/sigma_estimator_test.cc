@@ -78,15 +78,15 @@ TEST(SigmaEstimator, ExactlyZeroRowsAndColumnsTerminate) {
   EXPECT_EQ(zero.Update(Z), 0.0);
 }
 
-// Each tick moves every entry of J by N(0, 1e-4): ||dJ||_F ~ 7e-4 per tick, like a joint-space
-// speed of about 1 rad/s at 1 kHz for these unit-size Jacobians.
-TEST(SigmaEstimator, NeverBelowTheExactValueOnARandomWalk) {
-  std::mt19937 rng(9);
-  std::normal_distribution<double> g(0.0, 1e-4);
+// A near-singular 7×7 J whose every entry takes a N(0, step) random-walk step per tick, for
+// 10,000 ticks: the estimate stays within [exact - 1e-12, exact + 1e-8] at every tick.
+void ExpectExactOnRandomWalk(double step, int sweeps, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> g(0.0, step);
   const int n = 7;
   MatrixJ J = MatrixJ(RandomOrthogonal(n, &rng));
   J.col(3) *= 1e-3;  // near-singular
-  SigmaEstimator est(n, n, 1);
+  SigmaEstimator est(n, n, sweeps);
   est.Reset(J);
   for (int k = 0; k < 10000; ++k) {
     for (int r = 0; r < n; ++r)
@@ -98,25 +98,13 @@ TEST(SigmaEstimator, NeverBelowTheExactValueOnARandomWalk) {
   }
 }
 
-// Ten times faster change (||dJ||_F ~ 7e-3 per tick) needs a second sweep for the same accuracy;
-// sweeps per tick is a fixed setting (scenario key solver.estimator_sweeps).
-TEST(SigmaEstimator, TwoSweepsFollowAFasterRandomWalk) {
-  std::mt19937 rng(10);
-  std::normal_distribution<double> g(0.0, 1e-3);
-  const int n = 7;
-  MatrixJ J = MatrixJ(RandomOrthogonal(n, &rng));
-  J.col(3) *= 1e-3;
-  SigmaEstimator est(n, n, 2);
-  est.Reset(J);
-  for (int k = 0; k < 10000; ++k) {
-    for (int r = 0; r < n; ++r)
-      for (int c = 0; c < n; ++c) J(r, c) += g(rng);
-    const double exact = CalcExactSigmaMin(J);
-    const double estimate = est.Update(J);
-    ASSERT_GE(estimate, exact - 1e-12) << k;
-    ASSERT_LE(estimate, exact + 1e-8) << k;
-  }
-}
+// ||dJ||_F ~ 7e-4 per tick: like a joint-space speed of about 1 rad/s at 1 kHz for these
+// unit-size Jacobians. One sweep per tick suffices.
+TEST(SigmaEstimator, NeverBelowTheExactValueOnARandomWalk) { ExpectExactOnRandomWalk(1e-4, 1, 9); }
+
+// Ten times faster change needs a second sweep for the same accuracy; sweeps per tick is a
+// fixed setting (scenario key solver.estimator_sweeps).
+TEST(SigmaEstimator, TwoSweepsFollowAFasterRandomWalk) { ExpectExactOnRandomWalk(1e-3, 2, 10); }
 
 TEST(SigmaEstimator, MoreRowsThanColumnsAndFewerRows) {
   std::mt19937 rng(4);
