@@ -23,8 +23,10 @@ int main(int argc, char** argv) {
   app.add_option("--width", o.width, "image width (pixels)")->check(CLI::Range(16, 8192));
   app.add_option("--height", o.height, "image height (pixels)")->check(CLI::Range(16, 8192));
   app.add_option("--fps", o.fps, "frames per second of sim time")->check(CLI::Range(1, 1000));
-  app.add_option("--msaa", o.msaa, "multisamples per pixel (0: off; 4x costs ~2.4x in llvmpipe)")
-      ->check(CLI::Range(0, 16));
+  auto* msaa = app.add_option("--msaa", o.msaa,
+                               "multisamples per pixel (default: 4 offline, 0 live, where 4x "
+                               "would cost ~2.4x in llvmpipe and drop frames)")
+                    ->check(CLI::Range(0, 16));
   app.add_flag("--video", o.video, "also encode <out>/video.mp4 with ffmpeg (H.264 or MPEG-4)");
   app.add_option("--until", o.until, "live: stop at this sim time (s; default: scenario duration)");
   app.add_option("--idle-timeout", o.idle_timeout,
@@ -37,6 +39,7 @@ int main(int argc, char** argv) {
   app.add_flag("--quiet", o.quiet, "no progress lines");
   CLI11_PARSE(app, argc, argv);
   o.channel_prefix_set = prefix->count() > 0;
+  if (msaa->count() == 0) o.msaa = o.log_path.empty() ? 0 : 4;  // live: speed over smooth edges
 
   try {
     const augtask::RenderSummary summary = augtask::RunRender(o);
