@@ -98,8 +98,13 @@ print(f"jitter_smoke: loop miss rate {100 * rate:.3f}% (stalls {rep['loop']['mis
       f"own {rep['loop']['misses_own']}), baseline >= 1 ms rate {100 * base:.3f}%, "
       f"with render {100 * rep['loaded']['miss_rate']:.3f}%; load average "
       f"{rep['suite']['loadavg_begin']}")
-check(rate <= 3 * base + 0.01,
-      f"loop miss rate {100 * rate:.3f}% > 3 x baseline {100 * base:.3f}% + 1%")
+if os.environ.get("AUGTASK_SANITIZE", "OFF") in ("ON", "1", "TRUE"):
+    # ASan + UBSan slow the tick ~10x: the mechanism ran and its counts add up, but a timing
+    # bound would measure the sanitizers, not the loop.
+    print("jitter_smoke: sanitizer build: miss-rate bound not checked")
+else:
+    check(rate <= 3 * base + 0.01,
+          f"loop miss rate {100 * rate:.3f}% > 3 x baseline {100 * base:.3f}% + 1%")
 if errors:
     print("FAIL:\n  " + "\n  ".join(errors), file=sys.stderr)
     sys.exit(1)
