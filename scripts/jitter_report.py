@@ -388,6 +388,7 @@ def aggregate_baseline(dirs, prio, cpus):
         per_thread[f"cpu{cpu}"] = s
     combined_h = merge_hists(s["hist"] for s in per_thread.values())
     combined = stats(combined_h, max(s["max_us"] for s in per_thread.values()))
+    combined["ge_1ms_rate_95ci"] = wilson(combined["ge_1ms"], combined["samples"])
     per_slice = []
     for d in dirs:
         _, threads = read_cyclictest(d)
@@ -502,6 +503,7 @@ def aggregate_loop(dirs, case, prio, cpu_plant, cpu_controller):
         "engaged_ticks": engaged,
         "deadline_misses": misses,
         "miss_rate": rate(misses),
+        "miss_rate_95ci": wilson(misses, engaged),
         "misses_in_stall": in_stall,
         "misses_in_stall_rate": rate(in_stall),
         "misses_own": misses - in_stall,
@@ -537,6 +539,18 @@ def single_run_matches(p, wake, period):
         if v is None or round(v * 1e3) != reported:
             return False
     return True
+
+
+def wilson(k, n, z=1.96):
+    """95% Wilson score interval [lo, hi] of a rate k/n (None when n is 0): how far a measured
+    miss rate may be from the true one by chance alone."""
+    if not n:
+        return None
+    p = k / n
+    d = 1 + z * z / n
+    c = (p + z * z / (2 * n)) / d
+    h = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / d
+    return [max(0.0, c - h), min(1.0, c + h)]
 
 
 def ratio(a, b):
@@ -612,7 +626,9 @@ def markdown(rep):
     lines.append("")
     lines.append(f"`{suite.get('command', 'scripts/jitter')}`: {suite['slices']} slice(s) of "
                  f"{suite['slice_s']} s per case, interleaved; {suite.get('kernel', '')}, "
-                 f"{suite.get('nproc', '?')} CPUs; load average at start {suite.get('loadavg_begin')}"
+                 f"{suite.get('nproc', '?')} CPUs"
+                 + (f", commit {suite['commit']}" if suite.get("commit") else "")
+                 + f"; load average at start {suite.get('loadavg_begin')}"
                  f", at end {suite.get('loadavg_end')}."
                  + (" Plant and controller started under `chrt -f`/`taskset` "
                     "(`--rt-all-threads`): every thread real-time and pinned."
@@ -647,6 +663,9 @@ def markdown(rep):
         lines.append(f"| {name} | " + " | ".join(f(rep[c]) for c in cases) + " |")
     row("engaged ticks (on time + missed)", lambda c: str(c["engaged_ticks"]))
     row("deadline misses (rate)", lambda c: f"{c['deadline_misses']} ({pct(c['miss_rate'])})")
+    row("95% interval of the miss rate (if ticks were independent)",
+        lambda c: "–" if not c["miss_rate_95ci"] else
+        f"{pct(c['miss_rate_95ci'][0])} – {pct(c['miss_rate_95ci'][1])}")
     row("… in a stall (the machine's)",
         lambda c: f"{c['misses_in_stall']} ({pct(c['misses_in_stall_rate'])})")
     row("… the loop's own", lambda c: f"{c['misses_own']} ({pct(c['misses_own_rate'])})")
@@ -665,7 +684,8 @@ def markdown(rep):
                      f"{r['frames_dropped']} |")
     lines.append("")
     lines.append(f"Baseline ≥ 1 ms: {b['combined']['ge_1ms']} of {b['combined']['samples']} "
-                 f"wake-ups ({pct(b['combined']['ge_1ms_rate'])}); ≥ 0.5 ms: "
+                 f"wake-ups ({pct(b['combined']['ge_1ms_rate'])}, 95% interval "
+                 f"{' – '.join(pct(x) for x in b['combined']['ge_1ms_rate_95ci'] or [])}); ≥ 0.5 ms: "
                  f"{b['combined']['ge_half_period']} ({pct(b['combined']['ge_half_period_rate'])})"
                  f"; either CPU (sum of the threads' rates): {pct(b['either_cpu_ge_1ms_rate'])}.")
     lines.append("")
@@ -737,9 +757,11 @@ more than half a period (500 µs) late — a vCPU stall that the baseline also s
 latency; the rest are *the loop's own*. The method sees only stalls of the plant's CPU: a stall
 of the controller's CPU (1) or of the network path counts as the loop's own, so compare the
 loop's own rate with the baseline thread on CPU 1 as well. Round trips are only the on-time
-answers (the plant does not time late ones), so their tail stops short of 1 ms by
-construction; late commands and misses carry the rest. Cases run interleaved, slice by slice,
-so that a noisy neighbour (load average above) hurts all of them alike."""
+answers (the plant does not time late ones): they leave out exactly the answers that missed,
+and a round trip beyond 1 ms is one the plant still saw in time because it was stalled itself.
+Cases run interleaved, slice by slice, so that a noisy neighbour (load average, CPU busy and
+steal time above) hurts all of them alike; the per-slice rows show how much the rates move,
+and the 95% intervals assume independent ticks (misses cluster, so the real spread is wider)."""
 
 
 # ---------------------------------------------------------------------------------------------

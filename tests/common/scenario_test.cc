@@ -25,7 +25,7 @@ std::string Edited(const std::string& name, const std::string& from, const std::
   text.replace(at, from.size(), to);
   text = std::regex_replace(text, std::regex("\\.\\./models/"),
                             std::string(AUGTASK_SOURCE_DIR) + "/models/");
-  const std::string path = ::testing::TempDir() + name + ".yaml";
+  const std::string path = ::testing::TempDir() + "scenario_test_" + name + ".yaml";
   std::ofstream(path) << text;
   return path;
 }
@@ -91,7 +91,7 @@ TEST(ScenarioErrors, MissingFileAndDirectory) {
 }
 
 TEST(ScenarioErrors, BadYaml) {
-  const std::string path = ::testing::TempDir() + "bad.yaml";
+  const std::string path = ::testing::TempDir() + "scenario_test_bad.yaml";
   std::ofstream(path) << "name: [unclosed\n";
   ExpectError(path, {path, "YAML"});
 }

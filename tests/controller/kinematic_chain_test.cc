@@ -122,8 +122,11 @@ TEST(Planar2Model, LimitsComeFromTheUrdf) {
 
 // ---- Malformed input: each case throws a message naming the file and the cause. ----
 
+// A file of this test's own (ctest runs the tests of one binary in parallel processes).
 std::string WriteTemp(const std::string& name, const std::string& text) {
-  const std::string path = ::testing::TempDir() + name;
+  const std::string path = ::testing::TempDir() +
+                           ::testing::UnitTest::GetInstance()->current_test_info()->name() +
+                           "_" + name;
   std::ofstream(path) << text;
   return path;
 }
