@@ -16,7 +16,7 @@ namespace augtask {
 struct ProcessFlags {
   std::string scenario_path, url, prefix, summary_json, histograms_csv;
   double duration = -1.0;
-  bool forever = false, quiet = false, no_mlock = false;
+  bool forever = false, quiet = false, no_mlock = false, pm_qos = false;
   int rt_priority = 80;
   int cpu = -1;
 
@@ -34,6 +34,8 @@ struct ProcessFlags {
     app.add_option("--cpu", cpu,
                    "CPU to pin to, -1 for none (default " + std::to_string(default_cpu) + ")");
     app.add_flag("--no-mlock", no_mlock, "do not lock memory");
+    app.add_flag("--pm-qos", pm_qos,
+                 "hold /dev/cpu_dma_latency at 0 (no deep idle states: faster wake-ups)");
     app.add_flag("--quiet", quiet, "print errors only");
   }
 
@@ -54,7 +56,7 @@ struct ProcessFlags {
   double Duration(const Scenario& s) const {
     return forever ? 0.0 : (duration > 0 ? duration : s.duration);
   }
-  RtSettings Rt() const { return {!no_mlock, rt_priority, cpu}; }
+  RtSettings Rt() const { return {!no_mlock, rt_priority, cpu, pm_qos}; }
 };
 
 }  // namespace augtask

@@ -2,7 +2,11 @@
 
 #include <pthread.h>
 #include <sched.h>
+#include <fcntl.h>
 #include <sys/mman.h>
+#include <unistd.h>
+
+#include <cstdint>
 
 #include <cerrno>
 #include <cstring>
@@ -33,8 +37,21 @@ RtResult SetCpuAffinity(int cpu) {
   return {false, "CPU " + std::to_string(cpu) + " refused: " + std::strerror(err)};
 }
 
+RtResult HoldCpuDmaLatencyZero(int* fd) {
+  *fd = open("/dev/cpu_dma_latency", O_WRONLY | O_CLOEXEC);
+  if (*fd < 0) return {false, std::string("PM QoS refused: ") + std::strerror(errno)};
+  const int32_t zero = 0;
+  if (write(*fd, &zero, sizeof zero) != static_cast<ssize_t>(sizeof zero)) {
+    const std::string why = std::strerror(errno);
+    close(*fd);
+    *fd = -1;
+    return {false, "PM QoS refused: " + why};
+  }
+  return {true, "PM QoS cpu_dma_latency 0 ok"};
+}
+
 std::string RtReport::Summary() const {
-  return mlock.message + "; " + fifo.message + "; " + affinity.message;
+  return mlock.message + "; " + fifo.message + "; " + affinity.message + "; " + pm_qos.message;
 }
 
 RtReport ApplyRtSettings(const RtSettings& s) {
@@ -42,6 +59,7 @@ RtReport ApplyRtSettings(const RtSettings& s) {
   r.mlock = s.mlock ? LockMemory() : RtResult{false, "mlockall off"};
   r.fifo = SetFifoPriority(s.fifo_priority);
   r.affinity = SetCpuAffinity(s.cpu);
+  r.pm_qos = s.pm_qos ? HoldCpuDmaLatencyZero(&r.pm_qos_fd) : RtResult{false, "PM QoS off"};
   return r;
 }
 

@@ -17,15 +17,21 @@ RtResult SetFifoPriority(int priority);
 /// Pins the calling thread to `cpu` (0-based); cpu < 0 leaves it free.
 RtResult SetCpuAffinity(int cpu);
 
+/// Holds /dev/cpu_dma_latency at 0 µs for the life of the process (no deep CPU idle states:
+/// faster wake-ups, more power). Returns the open descriptor in `fd` (keep it open).
+RtResult HoldCpuDmaLatencyZero(int* fd);
+
 /// Real-time settings of one process, and what took effect.
 struct RtSettings {
   bool mlock = true;
   int fifo_priority = 80;  ///< 0: stay SCHED_OTHER
   int cpu = -1;            ///< -1: no pinning
+  bool pm_qos = false;     ///< hold /dev/cpu_dma_latency at 0 (see HoldCpuDmaLatencyZero)
 };
 struct RtReport {
-  RtResult mlock, fifo, affinity;
-  /// One line for the log, e.g. "mlockall ok; SCHED_FIFO 80 ok; CPU 0 ok".
+  RtResult mlock, fifo, affinity, pm_qos;
+  int pm_qos_fd = -1;
+  /// One line for the log, e.g. "mlockall ok; SCHED_FIFO 80 ok; CPU 0 ok; PM QoS off".
   std::string Summary() const;
 };
 

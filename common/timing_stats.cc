@@ -9,7 +9,10 @@ namespace augtask {
 
 int64_t LatencyHistogram::PercentileNs(double p) const {
   if (count_ == 0) return 0;
-  const int64_t need = static_cast<int64_t>(std::ceil(p * static_cast<double>(count_)));
+  // Rank ceil(p · count), in integers where p is a whole number of parts per million (exact
+  // for the percentiles we report; the double product can be one rank off, e.g. 0.07 · 100).
+  const int64_t ppm = std::llround(p * 1e6);
+  const int64_t need = (ppm * count_ + 999999) / 1000000;
   int64_t seen = 0;
   for (int i = 0; i < kBins; ++i) {
     seen += bins_[i];

@@ -47,6 +47,7 @@ class ControllerNode {
   }
 
   int Run(const RtReport& rt) {
+    rt_ = rt;
     if (!o_.quiet) std::printf("augtask-controller: real-time set-up: %s\n", rt.Summary().c_str());
     if (!o_.quiet) {
       std::printf("augtask-controller: %s, %d joints, %d task rows, LCM %s, channels %s*; "
@@ -277,7 +278,7 @@ class ControllerNode {
         !WriteHistogramsCsv(o_.histograms_csv, {{"compute", &compute_}})) {
       std::fprintf(stderr, "augtask-controller: cannot write %s\n", o_.histograms_csv.c_str());
     }
-    char text[2048];
+    char text[3072];
     std::snprintf(
         text, sizeof text,
         "{\"scenario\": \"%s\", \"finished\": %s, \"ticks\": %" PRId64
@@ -288,12 +289,14 @@ class ControllerNode {
         ", \"states_skipped\": %" PRId64 ", \"seq_gaps\": %" PRId64
         ", \"initialisations\": %" PRId64 ", \"plant_losses\": %" PRId64
         ", \"compute_p50_ns\": %" PRId64 ", \"compute_p99_ns\": %" PRId64
-        ", \"compute_p999_ns\": %" PRId64 ", \"compute_max_ns\": %" PRId64 "}",
+        ", \"compute_p999_ns\": %" PRId64 ", \"compute_max_ns\": %" PRId64
+        ", \"mlock_ok\": %d, \"fifo_ok\": %d, \"affinity_ok\": %d, \"rt_setup\": \"%s\"}",
         s_.name.c_str(), done_ ? "true" : "false", ticks_, max_e_pos_, max_e_rot_, max_e_c_,
         failed_ticks_, states_rejected_, states_wrong_session_, states_bad_seq_,
         states_out_of_limits_, states_skipped_, seq_gaps_, initialisations_,
         plant_losses_, compute_.PercentileNs(0.5), compute_.PercentileNs(0.99),
-        compute_.PercentileNs(0.999), compute_.max_ns());
+        compute_.PercentileNs(0.999), compute_.max_ns(), rt_.mlock.ok ? 1 : 0,
+        rt_.fifo.ok ? 1 : 0, rt_.affinity.ok ? 1 : 0, rt_.Summary().c_str());
     if (!o_.quiet) {
       std::printf(
           "augtask-controller: %s %s\n"
@@ -352,6 +355,7 @@ class ControllerNode {
   double max_e_pos_ = 0.0, max_e_rot_ = 0.0, max_e_c_ = 0.0;
   LatencyHistogram compute_;
   std::vector<RunRecord> records_;
+  RtReport rt_;
 };
 
 }  // namespace
