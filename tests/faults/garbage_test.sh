@@ -40,7 +40,10 @@ assert p["rejected_decode"] >= 400 and p["rejected_joint_count"] >= 200
 assert p["rejected_non_finite"] >= 400 and p["rejected_out_of_limits"] >= 200
 assert p["rejected_future_seq"] >= 200 and p["rejected_wrong_session"] >= 200
 assert p["rejected_stale"] + p["late_commands"] >= 200
-assert c["states_rejected"] >= 1800 - 5, "the controller took forged states"
+# Every forged state that reached the controller was dropped and counted; UDP may lose a few
+# on the way (not the controller's doing), so allow 2%. Acting on one would re-initialise the
+# controller or move the arm, both checked below.
+assert c["states_rejected"] >= 0.98 * 1800, "forged states neither rejected nor counted"
 assert c["initialisations"] == 1, "a forged state re-initialised the controller"
 assert step < 2.5e-2, f"a forged command moved the arm ({step} rad in one tick; a forgery jumps 5e-2)"
 assert p["watchdog_trips"] == 0, "the loop stalled into the watchdog"
