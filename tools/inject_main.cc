@@ -56,6 +56,9 @@ int main(int argc, char** argv) {
   app.add_option("--count", count, "messages to send");
   app.add_option("--rate", rate, "messages per second");
   app.add_option("--joints", joints, "the robot's joint count");
+  std::string sent_csv;
+  app.add_option("--sent-csv", sent_csv,
+                 "append the positions of every forged command sent to this CSV (one row each)");
   CLI11_PARSE(app, argc, argv);
 
   augtask::LcmBus bus(url);
@@ -70,11 +73,16 @@ int main(int argc, char** argv) {
     return 1;
   }
 
+  FILE* sent = sent_csv.empty() ? nullptr : std::fopen(sent_csv.c_str(), "a");
+  if (!sent_csv.empty() && !sent) {
+    std::fprintf(stderr, "augtask-inject: cannot write %s\n", sent_csv.c_str());
+    return 1;
+  }
   std::mt19937 rng(12345);
   std::vector<uint8_t> buf(augtask::kMaxMessageBytes);
   const int64_t period_ns = static_cast<int64_t>(1e9 / rate);
   int64_t next = augtask::MonotonicNs();
-  int sent = 0;
+  int sent_count = 0;
   for (int i = 0; i < count; ++i) {
     bus.Drain();  // keep the sniffed seq fresh
     int size = 0;
@@ -104,6 +112,10 @@ int main(int argc, char** argv) {
       if (kind == "stranger") c.session_id = st.session_id ^ 0x5a5a5a5a5a5aLL;
       size = c.getEncodedSize();
       c.encode(buf.data(), 0, size);
+      if (sent) {
+        for (int j = 0; j < joints; ++j) std::fprintf(sent, j ? ",%.17g" : "%.17g", c.position[j]);
+        std::fprintf(sent, "\n");
+      }
     } else {
       augtask_msgs::joint_state_t s = sniffed.state;
       for (int j = 0; j < joints; ++j) s.position[j] += 0.05;
@@ -117,11 +129,12 @@ int main(int argc, char** argv) {
       size = s.getEncodedSize();
       s.encode(buf.data(), 0, size);
     }
-    if (lcm_publish(bus.get(), channel.c_str(), buf.data(), static_cast<unsigned>(size)) == 0) ++sent;
+    if (lcm_publish(bus.get(), channel.c_str(), buf.data(), static_cast<unsigned>(size)) == 0) ++sent_count;
     next += period_ns;
     while (augtask::MonotonicNs() < next) {
     }
   }
-  std::printf("augtask-inject: %s on %s: sent %d\n", kind.c_str(), channel.c_str(), sent);
+  if (sent) std::fclose(sent);
+  std::printf("augtask-inject: %s on %s: sent %d\n", kind.c_str(), channel.c_str(), sent_count);
   return 0;
 }

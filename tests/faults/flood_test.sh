@@ -9,7 +9,8 @@ start_logger "$url"
 start_plant "$scenario" "$url" 7.5
 start_controller "$scenario" "$url"
 sleep 3.2
-"$INJECT" --lcm-url "$url" --target command --kind stranger --count 40000 --rate 20000 --joints 7 > "$work/inject.log"
+"$INJECT" --lcm-url "$url" --target command --kind stranger --count 40000 --rate 20000 --joints 7 \
+  --sent-csv "$work/forged.csv" > "$work/inject.log"
 wait $plant || fail "plant exited non-zero"
 kill -INT $controller; wait $controller || fail "controller exited non-zero"
 stop_logger
@@ -31,8 +32,8 @@ assert p["rejected_wrong_session"] >= 0.9 * 40000, "stranger commands not seen o
 assert p["watchdog_trips"] == 0
 assert (1 - flood_share) <= 2 * (1 - quiet_share) + 0.01, "the flood cost deadlines"
 sys.path.insert(0, sys.argv[2])
-from states import plant_states, steps_per_tick
-step = max(s for _, s in steps_per_tick(plant_states(f"{w}/states.csv", session=p["session_id"])))
-print(f"largest joint step per tick {step:.2e} rad")
-assert step < 2.5e-2, "a stranger's command moved the arm (a forged command jumps 5e-2)"
+from states import plant_states, applied_forgeries
+hits, forged = applied_forgeries(plant_states(f"{w}/states.csv", session=p["session_id"]), f"{w}/forged.csv")
+print(f"plant states at a stranger's command position: {hits} (stranger commands: {forged})")
+assert hits == 0, "a stranger's command was applied"
 PY

@@ -11,7 +11,8 @@ sleep 1
 kinds=(random other-type wrong-joints nan inf out-of-limits future-seq stale-seq stranger)
 for target in command state; do
   for k in "${kinds[@]}"; do
-    "$INJECT" --lcm-url "$url" --target $target --kind $k --count 200 --rate 1000 --joints 7 > /dev/null
+    "$INJECT" --lcm-url "$url" --target $target --kind $k --count 200 --rate 1000 --joints 7 \
+      --sent-csv "$work/forged.csv" > /dev/null
   done
 done
 wait $plant || fail "plant exited non-zero"
@@ -23,10 +24,11 @@ import csv, json, sys
 w = sys.argv[1]
 p = json.load(open(f"{w}/plant.json")); c = json.load(open(f"{w}/controller.json"))
 sys.path.insert(0, sys.argv[2])
-from states import plant_states, steps_per_tick
+from states import plant_states, steps_per_tick, applied_forgeries
 rows = plant_states(f"{w}/states.csv", session=p["session_id"])
 assert len(rows) >= 8000, f"only {len(rows)} of the plant's states found in the log"
 step = max(s for _, s in steps_per_tick(rows))
+hits, forged = applied_forgeries(rows, f"{w}/forged.csv")
 engaged = p["ticks_on_time"] + p["deadline_misses"]
 print(f"plant rejected: decode {p['rejected_decode']} (random + other type: 400 sent), joint count "
       f"{p['rejected_joint_count']} (200), non-finite {p['rejected_non_finite']} (400), out of limits "
@@ -34,7 +36,8 @@ print(f"plant rejected: decode {p['rejected_decode']} (random + other type: 400 
       f"{p['rejected_stale']} + late {p['late_commands']} (200), wrong session {p['rejected_wrong_session']} (200)")
 print(f"controller rejected states: {c['states_rejected']} (1800 sent: wrong session {c['states_wrong_session']}, "
       f"bad seq {c['states_bad_seq']}, out of limits {c['states_out_of_limits']}); initialisations {c['initialisations']}")
-print(f"largest joint step per tick {step:.2e} rad (an applied forgery would be 5e-2); on time "
+print(f"plant states at a forged command's position: {hits} of {len(rows)} (forged commands: {forged}); "
+      f"largest joint step per tick {step:.2e} rad (information); on time "
       f"{100 * p['ticks_on_time'] / max(engaged, 1):.2f}%, watchdog trips {p['watchdog_trips']}")
 assert p["rejected_decode"] >= 400 and p["rejected_joint_count"] >= 200
 assert p["rejected_non_finite"] >= 400 and p["rejected_out_of_limits"] >= 200
@@ -45,7 +48,8 @@ assert p["rejected_stale"] + p["late_commands"] >= 200
 # controller or move the arm, both checked below.
 assert c["states_rejected"] >= 0.98 * 1800, "forged states neither rejected nor counted"
 assert c["initialisations"] == 1, "a forged state re-initialised the controller"
-assert step < 2.5e-2, f"a forged command moved the arm ({step} rad in one tick; a forgery jumps 5e-2)"
+assert forged >= 1400, "the injector did not record its forged commands"
+assert hits == 0, f"{hits} plant states are at a forged command's position: it was applied"
 assert p["watchdog_trips"] == 0, "the loop stalled into the watchdog"
 assert p["ticks_on_time"] / max(engaged, 1) >= 0.95, "deadlines not kept"
 PY

@@ -30,3 +30,19 @@ def steps_per_tick(rows):
         d = b["seq"] - a["seq"]
         out.append((b["seq"], max(abs(x - y) for x, y in zip(a["q"], b["q"])) / d))
     return out
+
+
+def applied_forgeries(rows, sent_csv, tol=1e-9):
+    """How many plant states sit exactly at the position of a forged command (ideal servo: a
+    state equals an applied command's target). Compared joint by joint within tol."""
+    forged = [[float(x) for x in line.split(",")] for line in open(sent_csv) if line.strip()]
+    keyed = {}
+    for f in forged:
+        keyed.setdefault(round(f[0], 6), []).append(f)
+    hits = 0
+    for r in rows:
+        for f in keyed.get(round(r["q"][0], 6), []):
+            if all(abs(a - b) <= tol for a, b in zip(r["q"], f)):
+                hits += 1
+                break
+    return hits, len(forged)
