@@ -258,6 +258,7 @@ void RenderLive(const std::string& url, const std::string& state_channel,
   const auto until_utime = static_cast<int64_t>(1e6 * (until - 0.5 * job->scenario.solver.period));
   const auto started = Clock::now();
   auto last_state_wall = started;
+  bool clock_started = false;
   if (!options.quiet) {
     std::fprintf(stderr, "augtask-render: listening on %s channel %s (until t = %.3f s)\n",
                  url.c_str(), state_channel.c_str(), until);
@@ -282,10 +283,17 @@ void RenderLive(const std::string& url, const std::string& state_channel,
     last_state_wall = Clock::now();
     for (const StateSample& s : inbox.states()) job->NoteState(s);
     const StateSample& newest = inbox.states().back();
-    // Render only the newest due slot; the older due slots are dropped and counted.
-    const FrameClock::Slots slots = job->clock.Advance(newest.utime_sim);
-    if (slots.count() > 0) {
-      job->summary.frames_dropped += slots.count() - 1;
+    // Start the clock at the oldest state of the first batch (the slot count of the summary
+    // starts there too), then render only the newest due slot; older due slots are dropped and
+    // counted, so that written + dropped = slots.
+    int64_t due = 0;
+    if (!clock_started) {
+      due += job->clock.Advance(inbox.states().front().utime_sim).count();
+      clock_started = true;
+    }
+    due += job->clock.Advance(newest.utime_sim).count();
+    if (due > 0) {
+      job->summary.frames_dropped += due - 1;
       job->RenderFrame(newest);
       job->progress.Print("augtask-render: t = %.2f s, frames written %ld, dropped %ld\n",
                           job->summary.t_last, job->output.frames_written(),
