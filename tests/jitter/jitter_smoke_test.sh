@@ -54,7 +54,10 @@ for case in ("loop", "loaded"):
             check(c.get(part, {}).get(f) is not None, f"{case}.{part}.{f} is not null")
     for f in loop_keys:
         check(f in c, f"{case}.{f}")
-    check(c.get("rt_effective", {}).get("ok") is True, f"{case}: rt settings did not take effect")
+    # Under ASan the processes cannot mlockall (terabytes of shadow memory): not required there.
+    sanitized = os.environ.get("AUGTASK_SANITIZE", "OFF") in ("ON", "1", "TRUE")
+    check(sanitized or c.get("rt_effective", {}).get("ok") is True,
+          f"{case}: rt settings did not take effect")
 check(rep["baseline"]["rt_effective"]["ok"] is True, "baseline: rt settings did not take effect")
 check(rep.get("loaded", {}).get("render") is not None, "loaded.render")
 for k in ("loop_miss_rate_over_baseline_ge_1ms_rate", "loaded_over_unloaded_miss_rate"):
