@@ -40,9 +40,11 @@ print(f"plant states at a forged command's position: {hits} of {len(rows)} (forg
       f"largest joint step per tick {step:.2e} rad (information); on time "
       f"{100 * p['ticks_on_time'] / max(engaged, 1):.2f}%, watchdog trips {p['watchdog_trips']}")
 assert p["rejected_decode"] >= 400 and p["rejected_joint_count"] >= 200
-assert p["rejected_non_finite"] >= 400 and p["rejected_out_of_limits"] >= 200
-assert p["rejected_future_seq"] >= 200 and p["rejected_wrong_session"] >= 200
-assert p["rejected_stale"] + p["late_commands"] >= 200
+assert p["rejected_non_finite"] >= 400 and p["rejected_future_seq"] >= 200
+assert p["rejected_wrong_session"] >= 200
+# A forged out-of-limits command whose sniffed seq aged meanwhile is rejected as stale first:
+# every one of these 400 must be dropped, under one reason or the other.
+assert p["rejected_out_of_limits"] + p["rejected_stale"] + p["late_commands"] >= 400
 # Every forged state that reached the controller was dropped and counted; UDP may lose a few
 # on the way (not the controller's doing), so allow 2%. Acting on one would re-initialise the
 # controller or move the arm, both checked below.
