@@ -17,7 +17,7 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"realtime", "lockstep"}));
   app.add_option("--servo", servo, "joint servo: ideal or pd (default: the scenario's)")
       ->check(CLI::IsMember({"ideal", "pd"}));
-  app.add_option("--watchdog", watchdog, "seconds without a valid command before holding");
+  app.add_option("--watchdog", watchdog, "seconds of plant time (periods) without a valid command before holding");
   app.add_option("--lockstep-timeout", timeout, "seconds to wait for each command (lockstep)");
   CLI11_PARSE(app, argc, argv);
 

@@ -37,7 +37,8 @@ class PlantNode {
         bus_(o.lcm_url),
         chain_(KinematicChain::FromUrdfFile(s.urdf_path, s.base_link, s.tip_link)),
         n_(chain_.num_joints()),
-        period_ns_(static_cast<int64_t>(std::llround(s.solver.period * 1e9))) {
+        period_ns_(static_cast<int64_t>(std::llround(s.solver.period * 1e9))),
+        watchdog_ticks_(std::max<int64_t>(1, std::llround(o.watchdog / s.solver.period))) {
     model_ = LoadMujocoModel(s.urdf_path);
     data_ = MakeMujocoData(model_.get());
     const std::vector<int> qpos = JointQposAddresses(model_.get(), chain_.joint_names(), s.urdf_path);
@@ -80,7 +81,7 @@ class PlantNode {
     int64_t next_ns = MonotonicNs();
     int64_t last_wake_ns = next_ns;
     int64_t last_status_ns = next_ns;
-    last_valid_cmd_ns_ = next_ns;  // the watchdog starts at launch
+    last_valid_cmd_seq_ = 0;  // the watchdog starts at launch
     for (seq_ = 0; !g_stop; ++seq_) {
       // Publish state k (seq_), then wait for the command answering it.
       PublishState();
@@ -147,7 +148,6 @@ class PlantNode {
       return;
     }
     newest_ = incoming_;
-    newest_arrival_ns_ = now;
     have_newest_ = true;
     if (newest_.seq_answered == seq_) {
       rtt_.Add(now - state_publish_ns_);
@@ -155,11 +155,17 @@ class PlantNode {
     }
   }
 
+  // Handles commands as they arrive until the deadline. Woken past it (the plant itself was
+  // late or stalled), it still takes what is already in the socket: a command that arrived
+  // while the plant was not running is not the controller's miss.
   void WaitUntil(int64_t deadline_ns) noexcept {
     const int fd = lcm_get_fileno(bus_.get());
-    for (;;) {
+    for (bool polled = false;; polled = true) {
       const int64_t remaining = deadline_ns - MonotonicNs();
-      if (remaining <= 0) return;
+      if (remaining <= 0) {
+        if (!polled) bus_.Drain();
+        return;
+      }
       const timespec ts{static_cast<time_t>(remaining / 1000000000),
                         static_cast<long>(remaining % 1000000000)};
       pollfd p{fd, POLLIN, 0};
@@ -184,7 +190,6 @@ class PlantNode {
   }
 
   void ApplyNewestCommand() noexcept {
-    const int64_t now = MonotonicNs();
     const bool on_time = answered_;
     if (have_newest_) {
       const bool was_engaged = engaged_;
@@ -192,7 +197,7 @@ class PlantNode {
       if (newest_.hold) servo_->Hold();
       newest_applied_seq_ = newest_.seq_answered;
       have_newest_ = false;
-      last_valid_cmd_ns_ = newest_arrival_ns_;  // the watchdog counts from its arrival
+      last_valid_cmd_seq_ = newest_.seq_answered;  // == seq_ when it arrived (CheckCommand)
       engaged_ = true;
       if (holding_) {
         holding_ = false;
@@ -211,16 +216,19 @@ class PlantNode {
         if (stalled_now_ || stalled_) ++misses_in_stall_;
       }
     }
-    // Watchdog (realtime; lockstep waits for every command instead): no valid command for
-    // too long -> hold position (brakes).
-    if (o_.timing == TimingMode::kRealtime && !holding_ && now - last_valid_cmd_ns_ > static_cast<int64_t>(o_.watchdog * 1e9)) {
+    // Watchdog (realtime; lockstep waits for every command instead): no valid command answering
+    // any of the last watchdog_ticks_ states -> hold position (brakes). Counted in the plant's
+    // own periods, i.e. simulated time: a stall of the plant process itself (the arm does not
+    // move while it lasts) is not blamed on the controller.
+    if (o_.timing == TimingMode::kRealtime && !holding_ && seq_ - last_valid_cmd_seq_ >= watchdog_ticks_) {
       servo_->Hold();
       holding_ = true;
       if (engaged_) {
         ++watchdog_trips_;
         if (!o_.quiet) {
-          std::printf("augtask-plant: watchdog: no valid command for %.0f ms, holding at seq %" PRId64 "\n",
-                      o_.watchdog * 1e3, seq_);
+          std::printf("augtask-plant: watchdog: no valid command for %.0f ms (%" PRId64
+                      " ticks), holding at seq %" PRId64 "\n",
+                      o_.watchdog * 1e3, watchdog_ticks_, seq_);
           std::fflush(stdout);
         }
       }
@@ -327,6 +335,7 @@ class PlantNode {
   KinematicChain chain_;
   int n_;
   int64_t period_ns_;
+  int64_t watchdog_ticks_;  ///< watchdog / period, at least 1
   MjModelPtr model_;
   MjDataPtr data_;
   std::unique_ptr<JointServo> servo_;
@@ -337,8 +346,7 @@ class PlantNode {
   int64_t seq_ = 0;
   int64_t newest_applied_seq_ = -1;
   int64_t state_publish_ns_ = 0;
-  int64_t last_valid_cmd_ns_ = 0;
-  int64_t newest_arrival_ns_ = 0;
+  int64_t last_valid_cmd_seq_ = 0;  ///< the state the last applied valid command answered
   bool answered_ = false;
   bool have_newest_ = false;
   bool engaged_ = false;

@@ -13,7 +13,7 @@ struct PlantOptions {
   std::string lcm_url;
   std::string channel_prefix;
   double duration = 0.0;   ///< s of sim time to run; <= 0: until SIGINT/SIGTERM
-  double watchdog = 0.05;  ///< s without a valid command before holding
+  double watchdog = 0.05;  ///< s of plant time (ticks x period) without a valid command before holding
   double lockstep_timeout = 2.0;  ///< s to wait for each command in lockstep (10× for the first)
   std::string summary_json;       ///< write the final counters here as JSON (optional)
   std::string histograms_csv;     ///< write the period, wake-up and round-trip histograms here
@@ -25,8 +25,9 @@ struct PlantOptions {
 /// deadlines in realtime; after the answering command in lockstep) it applies the newest valid
 /// command, steps MuJoCo by one period and publishes joint_state_t; plant_status_t at 1 Hz.
 /// A command for state k not received before tick k+1 is a deadline miss (the last target is
-/// held); after `watchdog` s without a valid command the arm holds its position and the state
-/// says so; a fresh command resumes it (targets are rate-limited, so no jump).
+/// held); once watchdog / period states in a row went without a valid answer (plant time, so a
+/// stall of the plant itself is not blamed on the controller) the arm holds its position and
+/// the state says so; a fresh command resumes it (targets are rate-limited, so no jump).
 /// Commands must echo this run's random session id (a stranger's commands are rejected).
 /// @return the process exit code: 0 done, 1 set-up error, 2 lockstep timeout.
 int RunPlant(const Scenario& scenario, const PlantOptions& options);

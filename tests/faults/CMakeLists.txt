@@ -12,3 +12,4 @@ augtask_fault_test(fault_controller_killed_10_times controller_restarts_test.sh 
 augtask_fault_test(fault_plant_killed_and_restarted plant_restart_test.sh 7744)
 augtask_fault_test(fault_bad_files bad_files_test.sh 7745)
 augtask_fault_test(fault_disk_full_or_read_only resources_test.sh 7746)
+augtask_fault_test(fault_process_stopped stall_test.sh 7747)

@@ -24,24 +24,27 @@ p = json.load(open(f"{w}/plant.json"))
 sys.path.insert(0, sys.argv[2])
 from states import plant_states, steps_per_tick
 rows = plant_states(f"{w}/states.csv", session=p["session_id"])
-cmd_wall = sorted(int(r["utime_wall"]) for r in csv.DictReader(open(f"{w}/commands.csv")))
+cmds = sorted((int(r["utime_wall"]), int(r["seq_answered"])) for r in csv.DictReader(open(f"{w}/commands.csv")))
+cmd_wall = [t for t, _ in cmds]
 step_at = dict(steps_per_tick(rows))
 import bisect
-onsets, drift, resume = [], 0.0, []
+onsets, onset_ticks, drift, resume = [], [], 0.0, []
 for a, b in zip(rows, rows[1:]):
     if b["holding"] and not a["holding"]:
-        last = cmd_wall[bisect.bisect_left(cmd_wall, b["wall"]) - 1]
-        onsets.append((b["wall"] - last) / 1e3)
+        i = bisect.bisect_left(cmd_wall, b["wall"])  # commands sent before the first holding state
+        onsets.append((b["wall"] - cmd_wall[i - 1]) / 1e3)
+        onset_ticks.append(b["seq"] - max(s for _, s in cmds[:i]))
     if a["holding"] and not b["holding"]:  # released: the next 20 ticks must start smoothly
         resume.append(max(step_at.get(s, 0.0) for s in range(b["seq"], b["seq"] + 20)))
     if a["holding"] and b["holding"]:
         drift = max(drift, step_at[b["seq"]])
 steps = list(step_at.values())
 print(f"controller restarts: {p['watchdog_trips']} watchdog holds, onset after the last command "
-      f"max {max(onsets):.1f} ms; largest joint step in the 20 ticks after each resume {max(resume):.2e} rad "
+      f"max {max(onset_ticks)} states ({max(onsets):.1f} ms); largest joint step in the 20 ticks after each resume {max(resume):.2e} rad "
       f"(largest anywhere {max(steps):.2e}); drift per tick while holding {drift:.1e} rad")
 assert p["watchdog_trips"] == 10, f"{p['watchdog_trips']} holds for 10 kills"
-assert max(onsets) <= 50 + 1 + 2, "hold later than the watchdog time + one tick"
+# The watchdog counts the plant's own periods (a stall of the plant is not the controller's).
+assert max(onset_ticks) <= 50 + 1, "hold later than watchdog / period + 1 states"
 assert drift <= 1e-9, "joints moved while braked"
 assert len(resume) >= 10, "the arm did not resume after every restart"
 assert max(resume) <= 2e-3, "a joint jumped on resume (> 2 rad/s in the first 20 ticks)"

@@ -6,15 +6,13 @@ source "$(dirname "$0")/lib.sh"
 scenario=$SRC/scenarios/puma7_kinematic.yaml
 url=$(url_for "$1")
 start_logger "$url"
+start_stall_probe
 start_plant "$scenario" "$url" 7.5
 start_controller "$scenario" "$url"
 sleep 3.2
 "$INJECT" --lcm-url "$url" --target command --kind stranger --count 40000 --rate 20000 --joints 7 \
   --sent-csv "$work/forged.csv" > "$work/inject.log"
-wait $plant || fail "plant exited non-zero"
-kill -INT $controller; wait $controller || fail "controller exited non-zero"
-stop_logger
-to_csv "$scenario"
+finish_run "$scenario"
 $PY - "$work" "$(dirname "$0")" <<'PY'
 import csv, json, sys
 w = sys.argv[1]
@@ -29,7 +27,12 @@ print(f"flood: {rejected} stranger commands rejected in the flood window (40000 
       f"on time without flood {100*quiet_share:.2f}% ({quiet_miss} misses), with flood "
       f"{100*flood_share:.2f}% ({flood_miss} misses); watchdog trips {p['watchdog_trips']}")
 assert p["rejected_wrong_session"] >= 0.9 * 40000, "stranger commands not seen or not rejected"
-assert p["watchdog_trips"] == 0
+sys.path.insert(0, sys.argv[2] + "/../processes")
+from stalls import machine_stalls, stalls_on, describe
+stalls = machine_stalls(f"{w}/stalls.hist")
+print(describe(stalls))
+# A trip is the flood's fault unless the machine itself stopped the controller's CPU as long.
+assert p["watchdog_trips"] <= stalls_on(stalls, 1), "the flood stalled the loop into the watchdog"
 assert (1 - flood_share) <= 2 * (1 - quiet_share) + 0.01, "the flood cost deadlines"
 sys.path.insert(0, sys.argv[2])
 from states import plant_states, applied_forgeries

@@ -5,6 +5,7 @@ source "$(dirname "$0")/lib.sh"
 scenario=$SRC/scenarios/puma7_kinematic.yaml
 url=$(url_for "$1")
 start_logger "$url"
+start_stall_probe
 start_plant "$scenario" "$url" 9
 start_controller "$scenario" "$url"
 sleep 1
@@ -15,16 +16,16 @@ for target in command state; do
       --sent-csv "$work/forged.csv" > /dev/null
   done
 done
-wait $plant || fail "plant exited non-zero"
-kill -INT $controller; wait $controller || fail "controller exited non-zero"
-stop_logger
-to_csv "$scenario"
+finish_run "$scenario"
 $PY - "$work" "$(dirname "$0")" <<'PY'
 import csv, json, sys
 w = sys.argv[1]
 p = json.load(open(f"{w}/plant.json")); c = json.load(open(f"{w}/controller.json"))
 sys.path.insert(0, sys.argv[2])
 from states import plant_states, steps_per_tick, applied_forgeries
+sys.path.insert(0, sys.argv[2] + "/../processes")
+from stalls import machine_stalls, stalls_on, describe
+stalls = machine_stalls(f"{w}/stalls.hist")
 rows = plant_states(f"{w}/states.csv", session=p["session_id"])
 assert len(rows) >= 8000, f"only {len(rows)} of the plant's states found in the log"
 step = max(s for _, s in steps_per_tick(rows))
@@ -39,6 +40,7 @@ print(f"controller rejected states: {c['states_rejected']} (1800 sent: wrong ses
 print(f"plant states at a forged command's position: {hits} of {len(rows)} (forged commands: {forged}); "
       f"largest joint step per tick {step:.2e} rad (information); on time "
       f"{100 * p['ticks_on_time'] / max(engaged, 1):.2f}%, watchdog trips {p['watchdog_trips']}")
+print(describe(stalls))
 assert p["rejected_decode"] >= 400 and p["rejected_joint_count"] >= 200
 assert p["rejected_non_finite"] >= 400 and p["rejected_future_seq"] >= 200
 assert p["rejected_wrong_session"] >= 200
@@ -52,6 +54,7 @@ assert c["states_rejected"] >= 0.98 * 1800, "forged states neither rejected nor 
 assert c["initialisations"] == 1, "a forged state re-initialised the controller"
 assert forged >= 1400, "the injector did not record its forged commands"
 assert hits == 0, f"{hits} plant states are at a forged command's position: it was applied"
-assert p["watchdog_trips"] == 0, "the loop stalled into the watchdog"
+# A trip is the loop's fault unless the machine itself stopped the controller's CPU (cpu1) as long.
+assert p["watchdog_trips"] <= stalls_on(stalls, 1), "the loop stalled into the watchdog"
 assert p["ticks_on_time"] / max(engaged, 1) >= 0.95, "deadlines not kept"
 PY

@@ -18,6 +18,13 @@ start_controller() {  # scenario url [extra args]
     --summary-json "$work/controller.json" "${@:3}" > "$work/controller.log" 2>&1 &
   controller=$!
 }
+finish_run() {  # scenario: the plant ends by itself; stop the rest, write the CSVs
+  wait $plant || fail "plant exited non-zero"
+  kill -INT $controller; wait $controller || fail "controller exited non-zero"
+  [ -z "${stall_probe:-}" ] || stop_stall_probe
+  stop_logger
+  to_csv "$1"
+}
 to_csv() {  # scenario
   "$BUILD/common/augtask-log2csv" --scenario "$1" --log "$work/log.lcm" --csv "$work/run.csv" \
     --states-csv "$work/states.csv" --commands-csv "$work/commands.csv" \

@@ -9,3 +9,18 @@ work=$(mktemp -d /tmp/augtask-test.XXXXXX)
 trap 'kill $(jobs -p) 2>/dev/null || true; [ -n "${KEEP_WORK:-}" ] || rm -rf "$work"' EXIT
 url_for() { echo "udpm://239.255.76.67:$1?ttl=0"; }
 fail() { echo "FAIL: $*" >&2; exit 1; }
+# The machine's own stalls during the test (see stalls.py): a priority-99 cyclictest on every
+# CPU whose histogram ends at STALL_US, so that its overflows are the stalls longer than that.
+# --laptop leaves /dev/cpu_dma_latency alone: the machine measured is the one the test runs on.
+STALL_US=40000
+start_stall_probe() {
+  command -v cyclictest > /dev/null || fail "cyclictest not found (scripts/setup installs rt-tests)"
+  cyclictest -q -m -S -p 99 -i 1000 --laptop -h $STALL_US --histfile="$work/stalls.hist" \
+    > "$work/stall_probe.log" 2>&1 &
+  stall_probe=$!
+}
+stop_stall_probe() {
+  kill -TERM $stall_probe 2>/dev/null || true  # (a background job ignores SIGINT)
+  wait $stall_probe 2>/dev/null || true
+  [ -s "$work/stalls.hist" ] || fail "the stall probe wrote nothing: $(cat "$work/stall_probe.log")"
+}

@@ -29,7 +29,8 @@ $PY - "$work/states.csv" "$work/plant.json" "$work/commands.csv" <<'PY'
 import csv, json, sys
 rows = list(csv.DictReader(open(sys.argv[1])))
 p = json.load(open(sys.argv[2]))
-cmd_wall = [int(r["utime_wall"]) for r in csv.DictReader(open(sys.argv[3]))]
+cmds = [(int(r["utime_wall"]), int(r["seq_answered"])) for r in csv.DictReader(open(sys.argv[3]))]
+cmd_wall = [t for t, _ in cmds]
 n = sum(1 for k in rows[0] if k.startswith("q"))
 wall = [int(r["utime_wall"]) for r in rows]
 hold = [int(r["holding"]) for r in rows]
@@ -38,18 +39,21 @@ q = [[float(r[f"q{j+1}"]) for j in range(n)] for r in rows]
 start = hold.index(0)
 h0 = start + hold[start:].index(1)
 h1 = h0 + hold[h0:].index(0)
-# The hold must begin within 50 ms + one tick of the last command the killed controller sent
-# (both stamps are CLOCK_MONOTONIC on this host).
+# The hold must begin within 50 ms + one tick of the last command the killed controller sent:
+# counted in the plant's periods (the watchdog runs on plant time, so a stall of the plant
+# itself does not count), and shown in wall time (both stamps are CLOCK_MONOTONIC here).
 last_cmd = max(w for w in cmd_wall if w < wall[h0])
 onset_ms = (wall[h0] - last_cmd) / 1e3
+seq = [int(r["seq"]) for r in rows]
+onset_ticks = seq[h0] - max(s for t, s in cmds if t < wall[h0])
 drift = max(abs(q[k][j] - q[h0][j]) for k in range(h0, h1) for j in range(n))
 steps_before = [max(abs(q[k][j] - q[k-1][j]) for j in range(n)) for k in range(start + 1, h0)]
 steps_after = [max(abs(q[k][j] - q[k-1][j]) for j in range(n)) for k in range(h1, min(h1 + 200, len(q)))]
-print(f"watchdog: hold {onset_ms:.1f} ms after the last command; drift while holding {drift:.2e} rad; "
+print(f"watchdog: hold {onset_ticks} states ({onset_ms:.1f} ms) after the last command; drift while holding {drift:.2e} rad; "
       f"largest step after resume {max(steps_after):.2e} rad vs {max(steps_before):.2e} before; "
       f"trips {p['watchdog_trips']}")
 assert p["watchdog_trips"] >= 1
-assert onset_ms <= 50 + 1 + 2, f"hold began {onset_ms} ms after the last command (> 50 ms + 1 tick + 2 ms wake-up slack)"
+assert onset_ticks <= 50 + 1, f"hold began {onset_ticks} states after the last command (> 50 + 1)"
 assert drift <= 1e-3, f"joint moved {drift} rad while holding"
 assert max(steps_after) <= max(1.5 * max(steps_before), 1e-4), "command jumped on resume"
 PY

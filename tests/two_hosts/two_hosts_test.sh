@@ -18,11 +18,16 @@ cmp "$work/lockstep/controller.csv" "$work/ideal.csv" || fail "two-host lockstep
 rows=$(( $(wc -l < "$work/lockstep/run.csv") - 1 ))
 echo "lockstep across two hosts: identical to the single-host run (6000 ticks; the log holds $rows)"
 "$SRC/scripts/two-hosts" "$scenario" --mode realtime --servo pd --duration 3 --out "$work/rt" | tail -1
+start_stall_probe
 "$SRC/scripts/two-hosts" "$scenario" --mode realtime --servo pd --duration 3 --delay-ms 0.5 --loss-pct 1 \
   --out "$work/lossy" | tail -1
-$PY - "$work" <<'PY'
+stop_stall_probe
+$PY - "$work" "$(dirname "$0")/../processes" <<'PY'
 import json, sys
 w = sys.argv[1]
+sys.path.insert(0, sys.argv[2])
+from stalls import machine_stalls, describe
+stalls = machine_stalls(f"{w}/stalls.hist")
 rt = json.load(open(f"{w}/rt/plant_summary.json")); lossy = json.load(open(f"{w}/lossy/plant_summary.json"))
 for name, p in (("clean link", rt), ("1% loss, 0.5 ms delay", lossy)):
     engaged = p["ticks_on_time"] + p["deadline_misses"]
@@ -30,9 +35,8 @@ for name, p in (("clean link", rt), ("1% loss, 0.5 ms delay", lossy)):
           f"rtt p50 {p['rtt_p50_us']} us p99 {p['rtt_p99_us']} us max {p['rtt_max_us']} us, watchdog trips {p['watchdog_trips']}")
 assert rt["rtt_samples"] > 2000, "the controller did not answer across the link"
 assert lossy["deadline_misses"] > 0, "1% loss should show as misses"
-import os
-if os.environ.get("AUGTASK_SANITIZE", "OFF") in ("ON", "1", "TRUE"):
-    print("sanitizer build: the ~10x slower tick makes watchdog timing meaningless; not checked")
-else:
-    assert lossy["watchdog_trips"] == 0, "the watchdog tripped on a link that only loses 1%"
+print(describe(stalls))
+# 50 losses in a row at 1% do not happen: a trip is the link's or the loop's fault unless the
+# machine itself stopped a CPU (controller, plant or relay) as long.
+assert lossy["watchdog_trips"] <= sum(stalls["episodes"]), "the watchdog tripped on a link that only loses 1%"
 PY
