@@ -10,6 +10,7 @@
 #include <memory>
 
 #include "common/lcm_bus.h"
+#include "common/loop_log.h"
 #include "common/messages.h"
 #include "common/run_record.h"
 #include "common/timing_stats.h"
@@ -63,9 +64,8 @@ class ControllerNode {
         bound_ = false;
         ++plant_losses_;
         if (!o_.quiet) {
-          std::printf("augtask-controller: plant silent for %.1f s; waiting for a plant\n",
+          log_.Printf("augtask-controller: plant silent for %.1f s; waiting for a plant",
                       o_.plant_silence);
-          std::fflush(stdout);
         }
       }
       if (!got || !have_new_) continue;
@@ -90,13 +90,15 @@ class ControllerNode {
         break;
       }
       TickAndPublish(st, k);
-      if (!o_.quiet && k > 0 && k % std::lround(1.0 / s_.solver.period) == 0) {
-        std::printf("augtask-controller: t = %.0f s, sigma-hat %.4f, lambda %.4f, w %.3f\n",
+      const long second = k / std::lround(1.0 / s_.solver.period);
+      if (!o_.quiet && second > last_progress_s_) {  // once per simulated second, even if
+        last_progress_s_ = second;                  // that second's first tick was missed
+        log_.Printf("augtask-controller: t = %.0f s, sigma-hat %.4f, lambda %.4f, w %.3f",
                     static_cast<double>(k) * s_.solver.period, result_.sigma_hat,
                     result_.lambda, result_.w);
-        std::fflush(stdout);
       }
     }
+    log_.Flush();
     PrintSummary();
     return 0;
   }
@@ -149,10 +151,9 @@ class ControllerNode {
   void Initialise(const augtask_msgs::joint_state_t& st) noexcept {
     if (bound_ || initialisations_ > 0) {
       if (!o_.quiet) {
-        std::printf("augtask-controller: new plant run (session %" PRId64 ", seq %" PRId64
-                    "): re-initialising at its state\n",
+        log_.Printf("augtask-controller: new plant run (session %" PRId64 ", seq %" PRId64
+                    "): re-initialising at its state",
                     st.session_id, st.seq);
-        std::fflush(stdout);
       }
     }
     ++initialisations_;
@@ -160,6 +161,7 @@ class ControllerNode {
     last_bound_state_ns_ = MonotonicNs();
     session_id_ = st.session_id;
     seq0_ = st.seq;
+    last_progress_s_ = 0;
     last_seq_ = st.seq - 1;
     for (int i = 0; i < n_; ++i) q_[i] = st.position[i];
     solver_.Reset(q_, true, &x0_);
@@ -318,6 +320,7 @@ class ControllerNode {
 
   const Scenario& s_;
   ControllerOptions o_;
+  LoopLog log_;  ///< the loop's messages (progress, plant lost or new), printed off the loop
   Channels channels_;
   LcmBus bus_;
   AugmentedTaskSolver solver_;
@@ -335,6 +338,7 @@ class ControllerNode {
   augtask_msgs::joint_command_t command_{};
   augtask_msgs::controller_status_t status_{};
   uint8_t buffer_[kMaxMessageBytes] = {};
+  long last_progress_s_ = 0;
   bool have_new_ = false;
   bool bound_ = false;
   bool done_ = false;

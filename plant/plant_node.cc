@@ -13,6 +13,7 @@
 #include <stdexcept>
 
 #include "common/lcm_bus.h"
+#include "common/loop_log.h"
 #include "common/messages.h"
 #include "common/mujoco_model.h"
 #include "common/timing_stats.h"
@@ -121,6 +122,7 @@ class PlantNode {
       }
     }
     PublishStatus();
+    log_.Flush();
     PrintSummary(code);
     return code;
   }
@@ -201,7 +203,7 @@ class PlantNode {
       engaged_ = true;
       if (holding_) {
         holding_ = false;
-        if (was_engaged && !o_.quiet) std::printf("augtask-plant: command received, resuming at seq %" PRId64 "\n", seq_);
+        if (was_engaged && !o_.quiet) log_.Printf("augtask-plant: command received, resuming at seq %" PRId64, seq_);
       }
     }
     if (!engaged_ || holding_) {
@@ -226,10 +228,9 @@ class PlantNode {
       if (engaged_) {
         ++watchdog_trips_;
         if (!o_.quiet) {
-          std::printf("augtask-plant: watchdog: no valid command for %.0f ms (%" PRId64
-                      " ticks), holding at seq %" PRId64 "\n",
+          log_.Printf("augtask-plant: watchdog: no valid command for %.0f ms (%" PRId64
+                      " ticks), holding at seq %" PRId64,
                       o_.watchdog * 1e3, watchdog_ticks_, seq_);
-          std::fflush(stdout);
         }
       }
     }
@@ -330,6 +331,7 @@ class PlantNode {
 
   const Scenario& s_;
   PlantOptions o_;
+  LoopLog log_;  ///< the loop's messages (watchdog, resume), printed off the loop
   Channels channels_;
   LcmBus bus_;
   KinematicChain chain_;

@@ -3,6 +3,11 @@ include(GoogleTest)
 # Malloc interposer shared by the allocation tests.
 add_library(augtask_malloc_counter STATIC common/malloc_counter.cc)
 target_include_directories(augtask_malloc_counter PUBLIC ${CMAKE_SOURCE_DIR})
+if(NOT AUGTASK_SANITIZE)
+  # LD_PRELOAD allocation trace of whole processes (tests/processes/rt_alloc_test.sh).
+  add_library(augtask_alloc_trace SHARED common/alloc_trace.cc)
+  target_include_directories(augtask_alloc_trace PRIVATE ${CMAKE_SOURCE_DIR})
+endif()
 
 function(augtask_test name)
   add_executable(${name} ${ARGN})
@@ -26,13 +31,16 @@ target_link_libraries(case_studies_test PRIVATE augtask_ideal_run)
 augtask_test(scenario_test common/scenario_test.cc)
 target_link_libraries(scenario_test PRIVATE augtask_common)
 
+augtask_test(loop_log_test common/loop_log_test.cc)
+target_link_libraries(loop_log_test PRIVATE augtask_comm)
+
 # The allocation test compiles the core with Eigen's EIGEN_RUNTIME_NO_MALLOC guard (every TU
 # that uses Eigen in this binary must agree on it), and links the malloc interposer.
 if(NOT AUGTASK_SANITIZE)  # the malloc interposer and ASan both replace malloc
 augtask_test(tick_alloc_test controller/tick_alloc_test.cc
              ${AUGTASK_CORE_SOURCES} ${AUGTASK_COMMON_SOURCES})
 target_compile_definitions(tick_alloc_test PRIVATE EIGEN_RUNTIME_NO_MALLOC)
-target_link_libraries(tick_alloc_test PRIVATE augtask_malloc_counter Eigen3::Eigen
+target_link_libraries(tick_alloc_test PRIVATE augtask_malloc_counter augtask_comm Eigen3::Eigen
                       ${urdfdom_LIBRARIES} yaml-cpp)
 endif()
 add_subdirectory(processes)

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "common/loop_log.h"
 #include "common/scenario.h"
 #include "tests/common/malloc_counter.h"
 
@@ -50,6 +51,25 @@ TEST(TickAllocSelfTest, TheCounterSeesMallocAndNew) {
   auto* v = new std::string(100, 'x');
   delete v;
   EXPECT_GE(counter.count(), 2);
+}
+
+TEST(LoopLogAlloc, PrintfAllocatesNothing) {
+  std::FILE* sink = std::fopen("/dev/null", "w");
+  ASSERT_NE(sink, nullptr);
+  {
+    LoopLog log(sink, 1);
+    int64_t allocations = 0;
+    {
+      testing::MallocCounter counter;  // counts this (the loop's) thread only
+      for (int i = 0; i < 1000; ++i) {
+        log.Printf("augtask-controller: t = %.0f s, sigma-hat %.4f, lambda %.4f, seq %d",
+                   i * 1e-3, 0.01 * i, 0.03, i);
+      }
+      allocations = counter.count();
+    }
+    EXPECT_EQ(allocations, 0);
+  }
+  std::fclose(sink);
 }
 
 TEST(TickFailure, NonFiniteInputStopsTheArm) {

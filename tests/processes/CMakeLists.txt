@@ -15,3 +15,7 @@ augtask_process_test(watchdog_controller_killed watchdog_test.sh 7716)
 augtask_process_test(two_runs_isolated isolation_test.sh 7717 7718)
 augtask_process_test(bad_scenario_files bad_scenario_test.sh)
 set_tests_properties(realtime_puma7_pd watchdog_controller_killed PROPERTIES RUN_SERIAL TRUE)
+if(NOT AUGTASK_SANITIZE)  # ASan replaces malloc itself
+  augtask_process_test(rt_loops_allocate_nothing rt_alloc_test.sh 7719)
+  set_tests_properties(rt_loops_allocate_nothing PROPERTIES RUN_SERIAL TRUE)
+endif()

@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# The plant's and the controller's 1 kHz loops allocate nothing, in the real binaries over real
+# LCM: both run under the alloc_trace preload (every malloc/calloc/realloc/memalign, operator
+# new included, counted per 100 ms for the main thread, which is the loop of both, and for the
+# others). The run includes the loop's rare events: the controller is stopped for 120 ms, so the
+# plant's watchdog holds and resumes and both print through their loop logs. Between 1.0 s
+# (set-up done) and 3.5 s (before the end of the 4 s run) the loop threads must allocate nothing.
+source "$(dirname "$0")/lib.sh"
+scenario=$SRC/scenarios/puma7_kinematic.yaml
+url=$(url_for "$1")
+trace=$BUILD/tests/libaugtask_alloc_trace.so
+[ -f "$trace" ] || fail "$trace not built"
+LD_PRELOAD=$trace AUGTASK_ALLOC_TRACE=$work/plant_alloc.csv "$BUILD/plant/augtask-plant" \
+  --scenario "$scenario" --lcm-url "$url" --mode realtime --duration 4 \
+  --summary-json "$work/plant.json" > "$work/plant.log" 2>&1 &
+plant=$!
+LD_PRELOAD=$trace AUGTASK_ALLOC_TRACE=$work/controller_alloc.csv \
+  "$BUILD/controller/augtask-controller" --scenario "$scenario" --lcm-url "$url" --forever \
+  > "$work/controller.log" 2>&1 &
+controller=$!
+sleep 2
+kill -STOP $controller; sleep 0.12; kill -CONT $controller
+wait $plant || fail "plant exited non-zero: $(cat "$work/plant.log")"
+sleep 0.2
+kill -INT $controller; wait $controller || fail "controller exited non-zero"
+grep -q "watchdog: no valid command" "$work/plant.log" || fail "the plant's watchdog did not trip"
+grep -q "resuming" "$work/plant.log" || fail "the plant did not resume"
+grep -q "t = 2 s" "$work/controller.log" || fail "no progress line from the controller"
+$PY - "$work" <<'PY'
+import csv, sys
+w = sys.argv[1]
+bad = []
+for name in ("plant", "controller"):
+    rows = [{k: int(v) for k, v in r.items()} for r in csv.DictReader(open(f"{w}/{name}_alloc.csv"))]
+    def total(col, lo, hi):
+        return sum(r[col] for r in rows if lo <= r["t_ms"] < hi)
+    steady_main = total("main", 1000, 3500)
+    print(f"{name}: loop thread allocations: set-up (0-1 s) {total('main', 0, 1000)}, "
+          f"1.0-3.5 s {steady_main}, after {total('main', 3500, 10**9)}; other threads "
+          f"(LCM's receiver, the log printer) 1.0-3.5 s {total('other', 1000, 3500)}")
+    if steady_main:
+        bad.append(f"{name}: {steady_main} allocations on the loop thread at " +
+                   ", ".join(f"{r['t_ms']} ms: {r['main']}" for r in rows if 1000 <= r["t_ms"] < 3500 and r["main"]))
+assert not bad, "; ".join(bad)
+PY
