@@ -23,7 +23,11 @@
 //   - trajectory: the q and reference sequence of the first second of the puma7_artificial
 //                 ideal run, replayed forth and back (what the controller really sees).
 // The section "Experiments" at the end times candidate optimisations of the tick (copies of the
-// controller's code with changes, checked against the original); controller/ is not changed.
+// controller's code with changes, checked against the original). The controller has since
+// taken three of them: the compile-time 7×7 WDLS solve (c), quaternion task errors (h), and the
+// 7×7 storage of the σ̂ estimator (f) with its cheaper rotation formula, but not (f)'s
+// round-robin order: one warm-started round-robin sweep tracks σ_n to ~1e-5 on the unit tests'
+// random walk, against ~1e-12 for the cyclic order. The copies keep the older code as their base.
 
 #include <benchmark/benchmark.h>
 #include <unistd.h>
@@ -99,7 +103,9 @@ Eigen::Matrix3d ExpRotation(const Eigen::Vector3d& r) {
   return Eigen::AngleAxisd(angle, r / angle).toRotationMatrix();
 }
 
-// Task values x and errors e per row, as AugmentedTaskSolver::Tick computes them: position and
+// Task values x and errors e per row, as AugmentedTaskSolver::Tick computed them with 3×3
+// matrices and AngleAxis (the base of the variants below; the tick now computes them with
+// quaternions, as (h) CalcTaskValuesAndErrorsQuaternion does): position and
 // joint rows e = x_d − x; orientation rows x = log(R_WE R_W0ᵀ), e = log(R_WD R_WEᵀ) with
 // R_WD = exp(r_d) R_W0.
 void CalcTaskValuesAndErrors(const AugmentedTask& task, const Eigen::Isometry3d& X_WE,
@@ -1062,6 +1068,7 @@ class FixedSigmaEstimator {
 };
 
 // (h) Task values and errors as CalcTaskValuesAndErrors, with unit quaternions instead of 3×3
+// matrices (what the tick does since 2026-12-12; a copy, as CalcTaskValues is private)
 // matrices and AngleAxis conversions: one matrix→quaternion conversion of R_WE per tick
 // (q_W0 is kept from Reset), quaternion products, and log(q) = 2 atan2(|v|, w) v/|v| (w ≥ 0).
 Eigen::Vector3d LogQuaternion(Eigen::Quaterniond q) {
@@ -1568,7 +1575,7 @@ int PrintSummary(const MedianCollector& r, int repetitions, const ExperimentChec
   }
   std::printf(" parts of the puma7 tick, each alone\n");
   PrintLine("FK + geometric + augmented Jacobian", us("part/fk_jacobian/puma7"), "us", "", "");
-  PrintLine("task values and errors (copy of the code)", us("part/task_error/puma7"), "us", "", "");
+  PrintLine("task values and errors (quaternions, (h))", us("part/task_error/puma7"), "us", "", "");
   PrintLine("sigma estimator Update, static J", us("part/sigma_update/puma7/static"), "us", "", "");
   PrintLine("sigma estimator Update, run replay J", us("part/sigma_update/puma7/trajectory"), "us",
             "", "");
@@ -1591,8 +1598,8 @@ int PrintSummary(const MedianCollector& r, int repetitions, const ExperimentChec
             us("experiment/sigma_update_fixed7/trajectory"), "us", "", "");
   PrintLine("WDLS Solve, lazy product", us("experiment/wdls_lazy"), "us", "", "");
   PrintLine("WDLS Solve, fixed 7x7", us("experiment/wdls_fixed7"), "us", "", "");
-  PrintLine("task values and errors with quaternions", us("experiment/task_error_quaternion"), "us",
-            "", "");
+  PrintLine("task values and errors, AngleAxis (the tick before)", us("experiment/task_error_angleaxis"),
+            "us", "", "");
   std::printf("   tick (e) z-axis FK + lazy/round-robin sigma + lazy WDLS, bounded sizes:\n");
   tick_line("  far, static q", us("experiment/tick_variant/puma7/far"));
   tick_line("  near, static q", us("experiment/tick_variant/puma7/near"));
@@ -1721,7 +1728,7 @@ int main(int argc, char** argv) {
                                  eigen_cases.back().get());
 
     benchmark::RegisterBenchmark("part/fk_jacobian/puma7", BM_FkJacobian, puma_far);
-    benchmark::RegisterBenchmark("part/task_error/puma7", BM_TaskError, puma_far);
+    benchmark::RegisterBenchmark("part/task_error/puma7", BM_TaskErrorQuaternion, puma_far);
     benchmark::RegisterBenchmark("part/sigma_update/puma7/static", BM_SigmaUpdateStatic, puma_far);
     benchmark::RegisterBenchmark("part/sigma_update/puma7/trajectory", BM_SigmaUpdateTrajectory,
                                  &trajectory);
@@ -1758,8 +1765,7 @@ int main(int argc, char** argv) {
                                  BM_VariantStatic<Tick7QuaternionVariant>, puma_far);
     benchmark::RegisterBenchmark("experiment/tick7q_variant/puma7/near",
                                  BM_VariantStatic<Tick7QuaternionVariant>, puma_near);
-    benchmark::RegisterBenchmark("experiment/task_error_quaternion", BM_TaskErrorQuaternion,
-                                 puma_far);
+    benchmark::RegisterBenchmark("experiment/task_error_angleaxis", BM_TaskError, puma_far);
     benchmark::RegisterBenchmark("experiment/tick_variant/puma7/far", BM_VariantStatic<TickVariant>,
                                  puma_far);
     benchmark::RegisterBenchmark("experiment/tick_variant/puma7/near",

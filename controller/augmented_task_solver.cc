@@ -11,17 +11,23 @@ bool IsOrientation(TaskComponent c) {
          c == TaskComponent::kOrientationZ;
 }
 
-// Rotation vector (axis × angle) of R; noexcept, no allocation.
-Eigen::Vector3d LogRotation(const Eigen::Matrix3d& R) noexcept {
-  const Eigen::AngleAxisd aa(R);
-  return aa.angle() * aa.axis();
+// Rotation vector (axis × angle) of the unit quaternion q: log(q) = 2 atan2(|v|, w) v/|v|,
+// taken with w ≥ 0 (the shorter way round). noexcept, no allocation.
+Eigen::Vector3d LogRotation(Eigen::Quaterniond q) noexcept {
+  if (q.w() < 0.0) q.coeffs() = -q.coeffs();
+  const double n = q.vec().norm();
+  if (n < 1e-300) return 2.0 * q.vec();
+  return (2.0 * std::atan2(n, q.w()) / n) * q.vec();
 }
 
-// Rotation matrix of rotation vector r.
-Eigen::Matrix3d ExpRotation(const Eigen::Vector3d& r) noexcept {
+// Unit quaternion of rotation vector r.
+Eigen::Quaterniond ExpRotation(const Eigen::Vector3d& r) noexcept {
   const double angle = r.norm();
-  if (angle < 1e-300) return Eigen::Matrix3d::Identity();
-  return Eigen::AngleAxisd(angle, r / angle).toRotationMatrix();
+  if (angle < 1e-300) return Eigen::Quaterniond::Identity();
+  Eigen::Quaterniond q;
+  q.w() = std::cos(0.5 * angle);
+  q.vec() = (std::sin(0.5 * angle) / angle) * r;
+  return q;
 }
 
 }  // namespace
@@ -70,10 +76,11 @@ TickResult AugmentedTaskSolver::MakeResult() const {
 }
 
 void AugmentedTaskSolver::CalcTaskValues(const Eigen::Isometry3d& X_WE,
+                                         const Eigen::Quaterniond& q_WE,
                                          const Eigen::Ref<const VectorQ>& q,
                                          VectorX* x) const noexcept {
   Eigen::Vector3d r_W0E = Eigen::Vector3d::Zero();
-  if (task_.has_orientation_rows()) r_W0E = LogRotation(X_WE.linear() * R_W0_.transpose());
+  if (task_.has_orientation_rows()) r_W0E = LogRotation(q_WE * q_W0_.conjugate());
   for (int i = 0; i < num_rows(); ++i) {
     const TaskRow& row = task_.row(i);
     const int c = static_cast<int>(row.component);
@@ -91,11 +98,12 @@ void AugmentedTaskSolver::Reset(const Eigen::Ref<const VectorQ>& q, bool set_ori
                                 VectorX* x0) noexcept {
   Eigen::Isometry3d X_WE;
   chain_.CalcPoseAndJacobian(q, &X_WE, &J_WE_);
-  if (set_orientation_origin) R_W0_ = X_WE.linear();
+  const Eigen::Quaterniond q_WE(X_WE.linear());
+  if (set_orientation_origin) q_W0_ = q_WE;
   task_.CalcJacobian(J_WE_, &J_);
   estimator_.Reset(J_);
   x0->resize(num_rows());
-  CalcTaskValues(X_WE, q, x0);
+  CalcTaskValues(X_WE, q_WE, q, x0);
 }
 
 TickStatus AugmentedTaskSolver::Tick(const Eigen::Ref<const VectorQ>& q,
@@ -112,8 +120,10 @@ TickStatus AugmentedTaskSolver::Tick(const Eigen::Ref<const VectorQ>& q,
   chain_.CalcPoseAndJacobian(q, &X_WE, &J_WE_);
   task_.CalcJacobian(J_WE_, &J_);
 
-  // Task values and errors; orientation error e_R = log(R_WD R_WEᵀ), R_WD = exp(r_d) R_W0.
-  CalcTaskValues(X_WE, q, &out->x_actual);
+  // Task values and errors; orientation error e_R = log(R_WD R_WEᵀ), R_WD = exp(r_d) R_W0,
+  // computed with unit quaternions (one matrix → quaternion conversion per tick).
+  const Eigen::Quaterniond q_WE(X_WE.linear());
+  CalcTaskValues(X_WE, q_WE, q, &out->x_actual);
   out->x_desired = ref.value;
   out->error = ref.value - out->x_actual;
   if (task_.has_orientation_rows()) {
@@ -123,7 +133,7 @@ TickStatus AugmentedTaskSolver::Tick(const Eigen::Ref<const VectorQ>& q,
         r_d[static_cast<int>(task_.row(i).component) - 3] = ref.value[i];
       }
     }
-    const Eigen::Vector3d e_R = LogRotation(ExpRotation(r_d) * R_W0_ * X_WE.linear().transpose());
+    const Eigen::Vector3d e_R = LogRotation(ExpRotation(r_d) * q_W0_ * q_WE.conjugate());
     for (int i = 0; i < num_rows(); ++i) {
       if (IsOrientation(task_.row(i).component)) {
         out->error[i] = e_R[static_cast<int>(task_.row(i).component) - 3];

@@ -85,15 +85,15 @@ class AugmentedTaskSolver {
   const MatrixJ& jacobian() const { return J_; }
 
  private:
-  void CalcTaskValues(const Eigen::Isometry3d& X_WE, const Eigen::Ref<const VectorQ>& q,
-                      VectorX* x) const noexcept;
+  void CalcTaskValues(const Eigen::Isometry3d& X_WE, const Eigen::Quaterniond& q_WE,
+                      const Eigen::Ref<const VectorQ>& q, VectorX* x) const noexcept;
 
   KinematicChain chain_;
   AugmentedTask task_;
   SolverParams params_;
   SigmaEstimator estimator_;
   WdlsSolver wdls_;
-  Eigen::Matrix3d R_W0_ = Eigen::Matrix3d::Identity();
+  Eigen::Quaterniond q_W0_ = Eigen::Quaterniond::Identity();  // R_W0, the orientation origin
   Jacobian6 J_WE_;
   MatrixJ J_;
   VectorX gain_;  // K per row

@@ -9,8 +9,81 @@
 
 namespace augtask {
 
+namespace {
+
+// The plane rotation [c s; −s c] that orthogonalises two columns with Gram matrix
+// [alpha gamma; gamma beta] (Golub & Van Loan, Alg. 8.4.1: t = sign(ζ)/(|ζ| + √(1+ζ²)),
+// ζ = (β−α)/(2γ), c = 1/√(1+t²), s = c t), written with τ = β − α, g = 2γ, u = |τ| + √(τ²+g²):
+// c = u/h, s = sign(τ) g/h, h = √(u²+g²): two square roots and one division in a chain instead
+// of two and three. Computed for every pair, whatever the data (fixed work); the identity is
+// selected when the pair is already orthogonal to working precision or a column is zero, and
+// then the arithmetic runs on safe stand-ins, so nothing divides by zero. Jacobian entries are
+// far below 1e150, so τ² and g² do not overflow.
+inline void CalcRotation(double alpha, double beta, double gamma, double* c, double* s) noexcept {
+  constexpr double kEps2 = std::numeric_limits<double>::epsilon() *
+                           std::numeric_limits<double>::epsilon();
+  const bool rotate = gamma * gamma > kEps2 * alpha * beta && gamma != 0.0;
+  const double tau = rotate ? beta - alpha : 0.0;
+  const double g = rotate ? 2.0 * gamma : 1.0;
+  const double u = std::abs(tau) + std::sqrt(tau * tau + g * g);
+  const double inv_h = 1.0 / std::sqrt(u * u + g * g);
+  *c = rotate ? u * inv_h : 1.0;
+  *s = rotate ? std::copysign(1.0, tau) * g * inv_h : 0.0;
+}
+
+// One cyclic sweep (row order: (0,1), (0,2), …, (n−2,n−1)) of one-sided Jacobi rotations over
+// all column pairs of B (rows×n), applied to V (n×n) alike. Templated on the storage so that
+// the 7×7 instance unrolls. The cyclic order matters: each rotation sees the columns the
+// previous ones turned, and one warm-started sweep tracks σ_n to ~1e-12; a round-robin order
+// (disjoint pairs side by side, faster) measured 1e-5 on the same random walk.
+template <class MatB, class MatV>
+void Sweep(MatB& B, MatV& V) noexcept {
+  const int cols = static_cast<int>(V.cols());
+  for (int i = 0; i < cols - 1; ++i) {
+    for (int j = i + 1; j < cols; ++j) {
+      double c, s;
+      CalcRotation(B.col(i).squaredNorm(), B.col(j).squaredNorm(), B.col(i).dot(B.col(j)), &c, &s);
+      for (int row = 0; row < B.rows(); ++row) {
+        const double bi = B(row, i);
+        const double bj = B(row, j);
+        B(row, i) = c * bi - s * bj;
+        B(row, j) = s * bi + c * bj;
+      }
+      for (int row = 0; row < cols; ++row) {
+        const double vi = V(row, i);
+        const double vj = V(row, j);
+        V(row, i) = c * vi - s * vj;
+        V(row, j) = s * vi + c * vj;
+      }
+    }
+  }
+}
+
+// The warm-started update on B = J V: `sweeps` sweeps, then σ̂ = min_i ‖B_i‖/‖V_i‖ over all
+// columns, then V's columns back to unit length.
+template <class MatJ, class MatB, class MatV>
+double UpdateOn(const MatJ& J, int sweeps, MatB& B, MatV& V) noexcept {
+  // Warm start: columns of B are J applied to last tick's right singular vectors.
+  B.noalias() = J.lazyProduct(V);  // coefficient-based: small sizes, no GEMM packing
+  for (int s = 0; s < sweeps; ++s) Sweep(B, V);
+  double sigma = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < V.cols(); ++i) {
+    const double ratio = B.col(i).norm() / V.col(i).norm();
+    sigma = ratio < sigma ? ratio : sigma;
+  }
+  // Keep V's columns at unit length (rounding drift); rotations keep them orthogonal.
+  for (int i = 0; i < V.cols(); ++i) {
+    const double inv = 1.0 / V.col(i).norm();
+    V.col(i) *= inv;
+    B.col(i) *= inv;
+  }
+  return sigma;
+}
+
+}  // namespace
+
 SigmaEstimator::SigmaEstimator(int rows, int cols, int sweeps)
-    : rows_(rows), cols_(cols), sweeps_(sweeps) {
+    : rows_(rows), cols_(cols), sweeps_(sweeps), fixed7_(rows == 7 && cols == 7) {
   if (rows < 1 || rows > kMaxTaskRows || cols < 1 || cols > kMaxJoints || sweeps < 1) {
     throw std::invalid_argument("SigmaEstimator: bad sizes rows=" + std::to_string(rows) +
                                 " cols=" + std::to_string(cols) +
@@ -18,6 +91,9 @@ SigmaEstimator::SigmaEstimator(int rows, int cols, int sweeps)
   }
   V_.setIdentity(cols, cols);
   B_.setZero(rows, cols);
+  V7_.setIdentity();
+  B7_.setZero();
+  J7_.setZero();
 }
 
 double SigmaEstimator::Reset(const Eigen::Ref<const MatrixJ>& J) noexcept {
@@ -25,65 +101,27 @@ double SigmaEstimator::Reset(const Eigen::Ref<const MatrixJ>& J) noexcept {
   Eigen::JacobiSVD<MatrixJ> svd(J, Eigen::ComputeFullV);
   V_ = svd.matrixV();
   B_.noalias() = J * V_;
+  if (fixed7_) {
+    V7_ = V_;
+    B7_ = B_;
+  }
   sigma_min_ = rows_ < cols_ ? 0.0 : svd.singularValues()(cols_ - 1);
   return sigma_min_;
 }
 
 double SigmaEstimator::Update(const Eigen::Ref<const MatrixJ>& J) noexcept {
-  // Warm start: columns of B are J applied to last tick's right singular vectors.
-  B_.noalias() = J.lazyProduct(V_);  // coefficient-based: small sizes, no GEMM packing
-  // A fixed number of sweeps; then the estimate from all columns.
-  for (int s = 0; s < sweeps_; ++s) Sweep();
-  double sigma = std::numeric_limits<double>::infinity();
-  for (int i = 0; i < cols_; ++i) {
-    const double ratio = B_.col(i).norm() / V_.col(i).norm();
-    sigma = ratio < sigma ? ratio : sigma;
+  if (fixed7_) {
+    J7_ = J;
+    sigma_min_ = UpdateOn(J7_, sweeps_, B7_, V7_);
+  } else {
+    sigma_min_ = UpdateOn(J, sweeps_, B_, V_);
   }
-  // Keep V's columns at unit length (rounding drift); rotations keep them orthogonal.
-  for (int i = 0; i < cols_; ++i) {
-    const double inv = 1.0 / V_.col(i).norm();
-    V_.col(i) *= inv;
-    B_.col(i) *= inv;
-  }
-  sigma_min_ = sigma;
-  return sigma;
+  return sigma_min_;
 }
 
-void SigmaEstimator::Sweep() noexcept {
-  constexpr double kEps2 = std::numeric_limits<double>::epsilon() *
-                           std::numeric_limits<double>::epsilon();
-  for (int i = 0; i < cols_ - 1; ++i) {
-    for (int j = i + 1; j < cols_; ++j) {
-      // The 2×2 Gram matrix of columns i and j: [alpha gamma; gamma beta].
-      const double alpha = B_.col(i).squaredNorm();
-      const double beta = B_.col(j).squaredNorm();
-      const double gamma = B_.col(i).dot(B_.col(j));
-      // Rotation that diagonalises it (Golub & Van Loan, Alg. 8.4.1). Computed for every pair,
-      // whatever the data (fixed work); the identity is selected when the pair is already
-      // orthogonal to working precision or a column is zero, so nothing divides by zero.
-      const bool rotate = gamma * gamma > kEps2 * alpha * beta && gamma != 0.0;
-      const double g = rotate ? gamma : 1.0;
-      const double zeta = (beta - alpha) / (2.0 * g);
-      // For huge |zeta| the square root overflows to inf and t → 0: still well defined.
-      const double t = std::copysign(1.0, zeta) / (std::abs(zeta) + std::sqrt(1.0 + zeta * zeta));
-      const double c_rot = 1.0 / std::sqrt(1.0 + t * t);
-      const double c = rotate ? c_rot : 1.0;
-      const double s = rotate ? c_rot * t : 0.0;
-      // Apply to B and V columns i, j.
-      for (int r = 0; r < rows_; ++r) {
-        const double bi = B_(r, i);
-        const double bj = B_(r, j);
-        B_(r, i) = c * bi - s * bj;
-        B_(r, j) = s * bi + c * bj;
-      }
-      for (int r = 0; r < cols_; ++r) {
-        const double vi = V_(r, i);
-        const double vj = V_(r, j);
-        V_(r, i) = c * vi - s * vj;
-        V_(r, j) = s * vi + c * vj;
-      }
-    }
-  }
+MatrixQ SigmaEstimator::V() const {
+  if (fixed7_) return V7_;
+  return V_;
 }
 
 double CalcExactSigmaMin(const Eigen::Ref<const MatrixJ>& J) {

@@ -25,6 +25,10 @@ namespace augtask {
 /// (unlike KDL's svd_eigen_Macie, which loops forever on exactly zero columns).
 ///
 /// No member function allocates after construction.
+///
+/// A 7×7 J (the seven-joint arm with a 7-row augmented task) runs the same algorithm, in the
+/// same order, on compile-time-sized storage chosen at construction (unrolled loops; sums may
+/// round differently). Other sizes use bounded dynamic storage (n ≤ kMaxJoints).
 class SigmaEstimator {
  public:
   /// @param rows    rows of J (1..kMaxTaskRows)
@@ -43,18 +47,24 @@ class SigmaEstimator {
 
   /// Last estimate.
   double sigma_min() const { return sigma_min_; }
-  /// Current right-singular-vector estimate V (n×n, columns unsorted).
-  const MatrixQ& V() const { return V_; }
+  /// Current right-singular-vector estimate V (n×n, columns unsorted); a copy.
+  MatrixQ V() const;
   int sweeps() const { return sweeps_; }
+  /// True if this size runs on the compile-time 7×7 storage.
+  bool fixed_size() const { return fixed7_; }
 
  private:
-  void Sweep() noexcept;
+  using Matrix7 = Eigen::Matrix<double, 7, 7>;
 
   int rows_;
   int cols_;
   int sweeps_;
+  bool fixed7_;
   MatrixQ V_;
   MatrixJ B_;
+  Matrix7 V7_;
+  Matrix7 B7_;
+  Matrix7 J7_;
   double sigma_min_ = 0.0;
 };
 

@@ -18,42 +18,60 @@ Schedule CalcSchedule(double sigma_hat, const ScheduleParams& params) noexcept {
 }
 
 WdlsSolver::WdlsSolver(int rows, int cols)
-    : rows_(rows), cols_(cols), llt_(cols) {
+    : rows_(rows), cols_(cols), fixed7_(rows == 7 && cols == 7) {
   if (rows < 1 || rows > kMaxTaskRows || cols < 1 || cols > kMaxJoints) {
     throw std::invalid_argument("WdlsSolver: bad sizes rows=" + std::to_string(rows) +
                                 " cols=" + std::to_string(cols));
   }
-  Jw_.setZero(rows, cols);
-  dxw_.setZero(rows);
-  A_.setZero(cols, cols);
-  b_.setZero(cols);
+  dyn_.Jw.setZero(rows, cols);
+  dyn_.dxw.setZero(rows);
+  dyn_.A.setZero(cols, cols);
+  dyn_.b.setZero(cols);
+  dyn_.dq.setZero(cols);
+  fixed7_buf_.Jw.setZero();
+  fixed7_buf_.dxw.setZero();
+  fixed7_buf_.A.setZero();
+  fixed7_buf_.b.setZero();
+  fixed7_buf_.dq.setZero();
+}
+
+template <class Buf>
+bool WdlsSolver::SolveOn(const Eigen::Ref<const MatrixJ>& J,
+                         const Eigen::Ref<const VectorX>& is_constraint,
+                         const Eigen::Ref<const VectorX>& dx, double lambda, double w,
+                         Buf* buf) noexcept {
+  // Weighted rows: J̃ = W J and W δx, W = diag(1 or w), eqs. (8)–(10).
+  for (int r = 0; r < buf->Jw.rows(); ++r) {
+    const double weight = 1.0 + is_constraint[r] * (w - 1.0);
+    buf->Jw.row(r) = weight * J.row(r);
+    buf->dxw[r] = weight * dx[r];
+  }
+  // Normal equations of eq. (11): A = J̃ᵀJ̃ + λ²I, b = J̃ᵀ W δx.
+  buf->A.noalias() = buf->Jw.transpose().lazyProduct(buf->Jw);  // small sizes: no GEMM packing
+  buf->A.diagonal().array() += lambda * lambda;
+  buf->b.noalias() = buf->Jw.transpose() * buf->dxw;
+  // Cholesky solve, eq. (12).
+  buf->llt.compute(buf->A);
+  if (buf->llt.info() != Eigen::Success) return false;
+  buf->dq = buf->b;
+  buf->llt.solveInPlace(buf->dq);
+  return buf->dq.allFinite();
 }
 
 bool WdlsSolver::Solve(const Eigen::Ref<const MatrixJ>& J,
                        const Eigen::Ref<const VectorX>& is_constraint,
                        const Eigen::Ref<const VectorX>& dx, double lambda, double w,
                        VectorQ* dq) noexcept {
-  // Weighted rows: J̃ = W J and W δx, W = diag(1 or w), eqs. (8)–(10).
-  for (int r = 0; r < rows_; ++r) {
-    const double weight = 1.0 + is_constraint[r] * (w - 1.0);
-    Jw_.row(r) = weight * J.row(r);
-    dxw_[r] = weight * dx[r];
-  }
-  // Normal equations of eq. (11): A = J̃ᵀJ̃ + λ²I, b = J̃ᵀ W δx.
-  A_.noalias() = Jw_.transpose().lazyProduct(Jw_);  // small sizes: no GEMM packing
-  A_.diagonal().array() += lambda * lambda;
-  b_.noalias() = Jw_.transpose() * dxw_;
-  // Cholesky solve, eq. (12).
-  llt_.compute(A_);
-  if (llt_.info() != Eigen::Success) {
+  const bool ok = fixed7_ ? SolveOn(J, is_constraint, dx, lambda, w, &fixed7_buf_)
+                          : SolveOn(J, is_constraint, dx, lambda, w, &dyn_);
+  if (!ok) {
     dq->setZero(cols_);
     return false;
   }
-  *dq = b_;
-  llt_.solveInPlace(*dq);
-  if (!dq->allFinite()) {
-    dq->setZero(cols_);
-    return false;
+  if (fixed7_) {
+    *dq = fixed7_buf_.dq;
+  } else {
+    *dq = dyn_.dq;
   }
   return true;
 }

@@ -33,7 +33,8 @@ Schedule CalcSchedule(double sigma_hat, const ScheduleParams& params) noexcept;
 /// J̃ = W J with W = diag(1 for end-effector rows, w for constraint rows) (eqs. 9–10), the n×n
 /// normal matrix A = J̃ᵀ J̃ + λ² I, the right-hand side J̃ᵀ W δx, and a Cholesky (LLT)
 /// factorisation of A; never an explicit inverse. All work buffers are allocated at
-/// construction; Solve() allocates nothing and does the same work for any input.
+/// construction; Solve() allocates nothing and does the same work for any input. A 7×7 task
+/// (seven joints, seven rows) runs on compile-time-sized storage chosen at construction.
 class WdlsSolver {
  public:
   /// @param rows  rows of the augmented task (1..kMaxTaskRows)
@@ -53,14 +54,32 @@ class WdlsSolver {
              const Eigen::Ref<const VectorX>& dx, double lambda, double w,
              VectorQ* dq) noexcept;
 
+  /// True if this size runs on the compile-time 7×7 storage.
+  bool fixed_size() const { return fixed7_; }
+
  private:
+  /// Work buffers of one size class: bounded dynamic (any n) or compile-time R×C.
+  template <class MatJ, class VecX, class MatQ, class VecQ>
+  struct Buffers {
+    MatJ Jw;   // J̃ = W J
+    VecX dxw;  // W δx
+    MatQ A;    // J̃ᵀ J̃ + λ² I
+    VecQ b;    // J̃ᵀ W δx
+    VecQ dq;
+    Eigen::LLT<MatQ> llt;
+  };
+  template <class Buf>
+  static bool SolveOn(const Eigen::Ref<const MatrixJ>& J,
+                      const Eigen::Ref<const VectorX>& is_constraint,
+                      const Eigen::Ref<const VectorX>& dx, double lambda, double w,
+                      Buf* buf) noexcept;
+
   int rows_;
   int cols_;
-  MatrixJ Jw_;   // J̃ = W J
-  VectorX dxw_;  // W δx
-  MatrixQ A_;    // J̃ᵀ J̃ + λ² I
-  VectorQ b_;    // J̃ᵀ W δx
-  Eigen::LLT<MatrixQ> llt_;
+  bool fixed7_;
+  Buffers<MatrixJ, VectorX, MatrixQ, VectorQ> dyn_;
+  Buffers<Eigen::Matrix<double, 7, 7>, Eigen::Matrix<double, 7, 1>, Eigen::Matrix<double, 7, 7>,
+          Eigen::Matrix<double, 7, 1>> fixed7_buf_;
 };
 
 }  // namespace augtask

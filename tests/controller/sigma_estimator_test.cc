@@ -1,5 +1,6 @@
 #include "controller/sigma_estimator.h"
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -119,6 +120,30 @@ TEST(SigmaEstimator, MoreRowsThanColumnsAndFewerRows) {
   b.Reset(wide);
   EXPECT_NEAR(a.Update(tall), CalcExactSigmaMin(tall), 1e-12);
   EXPECT_NEAR(b.Update(wide), 0.0, 1e-12);
+}
+
+// The 7×7 size runs on compile-time storage; an 8×7 J (the same J and a zero row: the same
+// singular values) runs on the bounded dynamic storage. Both give the same estimates.
+TEST(SigmaEstimator, FixedSizeSevenBySevenMatchesTheDynamicPath) {
+  std::mt19937 rng(12);
+  std::normal_distribution<double> g(0.0, 1e-4);
+  MatrixJ J = MatrixJ(RandomOrthogonal(7, &rng));
+  J.col(2) *= 1e-2;
+  MatrixJ J8 = MatrixJ::Zero(8, 7);
+  SigmaEstimator fixed(7, 7), dynamic(8, 7);
+  ASSERT_TRUE(fixed.fixed_size());
+  ASSERT_FALSE(dynamic.fixed_size());
+  J8.topRows(7) = J;
+  fixed.Reset(J);
+  dynamic.Reset(J8);
+  double worst = 0.0;
+  for (int k = 0; k < 2000; ++k) {
+    for (int r = 0; r < 7; ++r)
+      for (int c = 0; c < 7; ++c) J(r, c) += g(rng);
+    J8.topRows(7) = J;
+    worst = std::max(worst, std::abs(fixed.Update(J) - dynamic.Update(J8)));
+  }
+  EXPECT_LT(worst, 1e-12);
 }
 
 TEST(SigmaEstimator, RejectsBadSizes) {

@@ -75,6 +75,31 @@ TEST(Wdls, DampedWeightedSolveEqualsSvdFormEq13) {
   }
 }
 
+// The 7×7 size runs on compile-time storage; the same task with an extra zero row (8×7, the
+// same normal equations) runs on the bounded dynamic storage. Both give the same step.
+TEST(Wdls, FixedSizeSevenBySevenMatchesTheDynamicPath) {
+  std::mt19937 rng(5);
+  WdlsSolver fixed(7, 7), dynamic(8, 7);
+  ASSERT_TRUE(fixed.fixed_size());
+  ASSERT_FALSE(dynamic.fixed_size());
+  for (int trial = 0; trial < 20; ++trial) {
+    const MatrixJ J = RandomMatrix(7, 7, &rng);
+    const VectorX dx = RandomVector(7, &rng);
+    VectorX mask = VectorX::Zero(7);
+    mask[6] = 1.0;
+    MatrixJ J8 = MatrixJ::Zero(8, 7);
+    J8.topRows(7) = J;
+    VectorX dx8 = VectorX::Zero(8), mask8 = VectorX::Zero(8);
+    dx8.head(7) = dx;
+    mask8.head(7) = mask;
+    const double lambda = 0.01 * trial, w = 0.1 + 0.04 * trial;
+    VectorQ a, b;
+    ASSERT_TRUE(fixed.Solve(J, mask, dx, lambda, w, &a));
+    ASSERT_TRUE(dynamic.Solve(J8, mask8, dx8, lambda, w, &b));
+    EXPECT_LT((a - b).norm(), 1e-12 * (1.0 + b.norm())) << trial;
+  }
+}
+
 TEST(Wdls, RectangularTasksAndZeroRowsAreHandled) {
   // A 6-row task of a 2-joint arm with four zero rows (planar arm's z, rx, ry rows): damped.
   MatrixJ J = MatrixJ::Zero(6, 2);
