@@ -53,6 +53,7 @@ void LoopLog::PrinterLoop() noexcept {
   // Created by a real-time thread, the printer would inherit SCHED_FIFO: drop to normal.
   const sched_param normal{0};
   pthread_setschedparam(pthread_self(), SCHED_OTHER, &normal);
+  pthread_setname_np(pthread_self(), "loop-log");  // scripts/jitter_report.py knows it by name
   // Writes every period_ms, looking for stop_ every 10 ms so that the destructor never waits long.
   const timespec nap{0, 10000000L};
   int64_t since_write_ms = period_ms_;

@@ -249,17 +249,25 @@ def describe_probe(rows, label):
     others = {}
     for r in threads:
         if r["tid"] != r["pid"]:
-            others[what(r)] = others.get(what(r), 0) + 1
+            key = what(r) + (" (the loop log's printer)" if r["comm"] == LOOP_LOG_THREAD else "")
+            others[key] = others.get(key, 0) + 1
     parts = [f"main thread {what(main[0])}"] if main else []
     for w, n in others.items():
         parts.append(f"{n} other thread{'s' if n > 1 else ''} {w}")
     return ", ".join(parts) + f", VmLck {threads[0]['vmlck_kb']} kB"
 
 
+# common/loop_log.cc names its printer thread so: SCHED_OTHER on purpose (it does the loop's
+# terminal I/O), not a thread the loop's messages pass through.
+LOOP_LOG_THREAD = "loop-log"
+
+
 def threads_not_rt(rows, label):
-    """Threads of the process that are not SCHED_FIFO/RR (e.g. LCM's receive thread)."""
+    """Threads of the process that are not SCHED_FIFO/RR (e.g. LCM's receive thread), apart
+    from the loop log's printer."""
     return sum(1 for r in rows if r["label"] == label and r["policy"] != "gone"
-               and r["policy"] not in ("SCHED_FIFO", "SCHED_RR"))
+               and r["policy"] not in ("SCHED_FIFO", "SCHED_RR")
+               and r["comm"] != LOOP_LOG_THREAD)
 
 
 def rt_probe_ok(rows, label, cpus_expected, prio, main_thread=False):
