@@ -1068,8 +1068,8 @@ class FixedSigmaEstimator {
 };
 
 // (h) Task values and errors as CalcTaskValuesAndErrors, with unit quaternions instead of 3×3
-// matrices (what the tick does since 2026-12-12; a copy, as CalcTaskValues is private)
-// matrices and AngleAxis conversions: one matrix→quaternion conversion of R_WE per tick
+// matrices and AngleAxis conversions (what the tick does since 2026-12-12; a copy, as
+// CalcTaskValues is private): one matrix→quaternion conversion of R_WE per tick
 // (q_W0 is kept from Reset), quaternion products, and log(q) = 2 atan2(|v|, w) v/|v| (w ≥ 0).
 Eigen::Vector3d LogQuaternion(Eigen::Quaterniond q) {
   if (q.w() < 0.0) q.coeffs() = -q.coeffs();

@@ -3,6 +3,7 @@
 #include <pthread.h>
 #include <sched.h>
 #include <time.h>
+#include <unistd.h>
 
 #include <cstdarg>
 #include <cstring>
@@ -54,9 +55,16 @@ void LoopLog::PrinterLoop() noexcept {
   const sched_param normal{0};
   pthread_setschedparam(pthread_self(), SCHED_OTHER, &normal);
   pthread_setname_np(pthread_self(), "loop-log");  // scripts/jitter_report.py knows it by name
+  // Nor keep the loop's CPU pin: any core will do (on a machine with housekeeping cores the
+  // kernel puts the terminal writes there; on 2 cores it still yields to the loop).
+  cpu_set_t all;
+  CPU_ZERO(&all);
+  const long cpus = sysconf(_SC_NPROCESSORS_ONLN);
+  for (long c = 0; c < cpus && c < CPU_SETSIZE; ++c) CPU_SET(static_cast<int>(c), &all);
+  pthread_setaffinity_np(pthread_self(), sizeof all, &all);
   // Writes every period_ms, looking for stop_ every 10 ms so that the destructor never waits long.
   const timespec nap{0, 10000000L};
-  int64_t since_write_ms = period_ms_;
+  int64_t since_write_ms = 0;
   while (!stop_.load(std::memory_order_acquire)) {
     if (since_write_ms >= period_ms_) {
       WriteQueued();

@@ -93,9 +93,8 @@ class ControllerNode {
       const long second = k / std::lround(1.0 / s_.solver.period);
       if (!o_.quiet && second > last_progress_s_) {  // once per simulated second, even if
         last_progress_s_ = second;                  // that second's first tick was missed
-        log_.Printf("augtask-controller: t = %.0f s, sigma-hat %.4f, lambda %.4f, w %.3f",
-                    static_cast<double>(k) * s_.solver.period, result_.sigma_hat,
-                    result_.lambda, result_.w);
+        log_.Printf("augtask-controller: t = %ld s, sigma-hat %.4f, lambda %.4f, w %.3f",
+                    second, result_.sigma_hat, result_.lambda, result_.w);
       }
     }
     log_.Flush();
@@ -292,13 +291,14 @@ class ControllerNode {
         ", \"initialisations\": %" PRId64 ", \"plant_losses\": %" PRId64
         ", \"compute_p50_ns\": %" PRId64 ", \"compute_p99_ns\": %" PRId64
         ", \"compute_p999_ns\": %" PRId64 ", \"compute_max_ns\": %" PRId64
-        ", \"mlock_ok\": %d, \"fifo_ok\": %d, \"affinity_ok\": %d, \"rt_setup\": \"%s\"}",
+        ", \"mlock_ok\": %d, \"fifo_ok\": %d, \"affinity_ok\": %d, \"rt_setup\": \"%s\""
+        ", \"loop_log_dropped\": %" PRId64 "}",
         s_.name.c_str(), done_ ? "true" : "false", ticks_, max_e_pos_, max_e_rot_, max_e_c_,
         failed_ticks_, states_rejected_, states_wrong_session_, states_bad_seq_,
         states_out_of_limits_, states_skipped_, seq_gaps_, initialisations_,
         plant_losses_, compute_.PercentileNs(0.5), compute_.PercentileNs(0.99),
         compute_.PercentileNs(0.999), compute_.max_ns(), rt_.mlock.ok ? 1 : 0,
-        rt_.fifo.ok ? 1 : 0, rt_.affinity.ok ? 1 : 0, rt_.Summary().c_str());
+        rt_.fifo.ok ? 1 : 0, rt_.affinity.ok ? 1 : 0, rt_.Summary().c_str(), log_.dropped());
     if (!o_.quiet) {
       std::printf(
           "augtask-controller: %s %s\n"

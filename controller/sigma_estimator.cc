@@ -17,8 +17,10 @@ namespace {
 // c = u/h, s = sign(τ) g/h, h = √(u²+g²): two square roots and one division in a chain instead
 // of two and three. Computed for every pair, whatever the data (fixed work); the identity is
 // selected when the pair is already orthogonal to working precision or a column is zero, and
-// then the arithmetic runs on safe stand-ins, so nothing divides by zero. Jacobian entries are
-// far below 1e150, so τ² and g² do not overflow.
+// then the arithmetic runs on safe stand-ins, so nothing divides by zero. Unlike the ratio ζ,
+// this form depends on scale: it wants column products within about 1e-150..1e150 (τ², g²
+// neither overflow nor go subnormal), which a robot's Jacobian is by far; an exactly zero
+// column still gets the identity.
 inline void CalcRotation(double alpha, double beta, double gamma, double* c, double* s) noexcept {
   constexpr double kEps2 = std::numeric_limits<double>::epsilon() *
                            std::numeric_limits<double>::epsilon();

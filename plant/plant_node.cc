@@ -300,7 +300,8 @@ class PlantNode {
         ", \"rt_setup\": \"%s\""
         ", \"period_p50_ns\": %d, \"period_p99_ns\": %d, \"period_max_ns\": %d"
         ", \"wakeup_p50_ns\": %d, \"wakeup_p99_ns\": %d, \"wakeup_max_ns\": %d"
-        ", \"rtt_samples\": %" PRId64 ", \"rtt_p50_us\": %d, \"rtt_p99_us\": %d, \"rtt_max_us\": %d}",
+        ", \"rtt_samples\": %" PRId64 ", \"rtt_p50_us\": %d, \"rtt_p99_us\": %d, \"rtt_max_us\": %d"
+        ", \"loop_log_dropped\": %" PRId64 "}",
         s_.name.c_str(), ToString(o_.timing), ToString(s_.servo), code, session_id_,
         status_.ticks, status_.ticks_on_time, status_.deadline_misses, status_.skipped_cycles,
         status_.late_commands, status_.rejected_commands,
@@ -315,7 +316,7 @@ class PlantNode {
         misses_in_stall_, holding_ticks_, rt_.Summary().c_str(),
         status_.period_p50_ns, status_.period_p99_ns, status_.period_max_ns,
         status_.wakeup_p50_ns, status_.wakeup_p99_ns, status_.wakeup_max_ns, rtt_.count(),
-        status_.rtt_p50_us, status_.rtt_p99_us, status_.rtt_max_us);
+        status_.rtt_p50_us, status_.rtt_p99_us, status_.rtt_max_us, log_.dropped());
     if (!o_.quiet) std::printf("augtask-plant: summary %s\n", text);
     if (!o_.summary_json.empty()) {
       std::ofstream out(o_.summary_json);

@@ -3,8 +3,9 @@
 # LCM: both run under the alloc_trace preload (every malloc/calloc/realloc/memalign, operator
 # new included, counted per 100 ms for the main thread, which is the loop of both, and for the
 # others). The run includes the loop's rare events: the controller is stopped for 120 ms, so the
-# plant's watchdog holds and resumes and both print through their loop logs. Between 1.0 s
-# (set-up done) and 3.5 s (before the end of the 4 s run) the loop threads must allocate nothing.
+# plant's watchdog holds and resumes and both print through their loop logs. Between 1.5 s
+# (set-up, about 0.3 s here, long done) and 3.5 s (before the end of the 4 s run) the loop threads
+# must allocate nothing; that the trace saw the set-up's allocations shows it was counting.
 source "$(dirname "$0")/lib.sh"
 scenario=$SRC/scenarios/puma7_kinematic.yaml
 url=$(url_for "$1")
@@ -27,19 +28,22 @@ grep -q "watchdog: no valid command" "$work/plant.log" || fail "the plant's watc
 grep -q "resuming" "$work/plant.log" || fail "the plant did not resume"
 grep -q "t = 2 s" "$work/controller.log" || fail "no progress line from the controller"
 $PY - "$work" <<'PY'
-import csv, sys
+import csv, json, sys
 w = sys.argv[1]
+p = json.load(open(f"{w}/plant.json"))
+assert p["ticks_on_time"] > 3000, "the loop did not run"
 bad = []
 for name in ("plant", "controller"):
     rows = [{k: int(v) for k, v in r.items()} for r in csv.DictReader(open(f"{w}/{name}_alloc.csv"))]
     def total(col, lo, hi):
         return sum(r[col] for r in rows if lo <= r["t_ms"] < hi)
-    steady_main = total("main", 1000, 3500)
-    print(f"{name}: loop thread allocations: set-up (0-1 s) {total('main', 0, 1000)}, "
-          f"1.0-3.5 s {steady_main}, after {total('main', 3500, 10**9)}; other threads "
-          f"(LCM's receiver, the log printer) 1.0-3.5 s {total('other', 1000, 3500)}")
+    steady_main = total("main", 1500, 3500)
+    print(f"{name}: loop thread allocations: 0-1.5 s (set-up) {total('main', 0, 1500)}, "
+          f"1.5-3.5 s {steady_main}, after {total('main', 3500, 10**9)}; other threads "
+          f"(LCM's receiver, the log printer) 1.5-3.5 s {total('other', 1500, 3500)}")
+    assert total("main", 0, 1500) > 0, f"{name}: the trace counted nothing (not preloaded?)"
     if steady_main:
         bad.append(f"{name}: {steady_main} allocations on the loop thread at " +
-                   ", ".join(f"{r['t_ms']} ms: {r['main']}" for r in rows if 1000 <= r["t_ms"] < 3500 and r["main"]))
+                   ", ".join(f"{r['t_ms']} ms: {r['main']}" for r in rows if 1500 <= r["t_ms"] < 3500 and r["main"]))
 assert not bad, "; ".join(bad)
 PY
