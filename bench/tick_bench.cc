@@ -105,7 +105,7 @@ Eigen::Matrix3d ExpRotation(const Eigen::Vector3d& r) {
 
 // Task values x and errors e per row, as AugmentedTaskSolver::Tick computed them with 3×3
 // matrices and AngleAxis (the base of the variants below; the tick now computes them with
-// quaternions, as (h) CalcTaskValuesAndErrorsQuaternion does): position and
+// quaternions, see (h)): position and
 // joint rows e = x_d − x; orientation rows x = log(R_WE R_W0ᵀ), e = log(R_WD R_WEᵀ) with
 // R_WD = exp(r_d) R_W0.
 void CalcTaskValuesAndErrors(const AugmentedTask& task, const Eigen::Isometry3d& X_WE,
@@ -1067,60 +1067,16 @@ class FixedSigmaEstimator {
   std::array<int, N + N % 2> round_end_{};
 };
 
-// (h) Task values and errors as CalcTaskValuesAndErrors, with unit quaternions instead of 3×3
-// matrices and AngleAxis conversions (what the tick does since 2026-12-12; a copy, as
-// CalcTaskValues is private): one matrix→quaternion conversion of R_WE per tick
-// (q_W0 is kept from Reset), quaternion products, and log(q) = 2 atan2(|v|, w) v/|v| (w ≥ 0).
-Eigen::Vector3d LogQuaternion(Eigen::Quaterniond q) {
-  if (q.w() < 0.0) q.coeffs() = -q.coeffs();
-  const double n = q.vec().norm();
-  if (n < 1e-300) return 2.0 * q.vec();
-  return (2.0 * std::atan2(n, q.w()) / n) * q.vec();
-}
-
-Eigen::Quaterniond ExpQuaternion(const Eigen::Vector3d& r) {
-  const double angle = r.norm();
-  if (angle < 1e-300) return Eigen::Quaterniond::Identity();
-  const double half = 0.5 * angle;
-  Eigen::Quaterniond q;
-  q.w() = std::cos(half);
-  q.vec() = (std::sin(half) / angle) * r;
-  return q;
-}
-
+// (h) Task values and errors with unit quaternions instead of 3×3 matrices and AngleAxis
+// conversions: what the tick does since 2026-12-12, so this calls the controller's own
+// AugmentedTask::CalcValues / CalcErrors (one matrix→quaternion conversion of R_WE per tick).
 void CalcTaskValuesAndErrorsQuaternion(const AugmentedTask& task, const Eigen::Isometry3d& X_WE,
                                        const Eigen::Quaterniond& q_W0,
                                        const Eigen::Ref<const VectorQ>& q,
                                        const ReferenceSample& ref, VectorX* x, VectorX* e) {
   const Eigen::Quaterniond q_WE(X_WE.linear());
-  Eigen::Vector3d r_W0E = Eigen::Vector3d::Zero();
-  if (task.has_orientation_rows()) r_W0E = LogQuaternion(q_WE * q_W0.conjugate());
-  for (int i = 0; i < task.num_rows(); ++i) {
-    const TaskRow& row = task.row(i);
-    const int c = static_cast<int>(row.component);
-    if (row.component == TaskComponent::kJoint) {
-      (*x)[i] = q[row.joint];
-    } else if (c < 3) {
-      (*x)[i] = X_WE.translation()[c];
-    } else {
-      (*x)[i] = r_W0E[c - 3];
-    }
-  }
-  *e = ref.value - *x;
-  if (task.has_orientation_rows()) {
-    Eigen::Vector3d r_d = Eigen::Vector3d::Zero();
-    for (int i = 0; i < task.num_rows(); ++i) {
-      if (IsOrientation(task.row(i).component)) {
-        r_d[static_cast<int>(task.row(i).component) - 3] = ref.value[i];
-      }
-    }
-    const Eigen::Vector3d e_R = LogQuaternion(ExpQuaternion(r_d) * q_W0 * q_WE.conjugate());
-    for (int i = 0; i < task.num_rows(); ++i) {
-      if (IsOrientation(task.row(i).component)) {
-        (*e)[i] = e_R[static_cast<int>(task.row(i).component) - 3];
-      }
-    }
-  }
+  task.CalcValues(X_WE, q_WE, q_W0, q, x);
+  task.CalcErrors(q_WE, q_W0, ref.value, *x, e);
 }
 
 // (g) The whole puma7 tick with compile-time 7×7 sizes: (d) z-axis FK, (f) estimator, (c) solve;

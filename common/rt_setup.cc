@@ -1,14 +1,13 @@
 #include "common/rt_setup.h"
 
+#include <fcntl.h>
 #include <pthread.h>
 #include <sched.h>
-#include <fcntl.h>
 #include <sys/mman.h>
 #include <unistd.h>
 
-#include <cstdint>
-
 #include <cerrno>
+#include <cstdint>
 #include <cstring>
 
 namespace augtask {

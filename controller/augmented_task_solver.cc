@@ -1,36 +1,8 @@
 #include "controller/augmented_task_solver.h"
 
-#include <cmath>
 #include <stdexcept>
 
 namespace augtask {
-namespace {
-
-bool IsOrientation(TaskComponent c) {
-  return c == TaskComponent::kOrientationX || c == TaskComponent::kOrientationY ||
-         c == TaskComponent::kOrientationZ;
-}
-
-// Rotation vector (axis × angle) of the unit quaternion q: log(q) = 2 atan2(|v|, w) v/|v|,
-// taken with w ≥ 0 (the shorter way round). noexcept, no allocation.
-Eigen::Vector3d LogRotation(Eigen::Quaterniond q) noexcept {
-  if (q.w() < 0.0) q.coeffs() = -q.coeffs();
-  const double n = q.vec().norm();
-  if (n < 1e-300) return 2.0 * q.vec();
-  return (2.0 * std::atan2(n, q.w()) / n) * q.vec();
-}
-
-// Unit quaternion of rotation vector r.
-Eigen::Quaterniond ExpRotation(const Eigen::Vector3d& r) noexcept {
-  const double angle = r.norm();
-  if (angle < 1e-300) return Eigen::Quaterniond::Identity();
-  Eigen::Quaterniond q;
-  q.w() = std::cos(0.5 * angle);
-  q.vec() = (std::sin(0.5 * angle) / angle) * r;
-  return q;
-}
-
-}  // namespace
 
 AugmentedTaskSolver::AugmentedTaskSolver(KinematicChain chain, AugmentedTask task,
                                          SolverParams params)
@@ -75,25 +47,6 @@ TickResult AugmentedTaskSolver::MakeResult() const {
   return r;
 }
 
-void AugmentedTaskSolver::CalcTaskValues(const Eigen::Isometry3d& X_WE,
-                                         const Eigen::Quaterniond& q_WE,
-                                         const Eigen::Ref<const VectorQ>& q,
-                                         VectorX* x) const noexcept {
-  Eigen::Vector3d r_W0E = Eigen::Vector3d::Zero();
-  if (task_.has_orientation_rows()) r_W0E = LogRotation(q_WE * q_W0_.conjugate());
-  for (int i = 0; i < num_rows(); ++i) {
-    const TaskRow& row = task_.row(i);
-    const int c = static_cast<int>(row.component);
-    if (row.component == TaskComponent::kJoint) {
-      (*x)[i] = q[row.joint];
-    } else if (c < 3) {
-      (*x)[i] = X_WE.translation()[c];
-    } else {
-      (*x)[i] = r_W0E[c - 3];
-    }
-  }
-}
-
 void AugmentedTaskSolver::Reset(const Eigen::Ref<const VectorQ>& q, bool set_orientation_origin,
                                 VectorX* x0) noexcept {
   Eigen::Isometry3d X_WE;
@@ -103,7 +56,7 @@ void AugmentedTaskSolver::Reset(const Eigen::Ref<const VectorQ>& q, bool set_ori
   task_.CalcJacobian(J_WE_, &J_);
   estimator_.Reset(J_);
   x0->resize(num_rows());
-  CalcTaskValues(X_WE, q_WE, q, x0);
+  task_.CalcValues(X_WE, q_WE, q_W0_, q, x0);
 }
 
 TickStatus AugmentedTaskSolver::Tick(const Eigen::Ref<const VectorQ>& q,
@@ -123,23 +76,9 @@ TickStatus AugmentedTaskSolver::Tick(const Eigen::Ref<const VectorQ>& q,
   // Task values and errors; orientation error e_R = log(R_WD R_WEᵀ), R_WD = exp(r_d) R_W0,
   // computed with unit quaternions (one matrix → quaternion conversion per tick).
   const Eigen::Quaterniond q_WE(X_WE.linear());
-  CalcTaskValues(X_WE, q_WE, q, &out->x_actual);
+  task_.CalcValues(X_WE, q_WE, q_W0_, q, &out->x_actual);
   out->x_desired = ref.value;
-  out->error = ref.value - out->x_actual;
-  if (task_.has_orientation_rows()) {
-    Eigen::Vector3d r_d = Eigen::Vector3d::Zero();
-    for (int i = 0; i < num_rows(); ++i) {
-      if (IsOrientation(task_.row(i).component)) {
-        r_d[static_cast<int>(task_.row(i).component) - 3] = ref.value[i];
-      }
-    }
-    const Eigen::Vector3d e_R = LogRotation(ExpRotation(r_d) * q_W0_ * q_WE.conjugate());
-    for (int i = 0; i < num_rows(); ++i) {
-      if (IsOrientation(task_.row(i).component)) {
-        out->error[i] = e_R[static_cast<int>(task_.row(i).component) - 3];
-      }
-    }
-  }
+  task_.CalcErrors(q_WE, q_W0_, ref.value, out->x_actual, &out->error);
 
   // Closed-loop task increment δx = ẋ_d δt + K e δt.
   dx_ = params_.period * (ref.rate + gain_.cwiseProduct(out->error));

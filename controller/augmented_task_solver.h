@@ -85,9 +85,6 @@ class AugmentedTaskSolver {
   const MatrixJ& jacobian() const { return J_; }
 
  private:
-  void CalcTaskValues(const Eigen::Isometry3d& X_WE, const Eigen::Quaterniond& q_WE,
-                      const Eigen::Ref<const VectorQ>& q, VectorX* x) const noexcept;
-
   KinematicChain chain_;
   AugmentedTask task_;
   SolverParams params_;

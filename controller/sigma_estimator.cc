@@ -95,7 +95,6 @@ SigmaEstimator::SigmaEstimator(int rows, int cols, int sweeps)
   B_.setZero(rows, cols);
   V7_.setIdentity();
   B7_.setZero();
-  J7_.setZero();
 }
 
 double SigmaEstimator::Reset(const Eigen::Ref<const MatrixJ>& J) noexcept {
@@ -113,17 +112,14 @@ double SigmaEstimator::Reset(const Eigen::Ref<const MatrixJ>& J) noexcept {
 
 double SigmaEstimator::Update(const Eigen::Ref<const MatrixJ>& J) noexcept {
   if (fixed7_) {
-    J7_ = J;
-    sigma_min_ = UpdateOn(J7_, sweeps_, B7_, V7_);
+    // J viewed as a compile-time 7×7 (no copy), so the products and sweeps unroll.
+    const Eigen::Map<const Matrix7, 0, Eigen::OuterStride<>> J7(J.data(),
+                                                                 Eigen::OuterStride<>(J.outerStride()));
+    sigma_min_ = UpdateOn(J7, sweeps_, B7_, V7_);
   } else {
     sigma_min_ = UpdateOn(J, sweeps_, B_, V_);
   }
   return sigma_min_;
-}
-
-MatrixQ SigmaEstimator::V() const {
-  if (fixed7_) return V7_;
-  return V_;
 }
 
 double CalcExactSigmaMin(const Eigen::Ref<const MatrixJ>& J) {

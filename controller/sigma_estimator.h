@@ -47,8 +47,6 @@ class SigmaEstimator {
 
   /// Last estimate.
   double sigma_min() const { return sigma_min_; }
-  /// Current right-singular-vector estimate V (n×n, columns unsorted); a copy.
-  MatrixQ V() const;
   int sweeps() const { return sweeps_; }
   /// True if this size runs on the compile-time 7×7 storage.
   bool fixed_size() const { return fixed7_; }
@@ -64,7 +62,6 @@ class SigmaEstimator {
   MatrixJ B_;
   Matrix7 V7_;
   Matrix7 B7_;
-  Matrix7 J7_;
   double sigma_min_ = 0.0;
 };
 

@@ -1,8 +1,37 @@
 #include "controller/task.h"
 
+#include <cmath>
 #include <stdexcept>
 
 namespace augtask {
+namespace {
+
+bool IsOrientation(TaskComponent c) {
+  return c == TaskComponent::kOrientationX || c == TaskComponent::kOrientationY ||
+         c == TaskComponent::kOrientationZ;
+}
+
+// Rotation vector (axis × angle) of the unit quaternion q: log(q) = 2 atan2(|v|, w) v/|v|,
+// taken with w ≥ 0 (the shorter way round). noexcept, no allocation.
+Eigen::Vector3d LogRotation(Eigen::Quaterniond q) noexcept {
+  if (q.w() < 0.0) q.coeffs() = -q.coeffs();
+  const double n = q.vec().norm();
+  if (n < 1e-300) return 2.0 * q.vec();
+  return (2.0 * std::atan2(n, q.w()) / n) * q.vec();
+}
+
+// Unit quaternion of rotation vector r.
+Eigen::Quaterniond ExpRotation(const Eigen::Vector3d& r) noexcept {
+  const double angle = r.norm();
+  if (angle < 1e-300) return Eigen::Quaterniond::Identity();
+  Eigen::Quaterniond q;
+  q.w() = std::cos(0.5 * angle);
+  q.vec() = (std::sin(0.5 * angle) / angle) * r;
+  return q;
+}
+
+}  // namespace
+
 
 TaskRow ParseTaskRow(const std::string& component, TaskPriority priority) {
   TaskRow row;
@@ -67,6 +96,39 @@ void AugmentedTask::CalcJacobian(const Jacobian6& J_WE, MatrixJ* J) const noexce
     } else {
       J->row(i) = J_WE.row(static_cast<int>(r.component));
     }
+  }
+}
+
+void AugmentedTask::CalcValues(const Eigen::Isometry3d& X_WE, const Eigen::Quaterniond& q_WE,
+                               const Eigen::Quaterniond& q_W0, const Eigen::Ref<const VectorQ>& q,
+                               VectorX* x) const noexcept {
+  Eigen::Vector3d r_W0E = Eigen::Vector3d::Zero();
+  if (has_orientation_) r_W0E = LogRotation(q_WE * q_W0.conjugate());
+  for (int i = 0; i < num_rows(); ++i) {
+    const TaskRow& row = rows_[i];
+    const int c = static_cast<int>(row.component);
+    if (row.component == TaskComponent::kJoint) {
+      (*x)[i] = q[row.joint];
+    } else if (c < 3) {
+      (*x)[i] = X_WE.translation()[c];
+    } else {
+      (*x)[i] = r_W0E[c - 3];
+    }
+  }
+}
+
+void AugmentedTask::CalcErrors(const Eigen::Quaterniond& q_WE, const Eigen::Quaterniond& q_W0,
+                               const Eigen::Ref<const VectorX>& x_desired,
+                               const Eigen::Ref<const VectorX>& x, VectorX* e) const noexcept {
+  *e = x_desired - x;
+  if (!has_orientation_) return;
+  Eigen::Vector3d r_d = Eigen::Vector3d::Zero();
+  for (int i = 0; i < num_rows(); ++i) {
+    if (IsOrientation(rows_[i].component)) r_d[static_cast<int>(rows_[i].component) - 3] = x_desired[i];
+  }
+  const Eigen::Vector3d e_R = LogRotation(ExpRotation(r_d) * q_W0 * q_WE.conjugate());
+  for (int i = 0; i < num_rows(); ++i) {
+    if (IsOrientation(rows_[i].component)) (*e)[i] = e_R[static_cast<int>(rows_[i].component) - 3];
   }
 }
 

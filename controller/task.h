@@ -5,6 +5,8 @@
 
 #include "controller/notation.h"
 
+#include <Eigen/Geometry>
+
 namespace augtask {
 
 /// What one row of the augmented task measures.
@@ -57,6 +59,20 @@ class AugmentedTask {
 
   /// Augmented Jacobian rows×n from the geometric Jacobian J_WE (6×n). Allocates nothing.
   void CalcJacobian(const Jacobian6& J_WE, MatrixJ* J) const noexcept;
+
+  /// Task values x (size rows) at pose X_WE, whose rotation is the unit quaternion q_WE, and
+  /// joints q: p_WE components, joint values, and for orientation rows r = log(R_WE R_W0ᵀ) with
+  /// R_W0 the orientation origin q_W0. Allocates nothing.
+  void CalcValues(const Eigen::Isometry3d& X_WE, const Eigen::Quaterniond& q_WE,
+                  const Eigen::Quaterniond& q_W0, const Eigen::Ref<const VectorQ>& q,
+                  VectorX* x) const noexcept;
+
+  /// Task errors e = x_d − x (size rows); orientation rows e_R = log(R_WD R_WEᵀ) with
+  /// R_WD = exp(r_d) R_W0, r_d the orientation rows of x_d. Unit quaternions throughout.
+  /// Allocates nothing.
+  void CalcErrors(const Eigen::Quaterniond& q_WE, const Eigen::Quaterniond& q_W0,
+                  const Eigen::Ref<const VectorX>& x_desired, const Eigen::Ref<const VectorX>& x,
+                  VectorX* e) const noexcept;
 
  private:
   std::vector<TaskRow> rows_;

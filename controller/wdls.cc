@@ -18,7 +18,7 @@ Schedule CalcSchedule(double sigma_hat, const ScheduleParams& params) noexcept {
 }
 
 WdlsSolver::WdlsSolver(int rows, int cols)
-    : rows_(rows), cols_(cols), fixed7_(rows == 7 && cols == 7) {
+    : cols_(cols), fixed7_(rows == 7 && cols == 7) {
   if (rows < 1 || rows > kMaxTaskRows || cols < 1 || cols > kMaxJoints) {
     throw std::invalid_argument("WdlsSolver: bad sizes rows=" + std::to_string(rows) +
                                 " cols=" + std::to_string(cols));
@@ -27,19 +27,17 @@ WdlsSolver::WdlsSolver(int rows, int cols)
   dyn_.dxw.setZero(rows);
   dyn_.A.setZero(cols, cols);
   dyn_.b.setZero(cols);
-  dyn_.dq.setZero(cols);
   fixed7_buf_.Jw.setZero();
   fixed7_buf_.dxw.setZero();
   fixed7_buf_.A.setZero();
   fixed7_buf_.b.setZero();
-  fixed7_buf_.dq.setZero();
 }
 
-template <class Buf>
+template <class Buf, class OutQ>
 bool WdlsSolver::SolveOn(const Eigen::Ref<const MatrixJ>& J,
                          const Eigen::Ref<const VectorX>& is_constraint,
-                         const Eigen::Ref<const VectorX>& dx, double lambda, double w,
-                         Buf* buf) noexcept {
+                         const Eigen::Ref<const VectorX>& dx, double lambda, double w, Buf* buf,
+                         OutQ& dq) noexcept {
   // Weighted rows: J̃ = W J and W δx, W = diag(1 or w), eqs. (8)–(10).
   for (int r = 0; r < buf->Jw.rows(); ++r) {
     const double weight = 1.0 + is_constraint[r] * (w - 1.0);
@@ -53,27 +51,25 @@ bool WdlsSolver::SolveOn(const Eigen::Ref<const MatrixJ>& J,
   // Cholesky solve, eq. (12).
   buf->llt.compute(buf->A);
   if (buf->llt.info() != Eigen::Success) return false;
-  buf->dq = buf->b;
-  buf->llt.solveInPlace(buf->dq);
-  return buf->dq.allFinite();
+  dq = buf->b;
+  buf->llt.solveInPlace(dq);
+  return dq.allFinite();
 }
 
 bool WdlsSolver::Solve(const Eigen::Ref<const MatrixJ>& J,
                        const Eigen::Ref<const VectorX>& is_constraint,
                        const Eigen::Ref<const VectorX>& dx, double lambda, double w,
                        VectorQ* dq) noexcept {
-  const bool ok = fixed7_ ? SolveOn(J, is_constraint, dx, lambda, w, &fixed7_buf_)
-                          : SolveOn(J, is_constraint, dx, lambda, w, &dyn_);
-  if (!ok) {
-    dq->setZero(cols_);
-    return false;
-  }
+  dq->resize(cols_);  // bounded storage: never allocates
+  bool ok;
   if (fixed7_) {
-    *dq = fixed7_buf_.dq;
+    Eigen::Map<Eigen::Matrix<double, 7, 1>> dq7(dq->data());
+    ok = SolveOn(J, is_constraint, dx, lambda, w, &fixed7_buf_, dq7);
   } else {
-    *dq = dyn_.dq;
+    ok = SolveOn(J, is_constraint, dx, lambda, w, &dyn_, *dq);
   }
-  return true;
+  if (!ok) dq->setZero(cols_);
+  return ok;
 }
 
 }  // namespace augtask

@@ -65,16 +65,15 @@ class WdlsSolver {
     VecX dxw;  // W δx
     MatQ A;    // J̃ᵀ J̃ + λ² I
     VecQ b;    // J̃ᵀ W δx
-    VecQ dq;
     Eigen::LLT<MatQ> llt;
   };
-  template <class Buf>
+  /// Eq. (12) on one size class's buffers; the result goes straight into dq (size n).
+  template <class Buf, class OutQ>
   static bool SolveOn(const Eigen::Ref<const MatrixJ>& J,
                       const Eigen::Ref<const VectorX>& is_constraint,
-                      const Eigen::Ref<const VectorX>& dx, double lambda, double w,
-                      Buf* buf) noexcept;
+                      const Eigen::Ref<const VectorX>& dx, double lambda, double w, Buf* buf,
+                      OutQ& dq) noexcept;
 
-  int rows_;
   int cols_;
   bool fixed7_;
   Buffers<MatrixJ, VectorX, MatrixQ, VectorQ> dyn_;

@@ -49,15 +49,12 @@ __attribute__((destructor)) void Write() {
   if (!path) return;
   const int fd = open(path, O_WRONLY | O_CREAT | O_TRUNC, 0644);
   if (fd < 0) return;
-  int last = 0;
-  for (int b = 0; b < kBuckets; ++b) {
-    if (g_main[b].load() || g_other[b].load()) last = b;
-  }
-  const int64_t end_bucket = (NowNs() - g_start_ns) / kBucketNs;  // the process's lifetime
+  // Every bucket of the process's lifetime (nothing is counted after now).
+  const int64_t end_bucket = (NowNs() - g_start_ns) / kBucketNs;
   char line[96];
   int n = std::snprintf(line, sizeof line, "t_ms,main,other\n");
   if (write(fd, line, n) != n) return;
-  for (int b = 0; b <= (end_bucket > last ? end_bucket : last) && b < kBuckets; ++b) {
+  for (int b = 0; b <= end_bucket && b < kBuckets; ++b) {
     n = std::snprintf(line, sizeof line, "%lld,%lld,%lld\n", static_cast<long long>(b) * 100,
                       static_cast<long long>(g_main[b].load()),
                       static_cast<long long>(g_other[b].load()));
