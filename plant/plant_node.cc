@@ -147,6 +147,7 @@ class PlantNode {
     }
     if (incoming_.seq_answered < seq_) {
       ++late_;  // answers an older state than the last one published: too late to apply
+      answered_late_ = true;
       return;
     }
     newest_ = incoming_;
@@ -199,6 +200,7 @@ class PlantNode {
       if (newest_.hold) servo_->Hold();
       newest_applied_seq_ = newest_.seq_answered;
       have_newest_ = false;
+      answered_late_ = false;
       last_valid_cmd_seq_ = newest_.seq_answered;  // == seq_ when it arrived (CheckCommand)
       engaged_ = true;
       if (holding_) {
@@ -221,16 +223,20 @@ class PlantNode {
     // Watchdog (realtime; lockstep waits for every command instead): no valid command answering
     // any of the last watchdog_ticks_ states -> hold position (brakes). Counted in the plant's
     // own periods, i.e. simulated time: a stall of the plant process itself (the arm does not
-    // move while it lasts) is not blamed on the controller.
+    // move while it lasts) is not blamed on the controller. A late command is no command: the
+    // arm was not controlled, whether the controller is gone or answers too late (slow
+    // controller, congested link); the two are told apart in the count and the message.
     if (o_.timing == TimingMode::kRealtime && !holding_ && seq_ - last_valid_cmd_seq_ >= watchdog_ticks_) {
       servo_->Hold();
       holding_ = true;
       if (engaged_) {
         ++watchdog_trips_;
+        if (answered_late_) ++watchdog_trips_late_;
         if (!o_.quiet) {
-          log_.Printf("augtask-plant: watchdog: no valid command for %.0f ms (%" PRId64
-                      " ticks), holding at seq %" PRId64,
-                      o_.watchdog * 1e3, watchdog_ticks_, seq_);
+          log_.Printf("augtask-plant: watchdog: no valid command in time for %.0f ms (%" PRId64
+                      " ticks; %s), holding at seq %" PRId64,
+                      o_.watchdog * 1e3, watchdog_ticks_,
+                      answered_late_ ? "the controller answered, too late" : "no answer at all", seq_);
         }
       }
     }
@@ -294,7 +300,8 @@ class PlantNode {
         ", \"rejected_joint_count\": %" PRId64 ", \"rejected_non_finite\": %" PRId64
         ", \"rejected_future_seq\": %" PRId64 ", \"rejected_stale\": %" PRId64
         ", \"rejected_out_of_limits\": %" PRId64
-        ", \"watchdog_trips\": %" PRId64 ", \"holding_at_exit\": %d"
+        ", \"watchdog_trips\": %" PRId64 ", \"watchdog_trips_late\": %" PRId64
+        ", \"holding_at_exit\": %d"
         ", \"mlock_ok\": %d, \"fifo_ok\": %d, \"affinity_ok\": %d"
         ", \"deadline_misses_in_stall\": %" PRId64 ", \"ticks_holding\": %" PRId64
         ", \"rt_setup\": \"%s\""
@@ -312,7 +319,7 @@ class PlantNode {
         rejected_by_[static_cast<int>(Reject::kFutureSeq)],
         rejected_by_[static_cast<int>(Reject::kStale)],
         rejected_by_[static_cast<int>(Reject::kOutOfLimits)], status_.watchdog_trips,
-        status_.holding, status_.mlock_ok, status_.fifo_ok, status_.affinity_ok,
+        watchdog_trips_late_, status_.holding, status_.mlock_ok, status_.fifo_ok, status_.affinity_ok,
         misses_in_stall_, holding_ticks_, rt_.Summary().c_str(),
         status_.period_p50_ns, status_.period_p99_ns, status_.period_max_ns,
         status_.wakeup_p50_ns, status_.wakeup_p99_ns, status_.wakeup_max_ns, rtt_.count(),
@@ -363,6 +370,8 @@ class PlantNode {
   int64_t on_time_ = 0, misses_ = 0, skipped_ = 0, late_ = 0, rejected_ = 0;
   int64_t rejected_by_[8] = {};
   int64_t watchdog_trips_ = 0;
+  int64_t watchdog_trips_late_ = 0;  ///< trips after late answers only (controller alive, too slow)
+  bool answered_late_ = false;       ///< a late valid command arrived since the last applied one
   RtReport rt_;
   LatencyHistogram period_, wakeup_, rtt_;
   bool stalled_ = false, stalled_now_ = false;

@@ -25,8 +25,9 @@ struct PlantOptions {
 /// deadlines in realtime; after the answering command in lockstep) it applies the newest valid
 /// command, steps MuJoCo by one period and publishes joint_state_t; plant_status_t at 1 Hz.
 /// A command for state k not received before tick k+1 is a deadline miss (the last target is
-/// held); once watchdog / period states in a row went without a valid answer (plant time, so a
-/// stall of the plant itself is not blamed on the controller) the arm holds its position and
+/// held); once watchdog / period states in a row went without a valid answer in time (plant
+/// time, so a stall of the plant itself is not blamed on the controller; a late answer counts as
+/// none, but the trip is counted apart as one after late answers) the arm holds its position and
 /// the state says so; a fresh command resumes it (targets are rate-limited, so no jump).
 /// Commands must echo this run's random session id (a stranger's commands are rejected).
 /// @return the process exit code: 0 done, 1 set-up error, 2 lockstep timeout.

@@ -1,9 +1,12 @@
 // augtask-link: an impaired network link in user space, for kernels without tc netem. Relays
 // augtask channels between two LCM URLs with a fixed delay and random loss: plant-side URL A
 // (state, plant_status: A → B) and controller-side URL B (command, controller_status: B → A).
+// Optional bursts of extra delay (--burst-ms for --burst-len-ms every --burst-every-s) model a
+// congested link: everything sent in a burst arrives late, in order.
 #include <lcm/lcm.h>
 #include <poll.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
 #include <deque>
@@ -30,6 +33,7 @@ struct Link {
   lcm_t* b = nullptr;
   double loss = 0.0;
   int64_t delay_ns = 0;
+  int64_t burst_ns = 0, burst_len_ns = 0, burst_every_ns = 0, start_ns = 0;
   std::mt19937 rng{7};
   std::deque<Packet> queue;
   long relayed = 0, dropped = 0;
@@ -48,7 +52,10 @@ void OnMessage(const lcm_recv_buf_t* rbuf, const char* channel, void* user) {
     return;
   }
   const auto* bytes = static_cast<const uint8_t*>(rbuf->data);
-  l->queue.push_back({augtask::MonotonicNs() + l->delay_ns, r->to, channel,
+  const int64_t now = augtask::MonotonicNs();
+  const bool in_burst =
+      l->burst_every_ns > 0 && (now - l->start_ns) % l->burst_every_ns >= l->burst_every_ns - l->burst_len_ns;
+  l->queue.push_back({now + l->delay_ns + (in_burst ? l->burst_ns : 0), r->to, channel,
                       std::vector<uint8_t>(bytes, bytes + rbuf->data_size)});
 }
 
@@ -58,11 +65,16 @@ int main(int argc, char** argv) {
   CLI::App app{"augtask-link: relays augtask channels between two LCM URLs with delay and loss."};
   std::string url_a, url_b, prefix = "augtask/";
   double delay_ms = 0.0, loss_pct = 0.0, seconds = 0.0;
+  double burst_ms = 0.0, burst_len_ms = 100.0, burst_every_s = 1.0;
   app.add_option("--plant-url", url_a, "LCM URL on the plant's side")->required();
   app.add_option("--controller-url", url_b, "LCM URL on the controller's side")->required();
   app.add_option("--channel-prefix", prefix, "channel prefix");
   app.add_option("--delay-ms", delay_ms, "one-way delay (ms)");
   app.add_option("--loss-pct", loss_pct, "loss per message and direction (%)");
+  app.add_option("--burst-ms", burst_ms, "extra one-way delay during bursts (ms; 0: no bursts)");
+  app.add_option("--burst-len-ms", burst_len_ms, "length of each burst (ms)")->check(CLI::PositiveNumber);
+  app.add_option("--burst-every-s", burst_every_s, "one burst at the end of every this many s")
+      ->check(CLI::PositiveNumber);
   app.add_option("--seconds", seconds, "stop after this long (0: until killed)");
   CLI11_PARSE(app, argc, argv);
 
@@ -72,6 +84,16 @@ int main(int argc, char** argv) {
   link.b = b.get();
   link.loss = loss_pct / 100.0;
   link.delay_ns = static_cast<int64_t>(delay_ms * 1e6);
+  if (burst_ms > 0) {
+    link.burst_ns = static_cast<int64_t>(burst_ms * 1e6);
+    link.burst_len_ns = static_cast<int64_t>(burst_len_ms * 1e6);
+    link.burst_every_ns = static_cast<int64_t>(burst_every_s * 1e9);
+    if (link.burst_len_ns >= link.burst_every_ns) {
+      std::fprintf(stderr, "augtask-link: --burst-len-ms must be shorter than --burst-every-s\n");
+      return 1;
+    }
+  }
+  link.start_ns = augtask::MonotonicNs();
   Route to_b{&link, b.get()}, to_a{&link, a.get()};
   const augtask::Channels ch(prefix);
   a.Subscribe(ch.state, &OnMessage, &to_b);
@@ -81,8 +103,12 @@ int main(int argc, char** argv) {
   const int64_t end = seconds > 0 ? augtask::MonotonicNs() + static_cast<int64_t>(seconds * 1e9) : 0;
   pollfd fds[2] = {{lcm_get_fileno(a.get()), POLLIN, 0}, {lcm_get_fileno(b.get()), POLLIN, 0}};
   while (end == 0 || augtask::MonotonicNs() < end) {
-    // Wait for traffic or for the next due packet (50 µs granularity).
-    const timespec ts{0, 50000};
+    // Wait for traffic or until the next packet is due (at most 10 ms, to notice the end).
+    int64_t wait_ns = 10000000;
+    if (!link.queue.empty()) {
+      wait_ns = std::max<int64_t>(0, std::min(wait_ns, link.queue.front().due_ns - augtask::MonotonicNs()));
+    }
+    const timespec ts{0, static_cast<long>(wait_ns)};
     if (ppoll(fds, 2, &ts, nullptr) > 0) {
       a.Drain();
       b.Drain();

@@ -3,7 +3,8 @@
 #  1. lockstep puma7_artificial reproduces the single-host CSV;
 #  2. a realtime run reports its round-trip distribution;
 #  3. with 1% loss and 0.5 ms delay on the link, the plant counts the misses and the watchdog
-#     never trips falsely.
+#     never trips falsely: never after silence (losses), and in the normal build never after
+#     late answers either.
 source "$(dirname "$0")/../processes/lib.sh"
 if [ "$(id -u)" -ne 0 ] || ! ip netns add augtask-probe$$ 2>/dev/null; then
   echo "SKIP: cannot create network namespaces here (needs root and CAP_NET_ADMIN)"
@@ -36,7 +37,19 @@ for name, p in (("clean link", rt), ("1% loss, 0.5 ms delay", lossy)):
 assert rt["rtt_samples"] > 2000, "the controller did not answer across the link"
 assert lossy["deadline_misses"] > 0, "1% loss should show as misses"
 print(describe(stalls))
-# 50 losses in a row at 1% do not happen: a trip is the link's or the loop's fault unless the
-# machine itself stopped a CPU (controller, plant or relay) as long.
-assert lossy["watchdog_trips"] <= sum(stalls["episodes"]), "the watchdog tripped on a link that only loses 1%"
+excused = sum(stalls["episodes"])  # the machine stopped a CPU (controller, plant or relay) > 40 ms
+late, silent = lossy["watchdog_trips_late"], lossy["watchdog_trips"] - lossy["watchdog_trips_late"]
+print(f"1% loss, 0.5 ms delay: watchdog trips after silence {silent}, after late answers only {late}")
+# 50 losses in a row at 1% do not happen: a trip after silence is the link's or the loop's fault
+# unless the machine itself stopped a CPU as long. In every build.
+assert silent <= excused, "the watchdog tripped on a link that only loses 1%"
+# A trip after late answers means 50 answers in a row came after their deadline: the loop could
+# not keep up with 0.5 ms more round trip. That is a timing claim, checked in the normal build;
+# under ASan + UBSan the controller, relay and plant run slower (one CI run: round trip p50
+# 917 us, against 783 us in the normal build), so there it is reported, not asserted.
+import os
+if os.environ.get("AUGTASK_SANITIZE", "OFF") in ("ON", "1", "TRUE"):
+    print(f"sanitizer build: {late} trips after late answers (timing not representative; not checked)")
+else:
+    assert late <= excused - silent, "the loop could not keep up with 0.5 ms of delay"
 PY
