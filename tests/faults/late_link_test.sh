@@ -46,7 +46,10 @@ excused = sum(stalls["episodes"])  # a machine stall > 40 ms may add a trip of i
 assert 4 <= p["watchdog_trips"] <= 5 + excused, "expected one hold per burst"
 assert p["watchdog_trips_late"] >= p["watchdog_trips"] - excused, "a late burst counted as silence"
 assert p["late_commands"] >= 100 * p["watchdog_trips"], "late commands were not counted as late"
-# Each hold ends with its burst: 120 ms less the 50 before the trip, plus the burst's delay.
-assert len(holds) == p["watchdog_trips"] and max(holds) <= 120 - 50 + 5, "a hold outlived its burst"
+# Each hold ends with its burst: 120 ms less the 50 before the trip, plus the last late
+# packet's 1.55 ms and a tick or two; a machine stall at the burst's end (the probe's longest)
+# may delay it by as much.
+bound = 120 - 50 + 2 + 2 + max(stalls["max_us"]) / 1e3
+assert len(holds) == p["watchdog_trips"] and max(holds) <= bound, f"a hold outlived its burst (> {bound:.0f} states)"
 assert max(resume) <= 2e-3, "a joint jumped on resume (> 2 rad/s in the first 20 ticks)"
 PY
