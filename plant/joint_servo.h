@@ -41,6 +41,11 @@ class JointServo {
   /// engagement after start is not ramped (the paper's runs must be reproduced exactly).
   void Hold(bool soft_release = true) noexcept;
 
+  /// Starts the soft start now, without braking: for the plant to call before the first target
+  /// after a stretch of periods without one (missed deadlines), so that the controller's
+  /// catching up with the reference that ran on meanwhile is ramped as after a hold.
+  void SoftStart() noexcept { ramp_tick_ = 0; }
+
   /// Soft start after a release: ticks it lasts, and the speed ramp (rad/s², or m/s²).
   static constexpr int kSoftStartTicks = 500;
   static constexpr double kSoftStartAccel = 20.0;

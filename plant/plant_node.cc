@@ -29,6 +29,13 @@ void OnSignal(int) { g_stop = true; }
 // clamped to the limit.
 constexpr double kLimitMargin = 0.1;  // rad or m
 
+// A stretch of this many states (ms) or more without an applied command ends with the servo's
+// soft start. Shorter gaps (a lost or late command or two, the usual vCPU hiccup) are left to
+// the deadline rule. Measured on puma7_kinematic (ideal servo; median joint step 0.59 mrad):
+// after a 7-state gap the catch-up step is 1.4 mrad; after a 46-state gap it was 6.2 mrad
+// without the ramp and is 1.7 mrad with it (fault_late_answers).
+constexpr int64_t kSoftStartGap = 10;
+
 class PlantNode {
  public:
   PlantNode(const Scenario& s, const PlantOptions& o)
@@ -196,6 +203,13 @@ class PlantNode {
     const bool on_time = answered_;
     if (have_newest_) {
       const bool was_engaged = engaged_;
+      // kSoftStartGap or more states without an applied command, short of the watchdog (late
+      // answers, losses, a stalled controller): the reference ran on meanwhile and the
+      // controller's first command catches up with it in one step; ramp it as after a hold.
+      if (was_engaged && !holding_ && newest_.seq_answered - last_valid_cmd_seq_ >= kSoftStartGap) {
+        servo_->SoftStart();
+        ++soft_starts_;
+      }
       servo_->SetTarget(newest_.hold ? servo_->target() : newest_.position, newest_.velocity);
       if (newest_.hold) servo_->Hold();
       newest_applied_seq_ = newest_.seq_answered;
@@ -301,7 +315,7 @@ class PlantNode {
         ", \"rejected_future_seq\": %" PRId64 ", \"rejected_stale\": %" PRId64
         ", \"rejected_out_of_limits\": %" PRId64
         ", \"watchdog_trips\": %" PRId64 ", \"watchdog_trips_late\": %" PRId64
-        ", \"holding_at_exit\": %d"
+        ", \"soft_starts_after_misses\": %" PRId64 ", \"holding_at_exit\": %d"
         ", \"mlock_ok\": %d, \"fifo_ok\": %d, \"affinity_ok\": %d"
         ", \"deadline_misses_in_stall\": %" PRId64 ", \"ticks_holding\": %" PRId64
         ", \"rt_setup\": \"%s\""
@@ -319,7 +333,7 @@ class PlantNode {
         rejected_by_[static_cast<int>(Reject::kFutureSeq)],
         rejected_by_[static_cast<int>(Reject::kStale)],
         rejected_by_[static_cast<int>(Reject::kOutOfLimits)], status_.watchdog_trips,
-        watchdog_trips_late_, status_.holding, status_.mlock_ok, status_.fifo_ok, status_.affinity_ok,
+        watchdog_trips_late_, soft_starts_, status_.holding, status_.mlock_ok, status_.fifo_ok, status_.affinity_ok,
         misses_in_stall_, holding_ticks_, rt_.Summary().c_str(),
         status_.period_p50_ns, status_.period_p99_ns, status_.period_max_ns,
         status_.wakeup_p50_ns, status_.wakeup_p99_ns, status_.wakeup_max_ns, rtt_.count(),
@@ -370,6 +384,7 @@ class PlantNode {
   int64_t on_time_ = 0, misses_ = 0, skipped_ = 0, late_ = 0, rejected_ = 0;
   int64_t rejected_by_[8] = {};
   int64_t watchdog_trips_ = 0;
+  int64_t soft_starts_ = 0;  ///< soft starts after a stretch of >= kSoftStartGap missed states
   int64_t watchdog_trips_late_ = 0;  ///< trips after late answers only (controller alive, too slow)
   bool answered_late_ = false;       ///< a late valid command arrived since the last applied one
   RtReport rt_;

@@ -34,6 +34,9 @@ target_link_libraries(scenario_test PRIVATE augtask_common)
 augtask_test(loop_log_test common/loop_log_test.cc)
 target_link_libraries(loop_log_test PRIVATE augtask_comm)
 
+augtask_test(joint_servo_test plant/joint_servo_test.cc)
+target_link_libraries(joint_servo_test PRIVATE augtask_plant)
+
 # The allocation test compiles the core with Eigen's EIGEN_RUNTIME_NO_MALLOC guard (every TU
 # that uses Eigen in this binary must agree on it), and links the malloc interposer.
 if(NOT AUGTASK_SANITIZE)  # the malloc interposer and ASan both replace malloc

@@ -1,0 +1,87 @@
+// JointServo's rate limits: vmax always, and the soft start's speed ramp after a release from
+// the brakes or after SoftStart() (the plant's call at the end of a gap of missed deadlines).
+#include "plant/joint_servo.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "common/mujoco_model.h"
+
+namespace augtask {
+namespace {
+
+constexpr double kPeriod = 0.001;
+constexpr double kVmax = 30.0;  // models/planar2.urdf
+
+class JointServoTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const std::string urdf = std::string(AUGTASK_SOURCE_DIR) + "/models/planar2.urdf";
+    model_ = LoadMujocoModel(urdf);
+    data_ = MakeMujocoData(model_.get());
+    const std::vector<int> qpos = JointQposAddresses(model_.get(), {"joint1", "joint2"}, urdf);
+    std::vector<int> dof;
+    for (const char* name : {"joint1", "joint2"}) {
+      dof.push_back(model_->jnt_dofadr[mj_name2id(model_.get(), mjOBJ_JOINT, name)]);
+    }
+    servo_ = std::make_unique<JointServo>(model_.get(), data_.get(), ServoMode::kIdeal, qpos, dof,
+                                          std::vector<double>{0, 0}, std::vector<double>{0, 0},
+                                          std::vector<double>{-3, -3}, std::vector<double>{3, 3},
+                                          std::vector<double>{kVmax, kVmax}, kPeriod);
+    servo_->SetPositions(q_);
+  }
+
+  // One tick towards a target 1 rad away on joint 1: returns how far the target moved.
+  double StepTowardsFarTarget() {
+    const double before = servo_->target()[0];
+    const double far[2] = {before + 1.0, 0.0}, v[2] = {0.0, 0.0};
+    servo_->SetTarget(far, v);
+    servo_->Step();
+    return servo_->target()[0] - before;
+  }
+
+  MjModelPtr model_;
+  MjDataPtr data_;
+  std::unique_ptr<JointServo> servo_;
+  double q_[2] = {0.0, 0.0};
+};
+
+TEST_F(JointServoTest, TargetsAreRateLimitedToTheVelocityLimit) {
+  EXPECT_NEAR(StepTowardsFarTarget(), kVmax * kPeriod, 1e-12);
+  EXPECT_NEAR(StepTowardsFarTarget(), kVmax * kPeriod, 1e-12);
+}
+
+void ExpectRamp(const std::function<double()>& step) {
+  for (int k = 0; k < JointServo::kSoftStartTicks; ++k) {
+    const double ramp = JointServo::kSoftStartAccel * (k + 1) * kPeriod * kPeriod;
+    ASSERT_NEAR(step(), std::min(ramp, kVmax * kPeriod), 1e-12) << "tick " << k << " of the ramp";
+  }
+  EXPECT_NEAR(step(), kVmax * kPeriod, 1e-12) << "the ramp did not end";
+}
+
+TEST_F(JointServoTest, SoftStartRampsTheTargetsSpeedWithoutBraking) {
+  StepTowardsFarTarget();  // engaged, moving at vmax
+  servo_->SoftStart();
+  ExpectRamp([this] { return StepTowardsFarTarget(); });
+}
+
+TEST_F(JointServoTest, ReleaseFromTheBrakesRampsTheSameWay) {
+  StepTowardsFarTarget();
+  servo_->Hold();
+  servo_->Step();
+  ExpectRamp([this] { return StepTowardsFarTarget(); });
+}
+
+TEST_F(JointServoTest, HardReleaseIsNotRamped) {
+  servo_->Hold(/*soft_release=*/false);
+  servo_->Step();
+  EXPECT_NEAR(StepTowardsFarTarget(), kVmax * kPeriod, 1e-12);
+}
+
+}  // namespace
+}  // namespace augtask
