@@ -54,6 +54,14 @@ void JointServo::SetTarget(const double* q_target, const double* v_ff) noexcept 
   }
 }
 
+void JointServo::SoftStart() noexcept {
+  double speed = 0.0;
+  for (int i = 0; i < num_joints(); ++i) speed = std::max(speed, std::abs(d_->qvel[dof_adr_[i]]));
+  // The first ramped tick allows kSoftStartAccel · (ramp_tick_ + 1) · period: at least `speed`.
+  const double ticks = std::ceil(speed / (kSoftStartAccel * period_)) - 1.0;
+  ramp_tick_ = static_cast<int>(std::clamp(ticks, 0.0, static_cast<double>(kSoftStartTicks)));
+}
+
 void JointServo::Hold(bool soft_release) noexcept {
   soft_release_ = soft_release;
   for (int i = 0; i < num_joints(); ++i) {

@@ -43,8 +43,10 @@ class JointServo {
 
   /// Starts the soft start now, without braking: for the plant to call before the first target
   /// after a stretch of periods without one (missed deadlines), so that the controller's
-  /// catching up with the reference that ran on meanwhile is ramped as after a hold.
-  void SoftStart() noexcept { ramp_tick_ = 0; }
+  /// catching up with the reference that ran on meanwhile is ramped as after a hold. The ramp
+  /// starts at the joints' present speed (the fastest joint's |q̇|), so a moving arm's
+  /// feed-forward velocity is not cut to zero.
+  void SoftStart() noexcept;
 
   /// Soft start after a release: ticks it lasts, and the speed ramp (rad/s², or m/s²).
   static constexpr int kSoftStartTicks = 500;

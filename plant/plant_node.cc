@@ -8,6 +8,7 @@
 #include <cinttypes>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <memory>
 #include <random>
 #include <stdexcept>
@@ -29,12 +30,16 @@ void OnSignal(int) { g_stop = true; }
 // clamped to the limit.
 constexpr double kLimitMargin = 0.1;  // rad or m
 
-// A stretch of this many states (ms) or more without an applied command ends with the servo's
-// soft start. Shorter gaps (a lost or late command or two, the usual vCPU hiccup) are left to
+// This many states (ms) or more from one applied command to the next (9 or more missed
+// deadlines in a row) and the next one gets the servo's soft start. Shorter gaps (a lost or late command or two, the usual vCPU hiccup) are left to
 // the deadline rule. Measured on puma7_kinematic (ideal servo; median joint step 0.59 mrad):
 // after a 7-state gap the catch-up step is 1.4 mrad; after a 46-state gap it was 6.2 mrad
-// without the ramp and is 1.7 mrad with it (fault_late_answers).
+// without the ramp and is 1.6 mrad with it (45 ms bursts of late answers, augtask-link).
 constexpr int64_t kSoftStartGap = 10;
+
+// A watchdog trip counts as one after late answers (the controller is there but too slow, or
+// its link is) when a fresh late answer arrived within this many states before it.
+constexpr int64_t kLateRecent = 10;
 
 class PlantNode {
  public:
@@ -154,7 +159,7 @@ class PlantNode {
     }
     if (incoming_.seq_answered < seq_) {
       ++late_;  // answers an older state than the last one published: too late to apply
-      answered_late_ = true;
+      if (incoming_.seq_answered > newest_applied_seq_) last_late_arrival_seq_ = seq_;
       return;
     }
     newest_ = incoming_;
@@ -203,8 +208,8 @@ class PlantNode {
     const bool on_time = answered_;
     if (have_newest_) {
       const bool was_engaged = engaged_;
-      // kSoftStartGap or more states without an applied command, short of the watchdog (late
-      // answers, losses, a stalled controller): the reference ran on meanwhile and the
+      // kSoftStartGap or more states since the last applied command, short of the watchdog
+      // (late answers, losses, a stalled controller): the reference ran on meanwhile and the
       // controller's first command catches up with it in one step; ramp it as after a hold.
       if (was_engaged && !holding_ && newest_.seq_answered - last_valid_cmd_seq_ >= kSoftStartGap) {
         servo_->SoftStart();
@@ -214,7 +219,6 @@ class PlantNode {
       if (newest_.hold) servo_->Hold();
       newest_applied_seq_ = newest_.seq_answered;
       have_newest_ = false;
-      answered_late_ = false;
       last_valid_cmd_seq_ = newest_.seq_answered;  // == seq_ when it arrived (CheckCommand)
       engaged_ = true;
       if (holding_) {
@@ -245,12 +249,13 @@ class PlantNode {
       holding_ = true;
       if (engaged_) {
         ++watchdog_trips_;
-        if (answered_late_) ++watchdog_trips_late_;
+        const bool late = seq_ - last_late_arrival_seq_ < kLateRecent;
+        if (late) ++watchdog_trips_late_;
         if (!o_.quiet) {
           log_.Printf("augtask-plant: watchdog: no valid command in time for %.0f ms (%" PRId64
                       " ticks; %s), holding at seq %" PRId64,
                       o_.watchdog * 1e3, watchdog_ticks_,
-                      answered_late_ ? "the controller answered, too late" : "no answer at all", seq_);
+                      late ? "the controller answers, too late" : "no answer", seq_);
         }
       }
     }
@@ -384,9 +389,9 @@ class PlantNode {
   int64_t on_time_ = 0, misses_ = 0, skipped_ = 0, late_ = 0, rejected_ = 0;
   int64_t rejected_by_[8] = {};
   int64_t watchdog_trips_ = 0;
-  int64_t soft_starts_ = 0;  ///< soft starts after a stretch of >= kSoftStartGap missed states
-  int64_t watchdog_trips_late_ = 0;  ///< trips after late answers only (controller alive, too slow)
-  bool answered_late_ = false;       ///< a late valid command arrived since the last applied one
+  int64_t soft_starts_ = 0;  ///< soft starts after a gap of >= kSoftStartGap states (see there)
+  int64_t watchdog_trips_late_ = 0;  ///< trips while late answers kept coming (alive, too slow)
+  int64_t last_late_arrival_seq_ = std::numeric_limits<int64_t>::min() / 2;  ///< seq_ then
   RtReport rt_;
   LatencyHistogram period_, wakeup_, rtt_;
   bool stalled_ = false, stalled_now_ = false;

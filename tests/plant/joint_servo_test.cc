@@ -70,6 +70,30 @@ TEST_F(JointServoTest, SoftStartRampsTheTargetsSpeedWithoutBraking) {
   ExpectRamp([this] { return StepTowardsFarTarget(); });
 }
 
+TEST_F(JointServoTest, SoftStartContinuesFromThePresentSpeed) {
+  // Moving at 5 rad/s (ideal servo: q̇ = the feed-forward), then a gap and SoftStart(): the
+  // ramp starts at 5 rad/s, neither the target's speed nor the feed-forward is cut.
+  const double v[2] = {5.0, 0.0};
+  double far[2] = {servo_->target()[0] + 1.0, 0.0};
+  servo_->SetTarget(far, v);
+  servo_->Step();
+  ASSERT_DOUBLE_EQ(data_->qvel[0], 5.0);
+  servo_->SoftStart();
+  const double before = servo_->target()[0];
+  far[0] = before + 1.0;
+  servo_->SetTarget(far, v);
+  servo_->Step();
+  const double step = servo_->target()[0] - before;
+  EXPECT_GE(step, 5.0 * kPeriod - 1e-12);
+  EXPECT_LE(step, (5.0 + JointServo::kSoftStartAccel * kPeriod) * kPeriod + 1e-12);
+  EXPECT_DOUBLE_EQ(data_->qvel[0], 5.0) << "the feed-forward velocity was cut";
+  // and it goes on ramping from there: the next tick allows one ramp step more.
+  const double before2 = servo_->target()[0];
+  far[0] = before2 + 1.0;
+  servo_->SetTarget(far, v);
+  EXPECT_NEAR(servo_->target()[0] - before2 - step, JointServo::kSoftStartAccel * kPeriod * kPeriod, 1e-12);
+}
+
 TEST_F(JointServoTest, ReleaseFromTheBrakesRampsTheSameWay) {
   StepTowardsFarTarget();
   servo_->Hold();

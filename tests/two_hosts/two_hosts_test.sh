@@ -43,10 +43,11 @@ print(f"1% loss, 0.5 ms delay: watchdog trips after silence {silent}, after late
 # 50 losses in a row at 1% do not happen: a trip after silence is the link's or the loop's fault
 # unless the machine itself stopped a CPU as long. In every build.
 assert silent <= excused, "the watchdog tripped on a link that only loses 1%"
-# A trip after late answers means 50 answers in a row came after their deadline: the loop could
-# not keep up with 0.5 ms more round trip. That is a timing claim, checked in the normal build;
-# under ASan + UBSan the controller, relay and plant run slower (one CI run: round trip p50
-# 917 us, against 783 us in the normal build), so there it is reported, not asserted.
+# A trip while late answers keep arriving means the answers missed their deadlines for 50
+# states: the loop could not keep up with 0.5 ms more round trip. That is a timing claim, checked in the normal build;
+# under ASan + UBSan the controller, relay and plant run slower (one CI run, when the relay
+# still added its own hop: round trip p50 917 us and one such trip), so there it is reported,
+# not asserted.
 import os
 if os.environ.get("AUGTASK_SANITIZE", "OFF") in ("ON", "1", "TRUE"):
     print(f"sanitizer build: {late} trips after late answers (timing not representative; not checked)")
