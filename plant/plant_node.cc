@@ -31,10 +31,11 @@ void OnSignal(int) { g_stop = true; }
 constexpr double kLimitMargin = 0.1;  // rad or m
 
 // This many states (ms) or more from one applied command to the next (9 or more missed
-// deadlines in a row) and the next one gets the servo's soft start. Shorter gaps (a lost or late command or two, the usual vCPU hiccup) are left to
-// the deadline rule. Measured on puma7_kinematic (ideal servo; median joint step 0.59 mrad):
-// after a 7-state gap the catch-up step is 1.4 mrad; after a 46-state gap it was 6.2 mrad
-// without the ramp and is 1.6 mrad with it (45 ms bursts of late answers, augtask-link).
+// deadlines in a row) and the next one gets the servo's soft start. Shorter gaps (a lost or
+// late command or two, the usual vCPU hiccup) are left to the deadline rule. Measured on
+// puma7_kinematic (ideal servo; median joint step 0.59 mrad): after a 7-state gap the catch-up step
+// is 1.4 mrad; after a 46-state gap it was 6.2 mrad without the ramp and is 1.6 mrad with it (45 ms
+// bursts of late answers, augtask-link).
 constexpr int64_t kSoftStartGap = 10;
 
 // A watchdog trip counts as one after late answers (the controller is there but too slow, or
@@ -54,7 +55,8 @@ class PlantNode {
         watchdog_ticks_(std::max<int64_t>(1, std::llround(o.watchdog / s.solver.period))) {
     model_ = LoadMujocoModel(s.urdf_path);
     data_ = MakeMujocoData(model_.get());
-    const std::vector<int> qpos = JointQposAddresses(model_.get(), chain_.joint_names(), s.urdf_path);
+    const std::vector<int> qpos =
+        JointQposAddresses(model_.get(), chain_.joint_names(), s.urdf_path);
     std::vector<int> dof;
     std::vector<double> lower, upper, vmax;
     for (int i = 0; i < n_; ++i) {
@@ -223,7 +225,8 @@ class PlantNode {
       engaged_ = true;
       if (holding_) {
         holding_ = false;
-        if (was_engaged && !o_.quiet) log_.Printf("augtask-plant: command received, resuming at seq %" PRId64, seq_);
+        if (was_engaged && !o_.quiet)
+          log_.Printf("augtask-plant: command received, resuming at seq %" PRId64, seq_);
       }
     }
     if (!engaged_ || holding_) {
@@ -244,7 +247,8 @@ class PlantNode {
     // move while it lasts) is not blamed on the controller. A late command is no command: the
     // arm was not controlled, whether the controller is gone or answers too late (slow
     // controller, congested link); the two are told apart in the count and the message.
-    if (o_.timing == TimingMode::kRealtime && !holding_ && seq_ - last_valid_cmd_seq_ >= watchdog_ticks_) {
+    if (o_.timing == TimingMode::kRealtime && !holding_ &&
+        seq_ - last_valid_cmd_seq_ >= watchdog_ticks_) {
       servo_->Hold();
       holding_ = true;
       if (engaged_) {
@@ -318,18 +322,19 @@ class PlantNode {
         ", \"rejected_wrong_session\": %" PRId64 ", \"rejected_decode\": %" PRId64
         ", \"rejected_joint_count\": %" PRId64 ", \"rejected_non_finite\": %" PRId64
         ", \"rejected_future_seq\": %" PRId64 ", \"rejected_stale\": %" PRId64
-        ", \"rejected_out_of_limits\": %" PRId64
-        ", \"watchdog_trips\": %" PRId64 ", \"watchdog_trips_late\": %" PRId64
-        ", \"soft_starts_after_misses\": %" PRId64 ", \"holding_at_exit\": %d"
+        ", \"rejected_out_of_limits\": %" PRId64 ", \"watchdog_trips\": %" PRId64
+        ", \"watchdog_trips_late\": %" PRId64 ", \"soft_starts_after_misses\": %" PRId64
+        ", \"holding_at_exit\": %d"
         ", \"mlock_ok\": %d, \"fifo_ok\": %d, \"affinity_ok\": %d"
         ", \"deadline_misses_in_stall\": %" PRId64 ", \"ticks_holding\": %" PRId64
         ", \"rt_setup\": \"%s\""
         ", \"period_p50_ns\": %d, \"period_p99_ns\": %d, \"period_max_ns\": %d"
         ", \"wakeup_p50_ns\": %d, \"wakeup_p99_ns\": %d, \"wakeup_max_ns\": %d"
-        ", \"rtt_samples\": %" PRId64 ", \"rtt_p50_us\": %d, \"rtt_p99_us\": %d, \"rtt_max_us\": %d"
+        ", \"rtt_samples\": %" PRId64
+        ", \"rtt_p50_us\": %d, \"rtt_p99_us\": %d, \"rtt_max_us\": %d"
         ", \"loop_log_dropped\": %" PRId64 "}",
-        s_.name.c_str(), ToString(o_.timing), ToString(s_.servo), code, session_id_,
-        status_.ticks, status_.ticks_on_time, status_.deadline_misses, status_.skipped_cycles,
+        s_.name.c_str(), ToString(o_.timing), ToString(s_.servo), code, session_id_, status_.ticks,
+        status_.ticks_on_time, status_.deadline_misses, status_.skipped_cycles,
         status_.late_commands, status_.rejected_commands,
         rejected_by_[static_cast<int>(Reject::kWrongSession)],
         rejected_by_[static_cast<int>(Reject::kDecode)],
@@ -338,11 +343,11 @@ class PlantNode {
         rejected_by_[static_cast<int>(Reject::kFutureSeq)],
         rejected_by_[static_cast<int>(Reject::kStale)],
         rejected_by_[static_cast<int>(Reject::kOutOfLimits)], status_.watchdog_trips,
-        watchdog_trips_late_, soft_starts_, status_.holding, status_.mlock_ok, status_.fifo_ok, status_.affinity_ok,
-        misses_in_stall_, holding_ticks_, rt_.Summary().c_str(),
-        status_.period_p50_ns, status_.period_p99_ns, status_.period_max_ns,
-        status_.wakeup_p50_ns, status_.wakeup_p99_ns, status_.wakeup_max_ns, rtt_.count(),
-        status_.rtt_p50_us, status_.rtt_p99_us, status_.rtt_max_us, log_.dropped());
+        watchdog_trips_late_, soft_starts_, status_.holding, status_.mlock_ok, status_.fifo_ok,
+        status_.affinity_ok, misses_in_stall_, holding_ticks_, rt_.Summary().c_str(),
+        status_.period_p50_ns, status_.period_p99_ns, status_.period_max_ns, status_.wakeup_p50_ns,
+        status_.wakeup_p99_ns, status_.wakeup_max_ns, rtt_.count(), status_.rtt_p50_us,
+        status_.rtt_p99_us, status_.rtt_max_us, log_.dropped());
     if (!o_.quiet) std::printf("augtask-plant: summary %s\n", text);
     if (!o_.summary_json.empty()) {
       std::ofstream out(o_.summary_json);
@@ -396,7 +401,8 @@ class PlantNode {
   LatencyHistogram period_, wakeup_, rtt_;
   bool stalled_ = false, stalled_now_ = false;
   int64_t misses_in_stall_ = 0;
-  int64_t holding_ticks_ = 0;  // ticks without a bound controller (before the first command, or held)
+  // Ticks without a bound controller (before the first command, or held).
+  int64_t holding_ticks_ = 0;
 };
 
 }  // namespace

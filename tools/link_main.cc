@@ -67,10 +67,12 @@ int64_t SentNs(const lcm_recv_buf_t* rbuf, Kind kind, int64_t now) {
   int64_t wall_us = -1;
   if (kind == Kind::kState) {
     augtask_msgs::joint_state_t m;
-    if (augtask::Decode(rbuf->data, rbuf->data_size, &m) == augtask::Reject::kNone) wall_us = m.utime_wall;
+    if (augtask::Decode(rbuf->data, rbuf->data_size, &m) == augtask::Reject::kNone)
+      wall_us = m.utime_wall;
   } else if (kind == Kind::kCommand) {
     augtask_msgs::joint_command_t m;
-    if (augtask::Decode(rbuf->data, rbuf->data_size, &m) == augtask::Reject::kNone) wall_us = m.utime_wall;
+    if (augtask::Decode(rbuf->data, rbuf->data_size, &m) == augtask::Reject::kNone)
+      wall_us = m.utime_wall;
   }
   return wall_us >= 0 && wall_us * 1000 <= now ? wall_us * 1000 : now;
 }
@@ -85,8 +87,8 @@ void OnMessage(const lcm_recv_buf_t* rbuf, const char* channel, void* user) {
   }
   const auto* bytes = static_cast<const uint8_t*>(rbuf->data);
   const int64_t sent = SentNs(rbuf, sub->kind, augtask::MonotonicNs());
-  const bool in_burst = l->burst_every_ns > 0 &&
-                        (sent - l->start_ns) % l->burst_every_ns >= l->burst_every_ns - l->burst_len_ns;
+  const bool in_burst = l->burst_every_ns > 0 && (sent - l->start_ns) % l->burst_every_ns >=
+                                                     l->burst_every_ns - l->burst_len_ns;
   r->queue.push_back({sent + l->delay_ns + (in_burst ? l->burst_ns : 0), channel,
                       std::vector<uint8_t>(bytes, bytes + rbuf->data_size)});
 }
@@ -113,10 +115,12 @@ int main(int argc, char** argv) {
   app.add_option("--controller-url", url_b, "LCM URL on the controller's side")->required();
   app.add_option("--channel-prefix", prefix, "channel prefix");
   app.add_option("--delay-ms", delay_ms, "one-way delay (ms)")->check(CLI::NonNegativeNumber);
-  app.add_option("--loss-pct", loss_pct, "loss per message and direction (%)")->check(CLI::Range(0.0, 100.0));
+  app.add_option("--loss-pct", loss_pct, "loss per message and direction (%)")
+      ->check(CLI::Range(0.0, 100.0));
   app.add_option("--burst-ms", burst_ms, "extra one-way delay during bursts (ms; 0: no bursts)")
       ->check(CLI::NonNegativeNumber);
-  app.add_option("--burst-len-ms", burst_len_ms, "length of each burst (ms)")->check(CLI::PositiveNumber);
+  app.add_option("--burst-len-ms", burst_len_ms, "length of each burst (ms)")
+      ->check(CLI::PositiveNumber);
   app.add_option("--burst-every-s", burst_every_s, "one burst at the end of every this many s")
       ->check(CLI::PositiveNumber);
   app.add_option("--seconds", seconds, "stop after this long (0: until SIGINT/SIGTERM)");
@@ -162,8 +166,9 @@ int main(int argc, char** argv) {
     const int64_t now = augtask::MonotonicNs();
     wait_ns = SendDue(&to_a, now, SendDue(&to_b, now, 10000000));
   }
-  std::printf("augtask-link: relayed %ld, dropped %ld (%.2f%%)\n", link.relayed, link.dropped,
-              100.0 * static_cast<double>(link.dropped) /
-                  static_cast<double>(link.relayed + link.dropped + (link.relayed + link.dropped == 0)));
+  std::printf(
+      "augtask-link: relayed %ld, dropped %ld (%.2f%%)\n", link.relayed, link.dropped,
+      100.0 * static_cast<double>(link.dropped) /
+          static_cast<double>(link.relayed + link.dropped + (link.relayed + link.dropped == 0)));
   return 0;
 }

@@ -91,7 +91,8 @@ TEST_F(JointServoTest, SoftStartContinuesFromThePresentSpeed) {
   const double before2 = servo_->target()[0];
   far[0] = before2 + 1.0;
   servo_->SetTarget(far, v);
-  EXPECT_NEAR(servo_->target()[0] - before2 - step, JointServo::kSoftStartAccel * kPeriod * kPeriod, 1e-12);
+  EXPECT_NEAR(servo_->target()[0] - before2 - step, JointServo::kSoftStartAccel * kPeriod * kPeriod,
+              1e-12);
 }
 
 TEST_F(JointServoTest, ReleaseFromTheBrakesRampsTheSameWay) {
