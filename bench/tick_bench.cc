@@ -113,17 +113,7 @@ void CalcTaskValuesAndErrors(const AugmentedTask& task, const Eigen::Isometry3d&
                              const ReferenceSample& ref, VectorX* x, VectorX* e) {
   Eigen::Vector3d r_W0E = Eigen::Vector3d::Zero();
   if (task.has_orientation_rows()) r_W0E = LogRotation(X_WE.linear() * R_W0.transpose());
-  for (int i = 0; i < task.num_rows(); ++i) {
-    const TaskRow& row = task.row(i);
-    const int c = static_cast<int>(row.component);
-    if (row.component == TaskComponent::kJoint) {
-      (*x)[i] = q[row.joint];
-    } else if (c < 3) {
-      (*x)[i] = X_WE.translation()[c];
-    } else {
-      (*x)[i] = r_W0E[c - 3];
-    }
-  }
+  task.CalcValues(X_WE, r_W0E, q, x);
   *e = ref.value - *x;
   if (task.has_orientation_rows()) {
     Eigen::Vector3d r_d = Eigen::Vector3d::Zero();
@@ -731,18 +721,8 @@ class SigmaEstimatorVariant {
         const auto [i, j] = pairs_[static_cast<std::size_t>(k)];
         const double c = cs[static_cast<std::size_t>(k - begin)];
         const double s = sn[static_cast<std::size_t>(k - begin)];
-        for (int row = 0; row < rows_; ++row) {
-          const double bi = B_(row, i);
-          const double bj = B_(row, j);
-          B_(row, i) = c * bi - s * bj;
-          B_(row, j) = s * bi + c * bj;
-        }
-        for (int row = 0; row < cols_; ++row) {
-          const double vi = V_(row, i);
-          const double vj = V_(row, j);
-          V_(row, i) = c * vi - s * vj;
-          V_(row, j) = s * vi + c * vj;
-        }
+        RotateColumns(B_, i, j, c, s);
+        RotateColumns(V_, i, j, c, s);
       }
       begin = end;
     }

@@ -45,18 +45,8 @@ void Sweep(MatB& B, MatV& V) noexcept {
     for (int j = i + 1; j < cols; ++j) {
       double c, s;
       CalcRotation(B.col(i).squaredNorm(), B.col(j).squaredNorm(), B.col(i).dot(B.col(j)), &c, &s);
-      for (int row = 0; row < B.rows(); ++row) {
-        const double bi = B(row, i);
-        const double bj = B(row, j);
-        B(row, i) = c * bi - s * bj;
-        B(row, j) = s * bi + c * bj;
-      }
-      for (int row = 0; row < cols; ++row) {
-        const double vi = V(row, i);
-        const double vj = V(row, j);
-        V(row, i) = c * vi - s * vj;
-        V(row, j) = s * vi + c * vj;
-      }
+      RotateColumns(B, i, j, c, s);
+      RotateColumns(V, i, j, c, s);
     }
   }
 }

@@ -4,6 +4,18 @@
 
 namespace augtask {
 
+/// Applies the plane rotation (c, s) to columns i and j of A: a_i ← c a_i − s a_j,
+/// a_j ← s a_i + c a_j. The step of a one-sided Jacobi sweep, done to B = J V and to V alike.
+template <class Mat>
+inline void RotateColumns(Mat& A, int i, int j, double c, double s) noexcept {
+  for (int row = 0; row < A.rows(); ++row) {
+    const double ai = A(row, i);
+    const double aj = A(row, j);
+    A(row, i) = c * ai - s * aj;
+    A(row, j) = s * ai + c * aj;
+  }
+}
+
 /// Incremental estimate of the smallest singular value σ_n of a rows×n matrix J that changes
 /// slowly from tick to tick (the paper's σ̂_n, after its ref. [14], Maciejewski & Klein).
 ///

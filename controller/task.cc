@@ -104,6 +104,11 @@ void AugmentedTask::CalcValues(const Eigen::Isometry3d& X_WE, const Eigen::Quate
                                VectorX* x) const noexcept {
   Eigen::Vector3d r_W0E = Eigen::Vector3d::Zero();
   if (has_orientation_) r_W0E = LogRotation(q_WE * q_W0.conjugate());
+  CalcValues(X_WE, r_W0E, q, x);
+}
+
+void AugmentedTask::CalcValues(const Eigen::Isometry3d& X_WE, const Eigen::Vector3d& r_W0E,
+                               const Eigen::Ref<const VectorQ>& q, VectorX* x) const noexcept {
   for (int i = 0; i < num_rows(); ++i) {
     const TaskRow& row = rows_[i];
     const int c = static_cast<int>(row.component);

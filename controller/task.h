@@ -67,6 +67,10 @@ class AugmentedTask {
                   const Eigen::Quaterniond& q_W0, const Eigen::Ref<const VectorQ>& q,
                   VectorX* x) const noexcept;
 
+  /// The same, given the orientation rows' coordinates r_W0E = log(R_WE R_W0ᵀ) directly.
+  void CalcValues(const Eigen::Isometry3d& X_WE, const Eigen::Vector3d& r_W0E,
+                  const Eigen::Ref<const VectorQ>& q, VectorX* x) const noexcept;
+
   /// Task errors e = x_d − x (size rows); orientation rows e_R = log(R_WD R_WEᵀ) with
   /// R_WD = exp(r_d) R_W0, r_d the orientation rows of x_d. Unit quaternions throughout.
   /// Allocates nothing.
