@@ -8,6 +8,8 @@
 #    silence); when the burst ends it resumes with the soft start, without a jump.
 #  - 30 ms bursts: no trip; the first command after each gap catches up with the reference that
 #    ran on meanwhile, and the plant ramps it with the soft start: no jump either.
+#    (Gaps shorter than the plant's kSoftStartGap, as a machine stall makes, are only
+#    rate-limited; they are not what this test is about.)
 source "$(dirname "$0")/lib.sh"
 scenario=$SRC/scenarios/puma7_kinematic.yaml
 plant_url=$(url_for "$1")
@@ -61,21 +63,32 @@ def line(name, p, stalls, whole, touching, steps):
           f"{p['soft_starts_after_misses']}; bursts while engaged {whole} (touching: {touching}); "
           f"largest joint step per tick {max(steps.values()):.2e} rad; {describe(stalls)}")
 
+# After a release the soft start ramps the joints' speed at 20 rad/s² from their speed in the
+# state before it (zero after a hold's brakes; the held feed-forward after a gap of misses):
+# how far any joint's step in the 500 ticks after each release goes beyond that envelope (one
+# tick of slack for which state shows the first ramped target).
+accel, dt = 20.0, 1e-3
+def beyond_ramp(rows, steps, releases):
+    over = 0.0
+    for i in releases:
+        v0, seq = max(abs(x) for x in rows[i - 1]["v"]), rows[i]["seq"]
+        over = max([over] + [steps[seq + t] - (v0 + accel * (t + 2) * dt) * dt
+                             for t in range(500) if seq + t in steps])
+    return max(over, 0.0)
+
 # 120 ms bursts: one hold each.
 p, rows, steps, stalls, whole, touching = load("120", 120)
 line("120 ms bursts", p, stalls, whole, touching, steps)
-# The soft start after each hold: the joints' speed ramps up at 20 rad/s² from the release
-# (one tick of slack for which state shows the first ramped target).
-accel, dt = 20.0, 1e-3
-holds, over, start = [], 0.0, None
-for a, b in zip(rows, rows[1:]):
+holds, releases, start = [], [], None
+for i in range(1, len(rows)):
+    a, b = rows[i - 1], rows[i]
     if b["holding"] and not a["holding"]:
         start = b["seq"]
     if a["holding"] and not b["holding"] and start is not None:
         holds.append(b["seq"] - start)
-        over = max([over] + [steps[b["seq"] + t] - accel * (t + 2) * dt * dt
-                             for t in range(500) if b["seq"] + t in steps])
-print(f"  holds {holds} states; largest joint step beyond the soft start's ramp {max(over, 0):.1e} rad")
+        releases.append(i)
+over = beyond_ramp(rows, steps, releases)
+print(f"  holds {holds} states; largest joint step beyond the soft start's ramp {over:.1e} rad")
 excused = sum(stalls["episodes"])  # a machine stall > 40 ms may add a trip of its own
 assert whole >= 4, "the run did not hold the bursts it should"
 assert whole <= p["watchdog_trips"] <= touching + excused, "expected one hold per burst"
@@ -89,13 +102,29 @@ assert len(holds) == p["watchdog_trips"] - p["holding_at_exit"], "a hold did not
 assert max(holds) <= bound, f"a hold outlived its burst (> {bound:.0f} states)"
 assert over <= 1e-9, "a resume was not ramped: a joint jumped"
 
-# 30 ms bursts: gaps of ~32 states, well short of the watchdog, each ended by a soft start.
+# 30 ms bursts: gaps of ~32 states, well short of the watchdog, each ended by a soft start. A
+# gap shows as the arm standing still (the ideal servo keeps its last target) before it moves
+# again; one of 10 states or more (one past the plant's threshold, kSoftStartGap) must end in
+# the ramp. The controller's first command after it catches up with the reference that ran on
+# meanwhile; how fast the catching up peaks depends on the joints' speed where the burst falls.
 p, rows, steps, stalls, whole, touching = load("30", 30)
 line("30 ms bursts", p, stalls, whole, touching, steps)
+still = lambda i: steps[rows[i]["seq"]] == 0.0 and not rows[i]["holding"]
+gaps, releases, since = [], [], None  # since: seq of the last state that moved
+for i in range(1, len(rows)):
+    if still(i):
+        continue
+    if since is not None and rows[i - 1]["seq"] - since >= 10 and not rows[i]["holding"]:
+        gaps.append(rows[i]["seq"] - since)
+        releases.append(i)
+    since = rows[i]["seq"]
+over = beyond_ramp(rows, steps, releases)
+print(f"  gaps {gaps} states; largest joint step beyond the soft start's ramp {over:.1e} rad")
 excused = sum(stalls["episodes"])
 assert whole >= 4, "the run did not hold the bursts it should"
 assert p["watchdog_trips"] <= excused, "a 30 ms burst of late answers tripped the watchdog"
 assert p["soft_starts_after_misses"] >= whole, "a gap did not end with a soft start"
 assert p["deadline_misses"] >= 25 * whole, "the bursts did not make the commands late"
-assert max(steps.values()) <= 2e-3, "a joint jumped when a gap of late answers ended"
+assert len(gaps) >= whole, "a burst did not show as a gap"
+assert over <= 1e-9, "a joint jumped when a gap of late answers ended"
 PY

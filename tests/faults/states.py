@@ -1,7 +1,8 @@
 """The plant's own states from a states.csv written by augtask-log2csv (sourced by the fault
 tests). The log may also hold forged states (injected on the state channel) and may have lost
 some of the plant's (UDP under load), so: keep one session, positions within the limits, and
-seq increasing by at most max_jump (a forged state may claim a far-future seq); motion per tick is |dq| / dseq between consecutive kept states."""
+seq increasing by at most max_jump (a forged state may claim a far-future seq). Each row has
+q and v (the joints' velocities). Motion per tick is |dq| / dseq between consecutive kept states."""
 import csv
 
 
@@ -15,9 +16,10 @@ def plant_states(path, session=None, limit=3.25, max_jump=1000):
             continue
         n = sum(1 for k in r if k.startswith("q"))
         q = [float(r[f"q{j+1}"]) for j in range(n)]
+        v = [float(r[f"v{j+1}"]) for j in range(n)]
         if max(abs(x) for x in q) > limit:
             continue
-        rows.append({"seq": seq, "q": q, "holding": int(r["holding"]), "wall": int(r["utime_wall"]),
+        rows.append({"seq": seq, "q": q, "v": v, "holding": int(r["holding"]), "wall": int(r["utime_wall"]),
                      "session": int(r["session"])})
         last = seq
     return rows
