@@ -27,7 +27,9 @@
 // taken three of them: the compile-time 7×7 WDLS solve (c), quaternion task errors (h), and the
 // 7×7 storage of the σ̂ estimator (f) with its cheaper rotation formula, but not (f)'s
 // round-robin order: one warm-started round-robin sweep tracks σ_n to ~1e-5 on the unit tests'
-// random walk, against ~1e-12 for the cyclic order. The copies keep the older code as their base.
+// random walk, against ~1e-12 for the cyclic order. Instead the controller runs the cyclic
+// (row) order's rotations by anti-diagonal, the same result with 11 dependent steps instead of
+// 21 (σ̂ update on the replay 0.80 → 0.61 µs). The copies keep the older code as their base.
 
 #include <benchmark/benchmark.h>
 #include <unistd.h>

@@ -11,42 +11,36 @@ namespace augtask {
 
 namespace {
 
-// The plane rotation [c s; −s c] that orthogonalises two columns with Gram matrix
-// [alpha gamma; gamma beta] (Golub & Van Loan, Alg. 8.4.1: t = sign(ζ)/(|ζ| + √(1+ζ²)),
-// ζ = (β−α)/(2γ), c = 1/√(1+t²), s = c t), written with τ = β − α, g = 2γ, u = |τ| + √(τ²+g²):
-// c = u/h, s = sign(τ) g/h, h = √(u²+g²): two square roots and one division in a chain instead
-// of two and three. Computed for every pair, whatever the data (fixed work); the identity is
-// selected when the pair is already orthogonal to working precision or a column is zero, and
-// then the arithmetic runs on safe stand-ins, so nothing divides by zero. Unlike the ratio ζ,
-// this form depends on scale: it wants column products within about 1e-150..1e150 (τ², g²
-// neither overflow nor go subnormal), which a robot's Jacobian is by far; an exactly zero
-// column still gets the identity.
-inline void CalcRotation(double alpha, double beta, double gamma, double* c, double* s) noexcept {
-  constexpr double kEps2 = std::numeric_limits<double>::epsilon() *
-                           std::numeric_limits<double>::epsilon();
-  const bool rotate = gamma * gamma > kEps2 * alpha * beta && gamma != 0.0;
-  const double tau = rotate ? beta - alpha : 0.0;
-  const double g = rotate ? 2.0 * gamma : 1.0;
-  const double u = std::abs(tau) + std::sqrt(tau * tau + g * g);
-  const double inv_h = 1.0 / std::sqrt(u * u + g * g);
-  *c = rotate ? u * inv_h : 1.0;
-  *s = rotate ? std::copysign(1.0, tau) * g * inv_h : 0.0;
-}
-
 // One cyclic sweep (row order: (0,1), (0,2), …, (n−2,n−1)) of one-sided Jacobi rotations over
 // all column pairs of B (rows×n), applied to V (n×n) alike. Templated on the storage so that
 // the 7×7 instance unrolls. The cyclic order matters: each rotation sees the columns the
 // previous ones turned, and one warm-started sweep tracks σ_n to ~1e-12; a round-robin order
 // (disjoint pairs side by side, faster) measured 1e-5 on the same random walk.
+//
+// The rotations run in wavefront order, which computes exactly the row order's result: (i, j)
+// needs columns i and j as the row order's earlier rotations left them, and those are (i, j′),
+// (i′, i) and (i′, j) with j′ < j, i′ < i, all of smaller i + j. So the pairs are taken by
+// anti-diagonal w = i + j = 1, 2, …, 2n−3; the pairs of one anti-diagonal share no column, so
+// their angles are independent (the square roots and divisions overlap) and their rotations
+// commute. Every rotation does the same arithmetic on the same operands as in the row order
+// (the unit tests check bit equality); the chain of dependent angles shrinks from n(n−1)/2 to
+// 2n−3 (21 → 11 for n = 7).
 template <class MatB, class MatV>
 void Sweep(MatB& B, MatV& V) noexcept {
   const int cols = static_cast<int>(V.cols());
-  for (int i = 0; i < cols - 1; ++i) {
-    for (int j = i + 1; j < cols; ++j) {
-      double c, s;
-      CalcRotation(B.col(i).squaredNorm(), B.col(j).squaredNorm(), B.col(i).dot(B.col(j)), &c, &s);
-      RotateColumns(B, i, j, c, s);
-      RotateColumns(V, i, j, c, s);
+  for (int w = 1; w <= 2 * cols - 3; ++w) {
+    const int first = w > cols - 1 ? w - (cols - 1) : 0;  // pairs (i, w − i), first ≤ i < w − i
+    const int last = (w - 1) / 2;
+    double c[kMaxJoints / 2];
+    double s[kMaxJoints / 2];
+    for (int i = first; i <= last; ++i) {
+      const int j = w - i;
+      CalcJacobiRotation(B.col(i).squaredNorm(), B.col(j).squaredNorm(), B.col(i).dot(B.col(j)),
+                         &c[i - first], &s[i - first]);
+    }
+    for (int i = first; i <= last; ++i) {
+      RotateColumns(B, i, w - i, c[i - first], s[i - first]);
+      RotateColumns(V, i, w - i, c[i - first], s[i - first]);
     }
   }
 }

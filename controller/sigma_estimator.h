@@ -1,8 +1,34 @@
 #pragma once
 
+#include <cmath>
+#include <limits>
+
 #include "controller/notation.h"
 
 namespace augtask {
+
+/// The plane rotation [c s; −s c] that orthogonalises two columns with Gram matrix
+/// [alpha gamma; gamma beta] (Golub & Van Loan, Alg. 8.4.1: t = sign(ζ)/(|ζ| + √(1+ζ²)),
+/// ζ = (β−α)/(2γ), c = 1/√(1+t²), s = c t), written with τ = β − α, g = 2γ, u = |τ| + √(τ²+g²):
+/// c = u/h, s = sign(τ) g/h, h = √(u²+g²): two square roots and one division in a chain instead
+/// of two and three. Computed for every pair, whatever the data (fixed work); the identity is
+/// selected when the pair is already orthogonal to working precision or a column is zero, and
+/// then the arithmetic runs on safe stand-ins, so nothing divides by zero. Unlike the ratio ζ,
+/// this form depends on scale: it wants column products within about 1e-150..1e150 (τ², g²
+/// neither overflow nor go subnormal), which a robot's Jacobian is by far; an exactly zero
+/// column still gets the identity.
+inline void CalcJacobiRotation(double alpha, double beta, double gamma, double* c,
+                               double* s) noexcept {
+  constexpr double kEps2 = std::numeric_limits<double>::epsilon() *
+                           std::numeric_limits<double>::epsilon();
+  const bool rotate = gamma * gamma > kEps2 * alpha * beta && gamma != 0.0;
+  const double tau = rotate ? beta - alpha : 0.0;
+  const double g = rotate ? 2.0 * gamma : 1.0;
+  const double u = std::abs(tau) + std::sqrt(tau * tau + g * g);
+  const double inv_h = 1.0 / std::sqrt(u * u + g * g);
+  *c = rotate ? u * inv_h : 1.0;
+  *s = rotate ? std::copysign(1.0, tau) * g * inv_h : 0.0;
+}
 
 /// Applies the plane rotation (c, s) to columns i and j of A: a_i ← c a_i − s a_j,
 /// a_j ← s a_i + c a_j. The step of a one-sided Jacobi sweep, done to B = J V and to V alike.
@@ -23,7 +49,8 @@ inline void RotateColumns(Mat& A, int i, int j, double c, double s) noexcept {
 /// form B = J V; apply a fixed number of cyclic sweeps of plane rotations to the columns of B
 /// (and the same rotations to V) that orthogonalise each pair of columns. When B's columns are
 /// mutually orthogonal, their norms are the singular values of J and V holds the right singular
-/// vectors. Because J moves little in one tick, V from the last tick is nearly right and one
+/// vectors. The rotations of a sweep run by anti-diagonal (i + j), which is exactly the
+/// row order's result with a shorter chain of dependent steps (see Sweep in the .cc). Because J moves little in one tick, V from the last tick is nearly right and one
 /// sweep brings the columns back to orthogonality to high accuracy (Jacobi converges
 /// quadratically).
 ///

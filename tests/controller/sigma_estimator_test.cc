@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include <Eigen/QR>
@@ -144,6 +145,58 @@ TEST(SigmaEstimator, FixedSizeSevenBySevenMatchesTheDynamicPath) {
     worst = std::max(worst, std::abs(fixed.Update(J) - dynamic.Update(J8)));
   }
   EXPECT_LT(worst, 1e-12);
+}
+
+// The estimator runs a sweep's rotations by anti-diagonal (i + j) instead of in the row order
+// (0,1), (0,2), …; that is claimed to compute exactly the row order's result. The oracle: the
+// row-ordered update written out, on the estimator's storage types (so that every dot product
+// and rotation rounds the same way); the estimates must agree bit for bit.
+template <class MatJ, class MatB, class MatV>
+double RowOrderUpdate(const MatJ& J, MatB& B, MatV& V) {
+  B.noalias() = J.lazyProduct(V);
+  for (int i = 0; i < V.cols() - 1; ++i) {
+    for (int j = i + 1; j < V.cols(); ++j) {
+      double c, s;
+      CalcJacobiRotation(B.col(i).squaredNorm(), B.col(j).squaredNorm(), B.col(i).dot(B.col(j)),
+                         &c, &s);
+      RotateColumns(B, i, j, c, s);
+      RotateColumns(V, i, j, c, s);
+    }
+  }
+  double sigma = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < V.cols(); ++i) sigma = std::min(sigma, B.col(i).norm() / V.col(i).norm());
+  for (int i = 0; i < V.cols(); ++i) {
+    const double inv = 1.0 / V.col(i).norm();
+    V.col(i) *= inv;
+    B.col(i) *= inv;
+  }
+  return sigma;
+}
+
+template <class MatJ, class MatB, class MatV>
+void ExpectRowOrderResult(int rows, int cols, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> g(0.0, 1e-3);
+  MatrixJ J = MatrixJ(RandomOrthogonal(std::max(rows, cols), &rng)).topLeftCorner(rows, cols);
+  J.col(1) *= 1e-3;
+  SigmaEstimator est(rows, cols, 1);
+  est.Reset(J);
+  MatJ J_ref = J;
+  MatV V = Eigen::JacobiSVD<MatrixJ>(J, Eigen::ComputeFullV).matrixV();
+  MatB B = J_ref * V;
+  for (int k = 0; k < 1000; ++k) {
+    for (int r = 0; r < rows; ++r)
+      for (int c = 0; c < cols; ++c) J(r, c) += g(rng);
+    J_ref = J;
+    ASSERT_EQ(est.Update(J), RowOrderUpdate(J_ref, B, V)) << "tick " << k;
+  }
+}
+
+TEST(SigmaEstimator, WavefrontOrderComputesTheRowOrderExactly) {
+  using Matrix7 = Eigen::Matrix<double, 7, 7>;
+  ExpectRowOrderResult<Matrix7, Matrix7, Matrix7>(7, 7, 21);  // the compile-time 7×7 path
+  ExpectRowOrderResult<MatrixJ, MatrixJ, MatrixQ>(6, 7, 22);  // bounded dynamic, wide
+  ExpectRowOrderResult<MatrixJ, MatrixJ, MatrixQ>(9, 8, 23);  // tall, even n
 }
 
 TEST(SigmaEstimator, RejectsBadSizes) {
