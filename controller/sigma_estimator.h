@@ -19,8 +19,8 @@ namespace augtask {
 /// column still gets the identity.
 inline void CalcJacobiRotation(double alpha, double beta, double gamma, double* c,
                                double* s) noexcept {
-  constexpr double kEps2 = std::numeric_limits<double>::epsilon() *
-                           std::numeric_limits<double>::epsilon();
+  constexpr double kEps2 =
+      std::numeric_limits<double>::epsilon() * std::numeric_limits<double>::epsilon();
   const bool rotate = gamma * gamma > kEps2 * alpha * beta && gamma != 0.0;
   const double tau = rotate ? beta - alpha : 0.0;
   const double g = rotate ? 2.0 * gamma : 1.0;
@@ -49,10 +49,10 @@ inline void RotateColumns(Mat& A, int i, int j, double c, double s) noexcept {
 /// form B = J V; apply a fixed number of cyclic sweeps of plane rotations to the columns of B
 /// (and the same rotations to V) that orthogonalise each pair of columns. When B's columns are
 /// mutually orthogonal, their norms are the singular values of J and V holds the right singular
-/// vectors. The rotations of a sweep run by anti-diagonal (i + j), which is exactly the
-/// row order's result with a shorter chain of dependent steps (see Sweep in the .cc). Because J moves little in one tick, V from the last tick is nearly right and one
+/// vectors. Because J moves little in one tick, V from the last tick is nearly right and one
 /// sweep brings the columns back to orthogonality to high accuracy (Jacobi converges
-/// quadratically).
+/// quadratically). A sweep's rotations run by anti-diagonal (i + j): exactly the row order's
+/// result, with a shorter chain of dependent steps (see Sweep in the .cc).
 ///
 /// The estimate is σ̂ = min_i ‖J v_i‖ / ‖v_i‖ over ALL columns: the columns are not sorted, and
 /// after two singular values cross the smallest is no longer in the "last" column. For any
