@@ -10,7 +10,7 @@ b=$!
 wait $a || fail "run a failed"
 wait $b || fail "run b failed"
 $PY - "$work" <<'PY'
-import json, sys
+import csv, json, sys
 for run, ticks in (("a", 4000), ("b", 6000)):
     s = json.load(open(f"{sys.argv[1]}/{run}/summary.json"))
     p, c = s["plant"], s["controller"]
@@ -19,8 +19,12 @@ for run, ticks in (("a", 4000), ("b", 6000)):
           f"rejected by controller {c['states_rejected']}, reinitialisations {c['initialisations']}; {log.strip()}")
     assert p["rejected_commands"] == 0 and c["states_rejected"] == 0, "saw the other run's messages"
     assert c["initialisations"] == 1 and c["ticks"] == ticks
-    import re
-    states = int(re.search(r"(\d+) states", log).group(1))
-    # The log on this URL never holds more than this run's own states (none of the other's).
-    assert states <= ticks + 1, f"{states} states logged for {ticks + 1} published"
+    # Every state logged on this URL is this run's plant's (none of the other's), and none is
+    # beyond the run's ticks. The plant re-sends state 0 every 200 ms until the first answer
+    # (a controller slow to start, as under ASan), so count distinct seqs, not rows.
+    rows = list(csv.DictReader(open(f"{sys.argv[1]}/{run}/states.csv")))
+    sessions = {int(r["session"]) for r in rows}
+    seqs = {int(r["seq"]) for r in rows}
+    assert sessions == {p["session_id"]}, f"states of sessions {sessions} logged, this run's is {p['session_id']}"
+    assert len(seqs) <= ticks + 1 and max(seqs) <= ticks, f"{len(seqs)} distinct states logged for {ticks + 1} published"
 PY
