@@ -104,8 +104,9 @@ assert over <= 1e-9, "a resume was not ramped: a joint jumped"
 
 # 30 ms bursts: gaps of ~32 states, well short of the watchdog, each ended by a soft start. A
 # gap shows as the arm standing still (the ideal servo keeps its last target) before it moves
-# again; one of 10 states or more (one past the plant's threshold, kSoftStartGap) must end in
-# the ramp. The controller's first command after it catches up with the reference that ran on
+# again. The plant ramps after 9 still states or more (kSoftStartGap = 10 states from one
+# applied command to the next); the test checks every gap of 10 or more (one state of margin).
+# The controller's first command after a gap catches up with the reference that ran on
 # meanwhile; how fast the catching up peaks depends on the joints' speed where the burst falls.
 p, rows, steps, stalls, whole, touching = load("30", 30)
 line("30 ms bursts", p, stalls, whole, touching, steps)
