@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.22)
-project(augtask LANGUAGES C CXX)
+project(augtask VERSION 0.5.0 LANGUAGES C CXX)
 
 # augtask: real-time redundancy resolution (augmented task space, weighted damped least-squares).
 # One build; one target per folder. See ../shared/DESIGN.md (the contract) and README.md.
@@ -14,6 +14,10 @@ endif()
 option(AUGTASK_STRICT "Treat warnings as errors (CI sets this)" OFF)
 option(AUGTASK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(AUGTASK_BENCH "Build the benchmarks in bench/" ON)
+# The core math (augtask::core) needs only Eigen and urdfdom. ON: build and install nothing else
+# (no MuJoCo, LCM, OSMesa, yaml-cpp, CLI11 or GTest is looked for).
+option(AUGTASK_CORE_ONLY "Build only the installable core library (Eigen + urdfdom)" OFF)
+option(AUGTASK_PYTHON "Build the Python module (pybind11), if pybind11 is found" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow)
 if(AUGTASK_STRICT)
@@ -29,15 +33,25 @@ endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(urdfdom REQUIRED)
+
+# System headers for the dependencies: their own warnings are not ours to fix.
+include_directories(SYSTEM ${urdfdom_INCLUDE_DIRS})
+
+include(cmake/core.cmake)
+include(cmake/install.cmake)
+if(AUGTASK_PYTHON)
+  add_subdirectory(python)
+endif()
+if(AUGTASK_CORE_ONLY)
+  return()
+endif()
+
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(GTest REQUIRED)
 find_package(mujoco REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LCM REQUIRED IMPORTED_TARGET lcm)
-
-# System headers for the dependencies: their own warnings are not ours to fix.
-include_directories(SYSTEM ${urdfdom_INCLUDE_DIRS})
 include_directories(${CMAKE_SOURCE_DIR})
 
 enable_testing()

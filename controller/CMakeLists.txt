@@ -1,15 +1,5 @@
-# The controller's math (eq. 12 and friends) is a library; executables are thin.
-set(AUGTASK_CORE_SOURCES
-  ${CMAKE_CURRENT_SOURCE_DIR}/kinematic_chain.cc
-  ${CMAKE_CURRENT_SOURCE_DIR}/task.cc
-  ${CMAKE_CURRENT_SOURCE_DIR}/sigma_estimator.cc
-  ${CMAKE_CURRENT_SOURCE_DIR}/wdls.cc
-  ${CMAKE_CURRENT_SOURCE_DIR}/reference.cc
-  ${CMAKE_CURRENT_SOURCE_DIR}/augmented_task_solver.cc
-  CACHE INTERNAL "controller core sources")
-
-add_library(augtask_core ${AUGTASK_CORE_SOURCES})
-target_link_libraries(augtask_core PUBLIC Eigen3::Eigen ${urdfdom_LIBRARIES})
+# The controller's math (eq. 12 and friends) is the library augtask_core (core/CMakeLists.txt,
+# built first by the top level); the controller process and tools are thin executables.
 
 add_library(augtask_ideal_run ideal_run.cc)
 target_link_libraries(augtask_ideal_run PUBLIC augtask_common)

@@ -1,0 +1,233 @@
+// Python bindings of augtask::core: the chain from a URDF, the augmented task, the references,
+// the tick (eq. 12 with eqs. 19-20), and the pieces for a Jacobian of your own (σ̂ estimator,
+// schedule, WDLS solve). numpy arrays in and out; the numbers are the C++ tick's, bit for bit.
+#include <pybind11/eigen.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "augtask/augtask.h"
+
+namespace py = pybind11;
+
+namespace augtask {
+namespace {
+
+// Checks a numpy vector's size against what the solver expects (a Python error, not a crash).
+void CheckSize(const char* what, Eigen::Index got, Eigen::Index want) {
+  if (got != want) {
+    throw py::value_error(std::string(what) + ": size " + std::to_string(got) + ", expected " +
+                          std::to_string(want));
+  }
+}
+
+// Rows given as names: end-effector rows first ("x", "rz", ...), then constraint rows ("q3").
+std::vector<TaskRow> MakeRows(const std::vector<std::string>& end_effector,
+                              const std::vector<std::string>& constraint) {
+  std::vector<TaskRow> rows;
+  for (const std::string& c : end_effector)
+    rows.push_back(ParseTaskRow(c, TaskPriority::kEndEffector));
+  for (const std::string& c : constraint)
+    rows.push_back(ParseTaskRow(c, TaskPriority::kConstraint));
+  return rows;
+}
+
+/// The solver with its reference and the buffers of one tick, for a Python loop.
+class PySolver {
+ public:
+  PySolver(const KinematicChain& chain, const AugmentedTask& task, double epsilon,
+           double lambda_max, double w_min, std::vector<double> gain, double period, int sweeps)
+      : solver_(chain, task,
+                MakeParams(epsilon, lambda_max, w_min, std::move(gain), period, sweeps)),
+        result_(solver_.MakeResult()) {
+    sample_.value.resize(solver_.num_rows());
+    sample_.rate.resize(solver_.num_rows());
+  }
+
+  Eigen::VectorXd Reset(const Eigen::VectorXd& q, bool set_orientation_origin) {
+    CheckSize("q", q.size(), solver_.num_joints());
+    VectorX x0;
+    solver_.Reset(VectorQ(q), set_orientation_origin, &x0);
+    return x0;
+  }
+
+  py::dict Tick(const Eigen::VectorXd& q, const Eigen::VectorXd& x_desired,
+                const Eigen::VectorXd& xdot_desired) {
+    CheckSize("q", q.size(), solver_.num_joints());
+    CheckSize("x_desired", x_desired.size(), solver_.num_rows());
+    CheckSize("xdot_desired", xdot_desired.size(), solver_.num_rows());
+    sample_.value = x_desired;
+    sample_.rate = xdot_desired;
+    solver_.Tick(VectorQ(q), sample_, &result_);
+    py::dict d;
+    d["dq"] = Eigen::VectorXd(result_.dq);
+    d["x_desired"] = Eigen::VectorXd(result_.x_desired);
+    d["x_actual"] = Eigen::VectorXd(result_.x_actual);
+    d["error"] = Eigen::VectorXd(result_.error);
+    d["sigma_hat"] = result_.sigma_hat;
+    d["lambda_"] = result_.lambda;
+    d["w"] = result_.w;
+    d["status"] = static_cast<int>(result_.status);
+    return d;
+  }
+
+  Eigen::MatrixXd jacobian() const { return solver_.jacobian(); }
+  int num_joints() const { return solver_.num_joints(); }
+  int num_rows() const { return solver_.num_rows(); }
+
+ private:
+  static SolverParams MakeParams(double epsilon, double lambda_max, double w_min,
+                                 std::vector<double> gain, double period, int sweeps) {
+    SolverParams p;
+    p.schedule = {epsilon, lambda_max, w_min};
+    p.gain = std::move(gain);
+    p.period = period;
+    p.estimator_sweeps = sweeps;
+    return p;
+  }
+
+  AugmentedTaskSolver solver_;
+  TickResult result_;
+  ReferenceSample sample_;
+};
+
+TrajectorySpec MakeSpec(const std::string& type, double velocity, double amplitude, double period,
+                        py::object start) {
+  TrajectorySpec s;
+  if (type == "constant") {
+    s.type = TrajectoryType::kConstant;
+  } else if (type == "line") {
+    s.type = TrajectoryType::kLine;
+  } else if (type == "triangle") {
+    s.type = TrajectoryType::kTriangle;
+  } else {
+    throw py::value_error("reference type '" + type + "': expected constant, line or triangle");
+  }
+  if (!(period > 0.0)) throw py::value_error("reference period must be > 0");
+  s.velocity = velocity;
+  s.amplitude = amplitude;
+  s.period = period;
+  s.start_at_initial = start.is_none();
+  if (!start.is_none()) s.start = start.cast<double>();
+  return s;
+}
+
+}  // namespace
+}  // namespace augtask
+
+PYBIND11_MODULE(augtask, m) {
+  using namespace augtask;
+  m.doc() =
+      "augtask: weighted damped least-squares in the augmented task space (Chiaverini, Egeland, "
+      "Sagli, Siciliano), eq. (12) with damping and weight from an incremental estimate of the "
+      "smallest singular value (eqs. 19-20). SI units; 6-vectors linear first.";
+
+  py::class_<KinematicChain>(m, "KinematicChain")
+      .def_static("from_urdf", &KinematicChain::FromUrdfFile, py::arg("urdf_path"),
+                  py::arg("base_link"), py::arg("tip_link"),
+                  "Serial chain base_link -> tip_link of a URDF file (raises RuntimeError).")
+      .def_property_readonly("num_joints", &KinematicChain::num_joints)
+      .def_property_readonly("joint_names", &KinematicChain::joint_names)
+      .def(
+          "pose_and_jacobian",
+          [](const KinematicChain& c, const Eigen::VectorXd& q) {
+            CheckSize("q", q.size(), c.num_joints());
+            Eigen::Isometry3d X_WE;
+            Jacobian6 J_WE(6, c.num_joints());
+            c.CalcPoseAndJacobian(VectorQ(q), &X_WE, &J_WE);
+            return std::make_pair(Eigen::Matrix4d(X_WE.matrix()), Eigen::MatrixXd(J_WE));
+          },
+          py::arg("q"), "(X_WE 4x4, J_WE 6xn geometric Jacobian in the base frame, linear first)");
+
+  py::class_<AugmentedTask>(m, "AugmentedTask")
+      .def(py::init([](const std::vector<std::string>& ee, const std::vector<std::string>& c,
+                       int n) { return AugmentedTask(MakeRows(ee, c), n); }),
+           py::arg("end_effector"), py::arg("constraint"), py::arg("num_joints"),
+           "Rows by name: end-effector rows (x y z rx ry rz) then constraint rows (q1.. or x..).")
+      .def_property_readonly("num_rows", &AugmentedTask::num_rows)
+      .def_property_readonly("constraint_mask", [](const AugmentedTask& t) {
+        return Eigen::VectorXd(t.constraint_mask());
+      });
+
+  py::class_<Reference>(m, "Reference")
+      .def(py::init([](const std::vector<py::dict>& rows) {
+             std::vector<TrajectorySpec> specs;
+             for (const py::dict& r : rows) {
+               specs.push_back(
+                   MakeSpec(r.contains("type") ? r["type"].cast<std::string>() : "constant",
+                            r.contains("velocity") ? r["velocity"].cast<double>() : 0.0,
+                            r.contains("amplitude") ? r["amplitude"].cast<double>() : 0.0,
+                            r.contains("period") ? r["period"].cast<double>() : 1.0,
+                            r.contains("start") ? py::object(r["start"]) : py::object(py::none())));
+             }
+             return Reference(std::move(specs));
+           }),
+           py::arg("rows"),
+           "One dict per task row: type (constant|line|triangle), velocity, amplitude, period, "
+           "start (omit: the row's value at the initial q).")
+      .def("set_initial_values",
+           [](Reference& r, const Eigen::VectorXd& x0) {
+             CheckSize("x0", x0.size(), r.num_rows());
+             r.SetInitialValues(VectorX(x0));
+           })
+      .def("sample", [](const Reference& r, double t) {
+        ReferenceSample s;
+        s.value.resize(r.num_rows());
+        s.rate.resize(r.num_rows());
+        r.Sample(t, &s);
+        return std::make_pair(Eigen::VectorXd(s.value), Eigen::VectorXd(s.rate));
+      });
+
+  py::class_<PySolver>(m, "Solver")
+      .def(py::init<const KinematicChain&, const AugmentedTask&, double, double, double,
+                    std::vector<double>, double, int>(),
+           py::arg("chain"), py::arg("task"), py::arg("epsilon"), py::arg("lambda_max"),
+           py::arg("w_min"), py::arg("gain"), py::arg("period") = 0.001, py::arg("sweeps") = 1,
+           "The fixed-time tick; gain K (1/s) per task row; raises ValueError on bad parameters.")
+      .def("reset", &PySolver::Reset, py::arg("q"), py::arg("set_orientation_origin") = true,
+           "Exact start at q; returns the task values x0 there.")
+      .def("tick", &PySolver::Tick, py::arg("q"), py::arg("x_desired"), py::arg("xdot_desired"),
+           "One tick: dict with dq, x_desired, x_actual, error, sigma_hat, lambda_, w, status.")
+      .def_property_readonly("jacobian", &PySolver::jacobian)
+      .def_property_readonly("num_joints", &PySolver::num_joints)
+      .def_property_readonly("num_rows", &PySolver::num_rows);
+
+  py::class_<SigmaEstimator>(m, "SigmaEstimator")
+      .def(py::init<int, int, int>(), py::arg("rows"), py::arg("cols"), py::arg("sweeps") = 1)
+      .def(
+          "reset", [](SigmaEstimator& e, const Eigen::MatrixXd& J) { return e.Reset(MatrixJ(J)); },
+          "Exact start on J; returns sigma_min.")
+      .def(
+          "update",
+          [](SigmaEstimator& e, const Eigen::MatrixXd& J) { return e.Update(MatrixJ(J)); },
+          "One warm-started fixed-work sweep on J; returns sigma-hat.");
+
+  m.def(
+      "calc_schedule",
+      [](double sigma_hat, double epsilon, double lambda_max, double w_min) {
+        const Schedule s = CalcSchedule(sigma_hat, {epsilon, lambda_max, w_min});
+        return std::make_pair(s.lambda, s.w);
+      },
+      py::arg("sigma_hat"), py::arg("epsilon"), py::arg("lambda_max"), py::arg("w_min"),
+      "Eqs. (19)-(20): (lambda, w).");
+
+  py::class_<WdlsSolver>(m, "WdlsSolver")
+      .def(py::init<int, int>(), py::arg("rows"), py::arg("cols"))
+      .def(
+          "solve",
+          [](WdlsSolver& s, const Eigen::MatrixXd& J, const Eigen::VectorXd& is_constraint,
+             const Eigen::VectorXd& dx, double lambda, double w) {
+            CheckSize("is_constraint", is_constraint.size(), J.rows());
+            CheckSize("dx", dx.size(), J.rows());
+            VectorQ dq(J.cols());
+            const bool ok =
+                s.Solve(MatrixJ(J), VectorX(is_constraint), VectorX(dx), lambda, w, &dq);
+            return std::make_pair(Eigen::VectorXd(dq), ok);
+          },
+          py::arg("J"), py::arg("is_constraint"), py::arg("dx"), py::arg("lambda_"), py::arg("w"),
+          "Eq. (12): (dq, ok).");
+}

@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# augtask::core as a user gets it: configure the project with AUGTASK_CORE_ONLY=ON (no MuJoCo,
+# LCM, OSMesa, yaml-cpp, CLI11 or GTest looked for), install it into a temporary prefix, build
+# examples/ against it with find_package(augtask), and run the examples (C++ and Python).
+set -euo pipefail
+src=${AUGTASK_SOURCE_DIR:?}
+build=${AUGTASK_BUILD:?}
+tmp=$(mktemp -d /tmp/augtask-downstream.XXXXXX)
+trap 'rm -rf "$tmp"' EXIT
+
+echo "== core only: configure, build, install into $tmp/prefix"
+cmake -S "$src" -B "$tmp/core" -G Ninja -DCMAKE_BUILD_TYPE=Release -DAUGTASK_CORE_ONLY=ON \
+  -DAUGTASK_PYTHON=OFF -DCMAKE_INSTALL_PREFIX="$tmp/prefix" > "$tmp/core.log"
+for pkg in mujoco lcm yaml-cpp CLI11 GTest; do
+  if grep -q "^${pkg}_DIR:PATH=/" "$tmp/core/CMakeCache.txt"; then
+    echo "FAIL: the core-only configure looked for $pkg"; exit 1
+  fi
+done
+cmake --build "$tmp/core" -j 2 > "$tmp/build.log" || { cat "$tmp/build.log"; exit 1; }
+cmake --install "$tmp/core" > /dev/null
+test -f "$tmp/prefix/include/augtask/augtask.h"
+test -f "$tmp/prefix/lib/cmake/augtask/augtaskConfig.cmake" || test -f "$tmp/prefix/lib/x86_64-linux-gnu/cmake/augtask/augtaskConfig.cmake"
+
+echo "== examples/ with find_package(augtask)"
+cmake -S "$src/examples" -B "$tmp/examples" -G Ninja -DCMAKE_PREFIX_PATH="$tmp/prefix" > "$tmp/ex.log" \
+  || { cat "$tmp/ex.log"; exit 1; }
+cmake --build "$tmp/examples" > "$tmp/exbuild.log" || { cat "$tmp/exbuild.log"; exit 1; }
+"$tmp/examples/cpp_loop" "$src/examples/own_robot.urdf" 1
+"$tmp/examples/own_jacobian"
+
+echo "== examples/python/loop.py with the module of this build"
+if [ -d "$build/python" ] && ls "$build"/python/augtask*.so > /dev/null 2>&1; then
+  PYTHONPATH="$build/python" /usr/bin/python3 "$src/examples/python/loop.py"
+else
+  echo "FAIL: no Python module in $build/python"; exit 1
+fi
+echo "downstream: OK"
