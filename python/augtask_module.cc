@@ -196,14 +196,27 @@ PYBIND11_MODULE(augtask, m) {
       .def_property_readonly("num_joints", &PySolver::num_joints)
       .def_property_readonly("num_rows", &PySolver::num_rows);
 
-  py::class_<SigmaEstimator>(m, "SigmaEstimator")
-      .def(py::init<int, int, int>(), py::arg("rows"), py::arg("cols"), py::arg("sweeps") = 1)
+  struct PySigma {
+    int rows, cols;
+    SigmaEstimator estimator;
+    MatrixJ Checked(const Eigen::MatrixXd& J) const {
+      CheckSize("J rows", J.rows(), rows);
+      CheckSize("J cols", J.cols(), cols);
+      return MatrixJ(J);
+    }
+  };
+  py::class_<PySigma>(m, "SigmaEstimator")
+      .def(py::init([](int rows, int cols, int sweeps) {
+             return PySigma{rows, cols, SigmaEstimator(rows, cols, sweeps)};
+           }),
+           py::arg("rows"), py::arg("cols"), py::arg("sweeps") = 1)
       .def(
-          "reset", [](SigmaEstimator& e, const Eigen::MatrixXd& J) { return e.Reset(MatrixJ(J)); },
+          "reset",
+          [](PySigma& e, const Eigen::MatrixXd& J) { return e.estimator.Reset(e.Checked(J)); },
           "Exact start on J; returns sigma_min.")
       .def(
           "update",
-          [](SigmaEstimator& e, const Eigen::MatrixXd& J) { return e.Update(MatrixJ(J)); },
+          [](PySigma& e, const Eigen::MatrixXd& J) { return e.estimator.Update(e.Checked(J)); },
           "One warm-started fixed-work sweep on J; returns sigma-hat.");
 
   m.def(
@@ -215,17 +228,28 @@ PYBIND11_MODULE(augtask, m) {
       py::arg("sigma_hat"), py::arg("epsilon"), py::arg("lambda_max"), py::arg("w_min"),
       "Eqs. (19)-(20): (lambda, w).");
 
-  py::class_<WdlsSolver>(m, "WdlsSolver")
-      .def(py::init<int, int>(), py::arg("rows"), py::arg("cols"))
+  // WdlsSolver with the sizes it was built for, so that numpy input of another size is a
+  // ValueError instead of a mismatch inside the solve.
+  struct PyWdls {
+    int rows, cols;
+    WdlsSolver solver;
+  };
+  py::class_<PyWdls>(m, "WdlsSolver")
+      .def(py::init([](int rows, int cols) {
+             return PyWdls{rows, cols, WdlsSolver(rows, cols)};
+           }),
+           py::arg("rows"), py::arg("cols"))
       .def(
           "solve",
-          [](WdlsSolver& s, const Eigen::MatrixXd& J, const Eigen::VectorXd& is_constraint,
+          [](PyWdls& s, const Eigen::MatrixXd& J, const Eigen::VectorXd& is_constraint,
              const Eigen::VectorXd& dx, double lambda, double w) {
-            CheckSize("is_constraint", is_constraint.size(), J.rows());
-            CheckSize("dx", dx.size(), J.rows());
-            VectorQ dq(J.cols());
+            CheckSize("J rows", J.rows(), s.rows);
+            CheckSize("J cols", J.cols(), s.cols);
+            CheckSize("is_constraint", is_constraint.size(), s.rows);
+            CheckSize("dx", dx.size(), s.rows);
+            VectorQ dq(s.cols);
             const bool ok =
-                s.Solve(MatrixJ(J), VectorX(is_constraint), VectorX(dx), lambda, w, &dq);
+                s.solver.Solve(MatrixJ(J), VectorX(is_constraint), VectorX(dx), lambda, w, &dq);
             return std::make_pair(Eigen::VectorXd(dq), ok);
           },
           py::arg("J"), py::arg("is_constraint"), py::arg("dx"), py::arg("lambda_"), py::arg("w"),
