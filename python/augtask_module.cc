@@ -95,24 +95,41 @@ class PySolver {
   ReferenceSample sample_;
 };
 
-TrajectorySpec MakeSpec(const std::string& type, double velocity, double amplitude, double period,
-                        py::object start) {
+// One row's reference from a dict: type (constant|line|triangle|sine|waypoints) and its numbers.
+TrajectorySpec MakeSpec(const py::dict& r) {
+  auto number = [&](const char* key, double fallback) {
+    return r.contains(key) ? r[key].cast<double>() : fallback;
+  };
   TrajectorySpec s;
+  const std::string type = r.contains("type") ? r["type"].cast<std::string>() : "constant";
   if (type == "constant") {
     s.type = TrajectoryType::kConstant;
   } else if (type == "line") {
     s.type = TrajectoryType::kLine;
   } else if (type == "triangle") {
     s.type = TrajectoryType::kTriangle;
+  } else if (type == "sine") {
+    s.type = TrajectoryType::kSine;
+  } else if (type == "waypoints") {
+    s.type = TrajectoryType::kWaypoints;
   } else {
-    throw py::value_error("reference type '" + type + "': expected constant, line or triangle");
+    throw py::value_error("reference type '" + type +
+                          "': expected constant, line, triangle, sine or waypoints");
   }
-  if (!(period > 0.0)) throw py::value_error("reference period must be > 0");
-  s.velocity = velocity;
-  s.amplitude = amplitude;
-  s.period = period;
-  s.start_at_initial = start.is_none();
-  if (!start.is_none()) s.start = start.cast<double>();
+  s.velocity = number("velocity", 0.0);
+  s.amplitude = number("amplitude", 0.0);
+  s.period = number("period", 1.0);
+  s.phase = number("phase", 0.0);
+  s.offset = number("offset", 0.0);
+  if (r.contains("times")) s.times = r["times"].cast<std::vector<double>>();
+  if (r.contains("values")) s.values = r["values"].cast<std::vector<double>>();
+  s.start_at_initial = !r.contains("start") || r["start"].is_none();
+  if (!s.start_at_initial) s.start = r["start"].cast<double>();
+  try {
+    ValidateTrajectorySpec(s);
+  } catch (const std::invalid_argument& e) {
+    throw py::value_error(e.what());
+  }
   return s;
 }
 
@@ -156,19 +173,13 @@ PYBIND11_MODULE(augtask, m) {
   py::class_<Reference>(m, "Reference")
       .def(py::init([](const std::vector<py::dict>& rows) {
              std::vector<TrajectorySpec> specs;
-             for (const py::dict& r : rows) {
-               specs.push_back(
-                   MakeSpec(r.contains("type") ? r["type"].cast<std::string>() : "constant",
-                            r.contains("velocity") ? r["velocity"].cast<double>() : 0.0,
-                            r.contains("amplitude") ? r["amplitude"].cast<double>() : 0.0,
-                            r.contains("period") ? r["period"].cast<double>() : 1.0,
-                            r.contains("start") ? py::object(r["start"]) : py::object(py::none())));
-             }
+             for (const py::dict& r : rows) specs.push_back(MakeSpec(r));
              return Reference(std::move(specs));
            }),
            py::arg("rows"),
-           "One dict per task row: type (constant|line|triangle), velocity, amplitude, period, "
-           "start (omit: the row's value at the initial q).")
+           "One dict per task row: type (constant|line|triangle|sine|waypoints) with velocity, "
+           "amplitude, period, phase, offset, times, values as the type needs; start (omit: the "
+           "row's value at the initial q). Raises ValueError on a bad reference.")
       .def("set_initial_values",
            [](Reference& r, const Eigen::VectorXd& x0) {
              CheckSize("x0", x0.size(), r.num_rows());

@@ -22,6 +22,9 @@ target_link_libraries(kinematic_chain_test PRIVATE augtask_core)
 augtask_test(wdls_test controller/wdls_test.cc)
 target_link_libraries(wdls_test PRIVATE augtask_core)
 
+augtask_test(reference_test controller/reference_test.cc)
+target_link_libraries(reference_test PRIVATE augtask_core augtask_malloc_counter)
+
 augtask_test(sigma_estimator_test controller/sigma_estimator_test.cc)
 target_link_libraries(sigma_estimator_test PRIVATE augtask_core)
 
