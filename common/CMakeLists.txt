@@ -13,8 +13,10 @@ find_package(Threads REQUIRED)
 target_link_libraries(augtask_comm PUBLIC augtask_lcmtypes PkgConfig::LCM Threads::Threads)
 
 # MuJoCo model loading shared by the plant and the renderer.
-add_library(augtask_mujoco ${CMAKE_CURRENT_SOURCE_DIR}/mujoco_model.cc)
-target_link_libraries(augtask_mujoco PUBLIC mujoco::mujoco)
+find_package(tinyxml2 REQUIRED)
+add_library(augtask_mujoco ${CMAKE_CURRENT_SOURCE_DIR}/mujoco_model.cc
+            ${CMAKE_CURRENT_SOURCE_DIR}/urdf_for_mujoco.cc)
+target_link_libraries(augtask_mujoco PUBLIC mujoco::mujoco PRIVATE tinyxml2::tinyxml2)
 target_include_directories(augtask_mujoco PUBLIC ${CMAKE_SOURCE_DIR})
 
 add_library(augtask_log log_to_csv.cc)

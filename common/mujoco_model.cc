@@ -1,11 +1,19 @@
 #include "common/mujoco_model.h"
 
+#include <sys/stat.h>
+
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <iterator>
 #include <mutex>
 #include <stdexcept>
+
+#include "common/urdf_for_mujoco.h"
 
 namespace augtask {
 namespace {
@@ -53,11 +61,67 @@ void InstallMujocoMessageHandlers() {
   });
 }
 
-MjModelPtr LoadMujocoModel(const std::string& urdf_path) {
+MjModelPtr LoadMujocoModel(const std::string& urdf_path,
+                           const std::vector<std::string>& package_path) {
   InstallMujocoMessageHandlers();
-  // mj_loadXML reports problems (missing file, bad XML, rejected model) in the error buffer.
+  struct stat info {};
+  if (stat(urdf_path.c_str(), &info) == 0 && S_ISDIR(info.st_mode)) {
+    throw std::runtime_error(urdf_path + ": is a directory, not a model file");
+  }
   char error[1024] = "";
-  MjModelPtr m(mj_loadXML(urdf_path.c_str(), nullptr, error, sizeof(error)));
+  const bool urdf =
+      urdf_path.size() >= 5 && urdf_path.compare(urdf_path.size() - 5, 5, ".urdf") == 0;
+  if (!urdf) {
+    // MJCF (or anything else MuJoCo reads) as it is; problems land in the error buffer.
+    MjModelPtr m(mj_loadXML(urdf_path.c_str(), nullptr, error, sizeof(error)));
+    if (!m) {
+      throw std::runtime_error(
+          urdf_path + ": MuJoCo could not load the model: " +
+          (error[0] != '\0' ? std::string(error) : std::string("unknown error")));
+    }
+    return m;
+  }
+  // A URDF as published: made ready for MuJoCo in memory (urdf_for_mujoco.h) and loaded from a
+  // virtual file system holding it and its meshes.
+  const MujocoUrdf prepared = PrepareUrdfForMujoco(urdf_path, PackageSearchPath(package_path));
+  if (!prepared.missing_meshes.empty()) {
+    // One warning, naming the first few (a published arm has two meshes per link).
+    std::string names;
+    const std::size_t shown = std::min<std::size_t>(prepared.missing_meshes.size(), 4);
+    for (std::size_t i = 0; i < shown; ++i) names += (i ? ", " : "") + prepared.missing_meshes[i];
+    if (shown < prepared.missing_meshes.size()) {
+      names += " and " + std::to_string(prepared.missing_meshes.size() - shown) + " more";
+    }
+    std::fprintf(
+        stderr,
+        "augtask: warning: %s: %zu mesh(es) not found or not readable by MuJoCo 2.2, drawn "
+        "as capsules between the joint frames: %s (set --package-path or "
+        "AUGTASK_PACKAGE_PATH for package:// meshes)\n",
+        urdf_path.c_str(), prepared.missing_meshes.size(), names.c_str());
+  }
+  struct VfsDeleter {
+    void operator()(mjVFS* v) const noexcept {
+      mj_deleteVFS(v);
+      delete v;
+    }
+  };
+  std::unique_ptr<mjVFS, VfsDeleter> vfs(new mjVFS);
+  mj_defaultVFS(vfs.get());
+  auto add = [&](const std::string& name, const std::string& text) {
+    if (mj_makeEmptyFileVFS(vfs.get(), name.c_str(), static_cast<int>(text.size())) != 0) {
+      throw std::runtime_error(urdf_path + ": MuJoCo's virtual file system is full (" + name + ")");
+    }
+    const int i = mj_findFileVFS(vfs.get(), name.c_str());
+    std::memcpy(vfs->filedata[i], text.data(), text.size());
+  };
+  add("model.urdf", prepared.xml);
+  for (const auto& [name, file] : prepared.meshes) {
+    std::ifstream in(file, std::ios::binary);
+    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (!in && !in.eof()) throw std::runtime_error(urdf_path + ": cannot read mesh " + file);
+    add(name, bytes);
+  }
+  MjModelPtr m(mj_loadXML("model.urdf", vfs.get(), error, sizeof(error)));
   if (!m) {
     throw std::runtime_error(
         urdf_path + ": MuJoCo could not load the model: " +

@@ -29,12 +29,15 @@ using MjDataPtr = std::unique_ptr<mjData, MjDataDeleter>;
 /// LoadMujocoModel calls this itself.
 void InstallMujocoMessageHandlers();
 
-/// Loads a URDF (or MJCF) file with MuJoCo's mj_loadXML. URDFs should carry the
-/// `<mujoco><compiler fusestatic="false" discardvisual="false"/></mujoco>` extension so the
-/// fixed end-effector frame survives (DESIGN.md).
-/// @throws std::runtime_error "PATH: MuJoCo could not load the model: MSG" if the file is missing
-///   or MuJoCo rejects it.
-MjModelPtr LoadMujocoModel(const std::string& urdf_path);
+/// Loads a model with MuJoCo's mj_loadXML. A `.urdf` file is taken as published: it is first
+/// made ready for MuJoCo in memory (PrepareUrdfForMujoco: fusestatic off so the fixed tip frame
+/// survives, visuals kept, package:// meshes resolved through `package_path` and the
+/// AUGTASK_PACKAGE_PATH / ROS_PACKAGE_PATH variables, missing meshes drawn as capsules with one
+/// warning on stderr naming them). Any other file (MJCF) is loaded as it is.
+/// @throws std::runtime_error "PATH: PROBLEM" if the file is missing or malformed, holds what
+///   cannot be simulated (floating or mimic joints), or MuJoCo rejects it.
+MjModelPtr LoadMujocoModel(const std::string& urdf_path,
+                           const std::vector<std::string>& package_path = {});
 
 /// Allocates an mjData for `m` (precondition: m != nullptr).
 /// @throws std::runtime_error if MuJoCo cannot allocate it.
