@@ -34,6 +34,9 @@ target_link_libraries(case_studies_test PRIVATE augtask_ideal_run)
 augtask_test(scenario_test common/scenario_test.cc)
 target_link_libraries(scenario_test PRIVATE augtask_common)
 
+augtask_test(scenario_reference_test common/scenario_reference_test.cc)
+target_link_libraries(scenario_reference_test PRIVATE augtask_common)
+
 augtask_test(urdf_for_mujoco_test common/urdf_for_mujoco_test.cc)
 target_link_libraries(urdf_for_mujoco_test PRIVATE augtask_mujoco augtask_core)
 
