@@ -58,7 +58,7 @@ void ExpectSameKinematics(const std::string& urdf, const std::string& base,
 }
 
 TEST(UrdfForMujoco, PublishedUrdfWithMissingPackageMeshesLoadsWithItsToolFrame) {
-  const std::string urdf = kData + "published_arm7.urdf";
+  const std::string urdf = std::string(AUGTASK_SOURCE_DIR) + "/examples/own_robot/arm7.urdf";
   const MujocoUrdf prepared = PrepareUrdfForMujoco(urdf, {});
   // 8 links x (a .dae visual MuJoCo 2.2 cannot read + a missing .stl collision mesh).
   EXPECT_EQ(prepared.missing_meshes.size(), 16u);
@@ -103,7 +103,7 @@ TEST(UrdfForMujoco, PackageMeshesAreFoundThroughTheSearchPath) {
        {"base_link", "link1", "link2", "link3", "link4", "link5", "link6", "link7"}) {
     WriteTetrahedronStl(meshes + "/" + name + ".stl");
   }
-  const std::string urdf = kData + "published_arm7.urdf";
+  const std::string urdf = std::string(AUGTASK_SOURCE_DIR) + "/examples/own_robot/arm7.urdf";
   const MujocoUrdf prepared = PrepareUrdfForMujoco(urdf, PackageSearchPath({root}));
   EXPECT_EQ(prepared.meshes.size(), 8u) << "the collision meshes are found";
   EXPECT_EQ(prepared.missing_meshes.size(), 8u) << "the .dae visuals are still missing";

@@ -1,7 +1,7 @@
 <?xml version="1.0"?>
-<!-- Written for the tests in the style of a vendor's published URDF: meshes under package://,
+<!-- A seven-joint arm written in the style of a vendor's published URDF: meshes under package://,
      Gazebo and transmission tags, no <mujoco> extension, the tool frame behind fixed joints. -->
-<robot name="published_arm7" xmlns:xacro="http://www.ros.org/wiki/xacro">
+<robot name="arm7" xmlns:xacro="http://www.ros.org/wiki/xacro">
   <link name="base_link">
     <inertial><origin xyz="0 0 0.1"/><mass value="2.0"/><inertia ixx="0.02" ixy="0" ixz="0" iyy="0.02" iyz="0" izz="0.01"/></inertial>
     <visual><geometry><mesh filename="package://fake_arm_description/meshes/visual/base_link.dae"/></geometry><material name="grey"><color rgba="0.7 0.7 0.7 1"/></material></visual>
