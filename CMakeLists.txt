@@ -48,6 +48,7 @@ endif()
 
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 find_package(GTest REQUIRED)
 find_package(mujoco REQUIRED)
 find_package(PkgConfig REQUIRED)

@@ -7,6 +7,10 @@ set(AUGTASK_COMMON_SOURCES
 add_library(augtask_common ${AUGTASK_COMMON_SOURCES})
 target_link_libraries(augtask_common PUBLIC augtask_core yaml-cpp)
 
+# The scenario as JSON, for scripts (augtask-scenario); off the real-time path.
+add_library(augtask_scenario_json scenario_json.cc)
+target_link_libraries(augtask_scenario_json PUBLIC augtask_common PRIVATE nlohmann_json::nlohmann_json)
+
 # LCM transport, message checks and timing statistics shared by plant, controller and render.
 add_library(augtask_comm lcm_bus.cc messages.cc timing_stats.cc rt_setup.cc loop_log.cc)
 find_package(Threads REQUIRED)

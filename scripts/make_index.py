@@ -9,6 +9,8 @@ import re
 import shutil
 import sys
 
+import plotlib
+
 FIGURES = {
     "planar_line": [("fig2_path.png", "Fig. 2: end-point path in the plane"),
                     ("fig3_sigma_lambda.png", "Fig. 3: sigma-hat_2 and lambda")],
@@ -20,10 +22,10 @@ FIGURES = {
 
 
 def scenario_keys(path):
-    text = open(path).read()
-    get = lambda key: (re.search(rf"^\s*{key}:\s*\"?([^\"#\n]+?)\"?\s*(#.*)?$", text, re.M) or [None, ""])[1]
-    return {"claims": get("claims"), "description": get("description"),
-            "epsilon": float(get("epsilon") or 0.0)}
+    """claims, description and epsilon of a scenario, from the one loader (augtask-scenario)."""
+    data = plotlib.scenario_json(path)
+    return {"claims": data["claims"], "description": data["description"],
+            "epsilon": float(data["solver"]["epsilon"])}
 
 
 def singular_moment(run_csv, epsilon):

@@ -11,9 +11,11 @@ ends the script with a one-line message on stderr and exit code 2, never a trace
 
 import argparse
 import csv
+import json
 import math
 import os
 import re
+import subprocess
 import sys
 
 import numpy as np
@@ -144,56 +146,55 @@ def require(prog, run, needed, what=None):
              % (run.path, ", ".join(missing), what or ", ".join(needed)))
 
 
-# --- scenario YAML (a few top-level keys by regex; no YAML library needed) ---------------------
+# --- the scenario, as the one loader reads it (augtask-scenario --json; never the YAML here) ----
+
+def scenario_tool():
+    """Path of augtask-scenario: $AUGTASK_BUILD/tools, else <repo>/build/tools."""
+    build = os.environ.get("AUGTASK_BUILD") or os.path.join(
+        os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "build")
+    return os.path.join(build, "tools", "augtask-scenario")
+
+
+def scenario_json(path):
+    """The loaded scenario as a dict; raises ValueError with the loader's message."""
+    tool = scenario_tool()
+    if not os.access(tool, os.X_OK):
+        raise ValueError("%s missing: build first (scripts/test)" % tool)
+    p = subprocess.run([tool, "--json", path], capture_output=True, text=True)
+    if p.returncode != 0:
+        raise ValueError(p.stderr.strip().replace("augtask-scenario: error: ", "") or
+                         "augtask-scenario failed")
+    return json.loads(p.stdout)
+
 
 class Scenario:
-    def __init__(self, path, text):
+    def __init__(self, path, data):
         self.path = path
-        self.text = text
-
-    def _scalar(self, key, indented):
-        pat = (r"^[ \t]+" if indented else r"^") + re.escape(key) + \
-              r":[ \t]*[\"']?([^\"'#\s]+)"
-        m = re.search(pat, self.text, re.MULTILINE)
-        return m.group(1) if m else None
+        self.data = data
 
     @property
     def name(self):
-        return self._scalar("name", False)
+        return self.data["name"]
 
     @property
     def claims(self):
-        return self._scalar("claims", False)
+        return self.data["claims"] or None
 
     @property
     def epsilon(self):
-        v = self._scalar("epsilon", True) or self._scalar("epsilon", False)
-        if v is None:
-            return None
-        try:
-            return float(v)
-        except ValueError:
-            return None
+        return float(self.data["solver"]["epsilon"])
 
     def constraint_rows(self):
-        """Task components whose priority is 'constraint' (flow or block style), or None."""
-        rows = []
-        for block in re.split(r"^\s*-\s", self.text, flags=re.MULTILINE)[1:]:
-            comp = re.search(r"component:\s*([A-Za-z0-9_]+)", block)
-            prio = re.search(r"priority:\s*([A-Za-z_]+)", block)
-            if comp and prio and prio.group(1) == "constraint":
-                rows.append(comp.group(1))
+        """Task components whose priority is 'constraint', or None."""
+        rows = [t["component"] for t in self.data["tasks"] if t["priority"] == "constraint"]
         return rows or None
 
 
 def load_scenario(prog, path):
     try:
-        with open(path) as f:
-            return Scenario(path, f.read())
-    except OSError as e:
-        fail(prog, "cannot read scenario %s: %s" % (path, e.strerror or e))
-    except UnicodeDecodeError as e:
-        fail(prog, "cannot read scenario %s: not text (%s)" % (path, e))
+        return Scenario(path, scenario_json(path))
+    except ValueError as e:
+        fail(prog, "cannot read scenario %s: %s" % (path, e))
 
 
 def epsilon_of(prog, args, required=True):
@@ -203,8 +204,6 @@ def epsilon_of(prog, args, required=True):
     if eps is None and args.scenario:
         sc = load_scenario(prog, args.scenario)
         eps = sc.epsilon
-        if eps is None and required:
-            fail(prog, "%s has no numeric 'epsilon:' (give --epsilon)" % args.scenario)
     if eps is None and required:
         fail(prog, "needs epsilon: give --scenario YAML or --epsilon EPS")
     if eps is not None and not (eps > 0 and math.isfinite(eps)):

@@ -51,11 +51,17 @@ for name, want in (("fig2_path.png", (640, 480)), ("fig3_sigma_lambda.png", (640
     print("ok: %s %dx%d px" % ((name,) + wh))
 PY
 
-# A scenario with an unknown claims key: errors.png only, with a warning.
-sed 's/^claims:.*/claims: something_else/' "$scenario" > "$work/other.yaml"
+# A scenario without paper claims (a user's own task): errors.png only, with a warning. (An
+# unknown claims value no longer gets this far: the one loader rejects it, exit 2.)
+sed '/^claims:.*/d' "$scenario" | sed "s#\.\./models/#$SRC/models/#" > "$work/other.yaml"
 rm -rf "$run/figures"
 err=$("$PY" "$SRC/scripts/plot_all.py" --run-dir "$run" --scenario "$work/other.yaml" \
   --name other 2>&1 >/dev/null)
-grep -qF "warning" <<< "$err" || fail "no warning for unknown claims: $err"
-[ "$(ls "$run/figures")" = errors.png ] || fail "unknown claims made: $(ls "$run/figures")"
+grep -qF "warning" <<< "$err" || fail "no warning for a scenario without claims: $err"
+[ "$(ls "$run/figures")" = errors.png ] || fail "no claims made: $(ls "$run/figures")"
+sed 's/^claims:.*/claims: something_else/' "$scenario" | sed "s#\.\./models/#$SRC/models/#" > "$work/bad.yaml"
+rc=0; err=$("$PY" "$SRC/scripts/plot_all.py" --run-dir "$run" --scenario "$work/bad.yaml" \
+  --name other 2>&1 >/dev/null) || rc=$?
+[ "$rc" = 2 ] || fail "unknown claims: exit $rc, want 2"
+grep -qF "claims" <<< "$err" || fail "unknown claims: message does not name the key: $err"
 echo "PASS"
