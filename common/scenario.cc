@@ -352,10 +352,11 @@ Scenario LoadScenario(const std::string& path) {
   }
   s.description = top.String("description", "");
   s.claims = top.String("claims", "");
+  if (s.claims == "none") s.claims.clear();  // a task of one's own: the generic checks only
   if (!s.claims.empty() && s.claims != "planar_line" && s.claims != "artificial_singularity" &&
       s.claims != "kinematic_singularity") {
     top.Fail("claims",
-             "must be planar_line, artificial_singularity or kinematic_singularity (value '" +
+             "must be none, planar_line, artificial_singularity or kinematic_singularity (value '" +
                  s.claims + "')");
   }
 

@@ -5,6 +5,7 @@
 # not do: with it fixed, shoulder and wrist are two spherical joints a fixed distance apart, and
 # the augmented Jacobian is singular everywhere).
 name: arm7_circle
+claims: none
 description: "Own robot: tool circle in x-z, slow turn about z, upper-arm roll held (examples/own_robot)"
 robot:
   urdf: arm7.urdf
