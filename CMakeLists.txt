@@ -34,7 +34,18 @@ find_package(CLI11 REQUIRED)
 find_package(GTest REQUIRED)
 find_package(mujoco REQUIRED)
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(LCM REQUIRED IMPORTED_TARGET lcm)
+# LCM 1.5.3 from the project-local prefix that scripts/setup unpacks (the PyPI wheel), never
+# Debian's liblcm 1.3.1 (its fragment reassembly writes out of bounds on hostile datagrams:
+# docs/hostile-input-transport.md). Binaries find liblcm.so by their build RPATH.
+set(AUGTASK_LCM_PREFIX ${CMAKE_SOURCE_DIR}/.deps/lcm-1.5.3
+    CACHE PATH "Prefix of LCM 1.5.3 (scripts/setup installs it there)")
+find_package(lcm 1.5.3 EXACT CONFIG PATHS ${AUGTASK_LCM_PREFIX} NO_DEFAULT_PATH)
+if(NOT lcm_FOUND)
+  message(FATAL_ERROR "LCM 1.5.3 not found in AUGTASK_LCM_PREFIX=${AUGTASK_LCM_PREFIX}: run "
+                      "scripts/setup (it unpacks the pinned lcm==1.5.3 wheel there)")
+endif()
+# Scripts and tests run LCM's tools (lcm-logger, lcm-spy) from <build>/lcm/bin.
+file(CREATE_LINK ${AUGTASK_LCM_PREFIX} ${CMAKE_BINARY_DIR}/lcm SYMBOLIC)
 
 # System headers for the dependencies: their own warnings are not ours to fix.
 include_directories(SYSTEM ${urdfdom_INCLUDE_DIRS})

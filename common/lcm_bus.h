@@ -23,6 +23,12 @@ struct Channels {
 
 /// Thin owner of an lcm_t (LCM's C API, so that receiving and publishing allocate nothing:
 /// the C++ API builds a std::string per callback and news a buffer per publish).
+///
+/// LCM's udpm provider reads the socket in its own thread, started by the first Subscribe(),
+/// which inherits the caller's scheduling policy and CPU affinity. A caller running SCHED_FIFO
+/// at priority p (a real-time loop) gets that thread moved to SCHED_FIFO p - 1 on the same
+/// CPUs: it still reads the socket as soon as the loop sleeps, but a flood of datagrams cannot
+/// take the CPU from the loop (see docs/hostile-input-transport.md).
 class LcmBus {
  public:
   /// @throws std::runtime_error naming the URL if LCM cannot start on it.
@@ -37,18 +43,23 @@ class LcmBus {
   /// Raw subscription; `handler` gets the undecoded bytes (decode and validate yourself).
   void Subscribe(const std::string& channel, lcm_msg_handler_t handler, void* user);
 
-  /// Handles every message already queued, without waiting. Returns how many. noexcept.
+  /// Handles the messages already queued, without waiting, at most kMaxMessagesPerDrain of
+  /// them (a flood on a subscribed channel cannot hold the caller longer; the rest stays
+  /// queued, the socket stays readable). Returns how many. noexcept.
   int Drain() noexcept;
 
-  /// Waits up to timeout_ms for one message and handles it (then drains the rest).
+  /// Waits up to timeout_ms for one message and handles it (then drains the rest, as Drain()).
   /// Returns false on timeout. noexcept.
   bool WaitAndDrain(int timeout_ms) noexcept;
+
+  /// What was done to LCM's receive thread, one line for the log, e.g. "LCM receive thread
+  /// 1234: SCHED_FIFO 79 (the caller's 80 - 1)". Empty before the first Subscribe().
+  const std::string& receive_thread_summary() const { return receive_thread_summary_; }
 
   /// Encodes `msg` into `buffer` (capacity bytes) and publishes it. No allocation.
   /// Returns false if it does not fit or LCM refuses.
   template <typename Msg>
-  bool Publish(const std::string& channel, const Msg& msg, uint8_t* buffer,
-               int capacity) noexcept {
+  bool Publish(const std::string& channel, const Msg& msg, uint8_t* buffer, int capacity) noexcept {
     const int size = msg.getEncodedSize();
     if (size > capacity || msg.encode(buffer, 0, capacity) < 0) return false;
     return lcm_publish(lcm_, channel.c_str(), buffer, static_cast<unsigned>(size)) == 0;
@@ -57,7 +68,12 @@ class LcmBus {
  private:
   lcm_t* lcm_ = nullptr;
   std::string url_;
+  std::string receive_thread_summary_;
 };
+
+/// Most messages one Drain() handles: a tick normally gets one to three; a burst after a stall
+/// a few tens.
+inline constexpr int kMaxMessagesPerDrain = 64;
 
 /// Capacity of the encode buffers (every project message fits: the largest is ~500 bytes).
 inline constexpr int kMaxMessageBytes = 2048;

@@ -17,6 +17,11 @@ RtResult LockMemory() {
   return {false, std::string("mlockall refused: ") + std::strerror(errno)};
 }
 
+RtResult StopLockingNewMemory() {
+  if (mlockall(MCL_CURRENT) == 0) return {true, "new memory no longer locked"};
+  return {false, std::string("mlockall(MCL_CURRENT) refused: ") + std::strerror(errno)};
+}
+
 RtResult SetFifoPriority(int priority) {
   if (priority <= 0) return {false, "SCHED_FIFO off (SCHED_OTHER)"};
   sched_param p{};

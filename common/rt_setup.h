@@ -12,6 +12,13 @@ struct RtResult {
 
 /// Locks current and future memory (mlockall), so page faults cannot stall the loop.
 RtResult LockMemory();
+/// After set-up, with LockMemory() in effect: what is mapped now stays locked and resident;
+/// memory mapped from now on is not locked (mlockall(MCL_CURRENT): MCL_FUTURE off). The loops
+/// map nothing after set-up (they allocate nothing: tick_alloc_test, rt_alloc tests); LCM's
+/// receive thread does, for hostile datagrams: a first fragment announcing a 256 MB message
+/// makes it malloc 256 MB, which with MCL_FUTURE the kernel faulted in and locked whole, on the
+/// loop's CPU (875 ms without a tick; docs/hostile-input-transport.md).
+RtResult StopLockingNewMemory();
 /// SCHED_FIFO at `priority` (1..99) for the calling thread; needs CAP_SYS_NICE.
 RtResult SetFifoPriority(int priority);
 /// Pins the calling thread to `cpu` (0-based); cpu < 0 leaves it free.

@@ -49,7 +49,8 @@ class ControllerNode {
 
   int Run(const RtReport& rt) {
     rt_ = rt;
-    if (!o_.quiet) std::printf("augtask-controller: real-time set-up: %s\n", rt.Summary().c_str());
+    if (!o_.quiet) std::printf("augtask-controller: real-time set-up: %s; %s\n", rt.Summary().c_str(),
+                               bus_.receive_thread_summary().c_str());
     if (!o_.quiet) {
       std::printf("augtask-controller: %s, %d joints, %d task rows, LCM %s, channels %s*; "
                   "waiting for the plant\n",
@@ -377,6 +378,9 @@ int RunController(const Scenario& scenario, const ControllerOptions& options) {
     std::fprintf(stderr, "augtask-controller: error: %s\n", e.what());
     return 1;
   }
+  // Set-up done: what is mapped stays locked, nothing mapped later is (hostile datagrams make
+  // LCM map up to 256 MB at a time: docs/hostile-input-transport.md).
+  if (rt.mlock.ok) StopLockingNewMemory();
   return node->Run(rt);
 }
 

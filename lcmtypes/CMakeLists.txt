@@ -1,6 +1,6 @@
-# Message types: C++ headers generated with lcm-gen at build time, and a Java jar (for lcm-spy)
-# when javac and Debian's lcm.jar are there.
-find_program(LCM_GEN lcm-gen REQUIRED)
+# Message types: C++ headers generated with LCM 1.5.3's lcm-gen at build time, and a Java jar
+# (for lcm-spy) built against the same LCM's lcm.jar when javac is there.
+set(LCM_GEN $<TARGET_FILE:lcm-gen>)
 file(GLOB AUGTASK_LCM_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.lcm)
 set(gen_dir ${CMAKE_CURRENT_BINARY_DIR}/cpp)
 set(headers)
@@ -11,17 +11,17 @@ endforeach()
 add_custom_command(
   OUTPUT ${headers}
   COMMAND ${LCM_GEN} --cpp --cpp-hpath ${gen_dir} ${AUGTASK_LCM_FILES}
-  DEPENDS ${AUGTASK_LCM_FILES}
+  DEPENDS ${AUGTASK_LCM_FILES} ${LCM_GEN}
   COMMENT "lcm-gen: C++ message headers")
 add_custom_target(augtask_lcmtypes_gen DEPENDS ${headers})
 add_library(augtask_lcmtypes INTERFACE)
 add_dependencies(augtask_lcmtypes augtask_lcmtypes_gen)
 target_include_directories(augtask_lcmtypes SYSTEM INTERFACE ${gen_dir})
-target_link_libraries(augtask_lcmtypes INTERFACE PkgConfig::LCM)
+target_link_libraries(augtask_lcmtypes INTERFACE lcm)
 
 find_program(JAVAC javac)
 find_program(JAR jar)
-set(LCM_JAR /usr/share/java/lcm.jar)
+get_target_property(LCM_JAR lcm-java JAR_FILE)
 if(JAVAC AND JAR AND EXISTS ${LCM_JAR})
   set(java_dir ${CMAKE_CURRENT_BINARY_DIR}/java)
   add_custom_command(
@@ -31,7 +31,7 @@ if(JAVAC AND JAR AND EXISTS ${LCM_JAR})
     COMMAND ${LCM_GEN} --java --jpath ${java_dir}/src ${AUGTASK_LCM_FILES}
     COMMAND ${JAVAC} -nowarn -cp ${LCM_JAR} -d ${java_dir}/classes ${java_dir}/src/augtask_msgs/*.java
     COMMAND ${JAR} cf ${CMAKE_BINARY_DIR}/augtask_msgs.jar -C ${java_dir}/classes .
-    DEPENDS ${AUGTASK_LCM_FILES}
+    DEPENDS ${AUGTASK_LCM_FILES} ${LCM_GEN}
     COMMENT "lcm-gen: Java message jar for lcm-spy")
   add_custom_target(augtask_lcmtypes_java ALL DEPENDS ${CMAKE_BINARY_DIR}/augtask_msgs.jar)
 else()

@@ -80,7 +80,8 @@ class PlantNode {
 
   int Run(const RtReport& rt) {
     rt_ = rt;
-    if (!o_.quiet) std::printf("augtask-plant: real-time set-up: %s\n", rt_.Summary().c_str());
+    if (!o_.quiet) std::printf("augtask-plant: real-time set-up: %s; %s\n", rt_.Summary().c_str(),
+                               bus_.receive_thread_summary().c_str());
     if (!o_.quiet) {
       std::printf("augtask-plant: %s, %d joints, servo %s, %s, %.0f Hz, session %" PRId64
                   ", LCM %s, channels %s*\n",
@@ -420,6 +421,9 @@ int RunPlant(const Scenario& scenario, const PlantOptions& options) {
     std::fprintf(stderr, "augtask-plant: error: %s\n", e.what());
     return 1;
   }
+  // Set-up done: what is mapped stays locked, nothing mapped later is (hostile datagrams make
+  // LCM map up to 256 MB at a time: docs/hostile-input-transport.md).
+  if (rt.mlock.ok) StopLockingNewMemory();
   return node->Run(rt);
 }
 

@@ -207,7 +207,7 @@ class Attacker {
   /// Junk at line rate: random-length LC02 messages with random payloads on every channel of
   /// the run and random ones, and random datagrams with no LCM header at all.
   void Flood() {
-    std::uniform_int_distribution<int> length(0, 1400);
+    std::uniform_int_distribution<int> length(0, 256);  // small: the most datagrams per second
     for (int i = 0; Go(i); ++i) {
       std::vector<uint8_t> b;
       if (i % 8 != 7) {  // an LCM short message on a channel of the run; else no header at all

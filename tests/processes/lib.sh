@@ -4,6 +4,7 @@ set -euo pipefail
 SRC=${AUGTASK_SOURCE_DIR:?}
 BUILD=${AUGTASK_BUILD:?}
 export AUGTASK_BUILD=$BUILD
+export PATH="$BUILD/lcm/bin:$PATH"  # lcm-logger of the LCM 1.5.3 the build uses
 PY=/usr/bin/python3
 work=$(mktemp -d /tmp/augtask-test.XXXXXX)
 trap 'kill $(jobs -p) 2>/dev/null || true; [ -n "${KEEP_WORK:-}" ] || rm -rf "$work"' EXIT

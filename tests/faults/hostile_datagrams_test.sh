@@ -1,0 +1,97 @@
+#!/usr/bin/env bash
+# Hostile datagrams (issue 12, item 1): a stranger on the link sends raw UDP (augtask-attack, not
+# liblcm) to the run's group: wrapped and 19-byte LCM fragments on every channel, fragment bombs
+# (first fragments of 256 MB messages, a new source port each, 20/s for 10 s), 10^5 junk channel
+# names and a line-rate junk flood. The plant, the controller, the logger and a live renderer all
+# keep running and end normally; their resident and locked memory stay bounded; the loop keeps
+# its deadlines as in fault_command_flood and the watchdog trips no more than the machine stalls.
+source "$(dirname "$0")/lib.sh"
+ATTACK=$BUILD/tools/augtask-attack
+scenario=$SRC/scenarios/puma7_kinematic.yaml
+url=$(url_for "$1")
+procs=()  # "name pid" of every process under attack
+alive() {  # every process under attack still runs
+  for entry in "${procs[@]}"; do
+    set -- $entry
+    kill -0 "$2" 2>/dev/null || fail "$1 (pid $2) died: $(tail -3 "$work/$1.log" 2>/dev/null)"
+  done
+}
+memory() {  # label: one line per process, "label name VmRSS_kB VmLck_kB", into memory.txt
+  for entry in "${procs[@]}"; do
+    set -- $entry
+    awk -v l="$label" -v n="$1" '/^VmRSS/ {r=$2} /^VmLck/ {k=$2} END {print l, n, r, k}' \
+      "/proc/$2/status" >> "$work/memory.txt" 2>/dev/null || true
+  done
+}
+attack() {  # mode [args]: sends, samples memory every 0.25 s meanwhile, checks every process
+  "$ATTACK" --lcm-url "$url" --mode "$@" >> "$work/attack.log" 2>&1 & local a=$!
+  label=$1
+  while kill -0 $a 2>/dev/null; do memory; sleep 0.25; done
+  wait $a || fail "augtask-attack --mode $1 failed: $(tail -2 "$work/attack.log")"
+  sleep 0.3; memory; alive
+}
+
+start_logger "$url"; procs+=("logger $logger")
+"$BUILD/render/augtask-render" --scenario "$scenario" --lcm-url "$url" --out "$work/render" \
+  --width 64 --height 48 --fps 5 --until 25 --idle-timeout 5 --wait-timeout 20 --quiet \
+  > "$work/render.log" 2>&1 &
+render=$!; procs+=("render $render")
+start_stall_probe
+start_plant "$scenario" "$url" 26; procs+=("plant $plant")
+start_controller "$scenario" "$url"; procs+=("controller $controller")
+sleep 1.5  # seconds 0..4 of the run: the quiet window, its last 2.5 s sampled as "before"
+label=before
+for i in $(seq 10); do memory; sleep 0.25; done
+alive
+t0=$(date +%s.%N)
+attack wrapped-fragment
+attack short-fragment
+attack fragment-bomb --count 200 --rate 20
+attack junk-channels --count 100000 --rate 50000
+attack flood --duration 2
+t1=$(date +%s.%N)
+label=after; memory
+echo "attacks from $t0 to $t1" > "$work/attack_window.txt"
+wait $render || fail "the live renderer exited non-zero: $(tail -3 "$work/render.log")"
+finish_run "$scenario"
+cat "$work/attack.log"
+$PY - "$work" "$(dirname "$0")" <<'PY'
+import csv, json, sys
+w = sys.argv[1]
+p = json.load(open(f"{w}/plant.json"))
+st = [{k: int(v) for k, v in r.items()} for r in csv.DictReader(open(f"{w}/plant_status.csv"))]
+def window(a, b):  # statuses a..b (1 Hz, cumulative): on-time share and misses in between
+    on = st[b]["ticks_on_time"] - st[a]["ticks_on_time"]; miss = st[b]["deadline_misses"] - st[a]["deadline_misses"]
+    return on / max(on + miss, 1), miss
+b = min(len(st) - 1, 24)
+quiet_share, quiet_miss = window(1, 3)  # seconds 1..3: no attack yet
+attack_share, attack_miss = window(3, b)  # seconds 3..24: the attacks (about 19 s) inside
+print(f"hostile datagrams: on time without attack {100*quiet_share:.2f}% ({quiet_miss} misses), "
+      f"under attack {100*attack_share:.2f}% ({attack_miss} misses); watchdog trips {p['watchdog_trips']}")
+sys.path.insert(0, sys.argv[2] + "/../processes")
+from stalls import machine_stalls, stalls_on, describe
+stalls = machine_stalls(f"{w}/stalls.hist")
+print(describe(stalls))
+mem = {}
+for line in open(f"{w}/memory.txt"):
+    label, name, rss, lck = line.split()
+    mem.setdefault(name, {}).setdefault(label, []).append((int(rss), int(lck)))
+# Bounds (kB): before the attacks (the largest of 10 samples in the quiet window) each process
+# has its steady set. The attacks may grow it by
+# at most 64 MB resident and 16 MB locked: LCM keeps at most 16 MB of partial messages plus the
+# one being received (each bomb's 256 MB is never touched beyond one page; the plant and the
+# controller lock memory only as it is touched, see common/rt_setup.h), at most 1000 queued
+# messages per subscription, and a cache entry per channel name seen (10^5 names, ~20 MB).
+for name, by in sorted(mem.items()):
+    rss0 = max(r for r, _ in by["before"]); lck0 = max(k for _, k in by["before"])
+    peak_rss = max(r for v in by.values() for r, _ in v)
+    peak_lck = max(k for v in by.values() for _, k in v)
+    per_mode = ", ".join(f"{m} {max(r for r, _ in v) // 1024} MB" for m, v in by.items() if m != "before")
+    print(f"{name}: VmRSS {rss0 // 1024} MB before, peak {peak_rss // 1024} MB ({per_mode}); "
+          f"VmLck {lck0 // 1024} MB before, peak {peak_lck // 1024} MB")
+    assert peak_rss - rss0 <= 64 * 1024, f"{name}: resident memory grew by {(peak_rss - rss0) // 1024} MB"
+    assert peak_lck - lck0 <= 16 * 1024, f"{name}: locked memory grew by {(peak_lck - lck0) // 1024} MB"
+# The loop's deadlines and the watchdog, with fault_command_flood's bounds.
+assert p["watchdog_trips"] <= stalls_on(stalls, 1), "the attacks stalled the loop into the watchdog"
+assert (1 - attack_share) <= 2 * (1 - quiet_share) + 0.01, "the attacks cost deadlines"
+PY
