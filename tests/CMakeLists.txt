@@ -34,6 +34,9 @@ target_link_libraries(scenario_test PRIVATE augtask_common)
 augtask_test(loop_log_test common/loop_log_test.cc)
 target_link_libraries(loop_log_test PRIVATE augtask_comm)
 
+augtask_test(lcm_bus_test common/lcm_bus_test.cc)  # LCM ports 7906, 7907
+target_link_libraries(lcm_bus_test PRIVATE augtask_comm)
+
 augtask_test(joint_servo_test plant/joint_servo_test.cc)
 target_link_libraries(joint_servo_test PRIVATE augtask_plant)
 
