@@ -33,40 +33,46 @@ attack() {  # mode [args]: sends, samples memory every 0.25 s meanwhile, checks 
 
 start_logger "$url"; procs+=("logger $logger")
 "$BUILD/render/augtask-render" --scenario "$scenario" --lcm-url "$url" --out "$work/render" \
-  --width 64 --height 48 --fps 5 --until 25 --idle-timeout 5 --wait-timeout 20 --quiet \
+  --width 64 --height 48 --fps 5 --until 31 --idle-timeout 5 --wait-timeout 20 --quiet \
   > "$work/render.log" 2>&1 &
 render=$!; procs+=("render $render")
 start_stall_probe
-start_plant "$scenario" "$url" 26; procs+=("plant $plant")
+start_plant "$scenario" "$url" 32; procs+=("plant $plant")
+plant_t0=$(date +%s.%N)
 start_controller "$scenario" "$url"; procs+=("controller $controller")
 sleep 1.5  # seconds 0..4 of the run: the quiet window, its last 2.5 s sampled as "before"
 label=before
 for i in $(seq 10); do memory; sleep 0.25; done
 alive
-t0=$(date +%s.%N)
+attack_t0=$(date +%s.%N)
 attack wrapped-fragment
 attack short-fragment
 attack fragment-bomb --count 200 --rate 20
 attack junk-channels --count 100000 --rate 50000
 attack flood --duration 2
-t1=$(date +%s.%N)
+attack_t1=$(date +%s.%N)
 label=after; memory
-echo "attacks from $t0 to $t1" > "$work/attack_window.txt"
 wait $render || fail "the live renderer exited non-zero: $(tail -3 "$work/render.log")"
 finish_run "$scenario"
 cat "$work/attack.log"
-$PY - "$work" "$(dirname "$0")" <<'PY'
-import csv, json, sys
+$PY - "$work" "$(dirname "$0")" "$plant_t0" "$attack_t0" "$attack_t1" <<'PY'
+import csv, json, math, sys
 w = sys.argv[1]
+plant_t0, attack_t0, attack_t1 = (float(x) for x in sys.argv[3:6])
 p = json.load(open(f"{w}/plant.json"))
 st = [{k: int(v) for k, v in r.items()} for r in csv.DictReader(open(f"{w}/plant_status.csv"))]
 def window(a, b):  # statuses a..b (1 Hz, cumulative): on-time share and misses in between
     on = st[b]["ticks_on_time"] - st[a]["ticks_on_time"]; miss = st[b]["deadline_misses"] - st[a]["deadline_misses"]
     return on / max(on + miss, 1), miss
-b = min(len(st) - 1, 24)
-quiet_share, quiet_miss = window(1, 3)  # seconds 1..3: no attack yet
-attack_share, attack_miss = window(3, b)  # seconds 3..24: the attacks (about 19 s) inside
-print(f"hostile datagrams: on time without attack {100*quiet_share:.2f}% ({quiet_miss} misses), "
+# Status row i is the plant's second i; its clock starts a little after the process (set-up,
+# the first answer), so wall time since the start runs ahead of it: the window starts a second
+# early and ends on the second the attacks ended in.
+a = int(attack_t0 - plant_t0) - 1
+b = min(len(st) - 1, math.ceil(attack_t1 - plant_t0))
+assert a >= 2 and b == math.ceil(attack_t1 - plant_t0), f"statuses {len(st)}, attacks {a}..{b} s"
+quiet_share, quiet_miss = window(1, a)  # from second 1 to the attacks
+attack_share, attack_miss = window(a, b)  # the attacks (about 19 s)
+print(f"hostile datagrams: attacks in seconds {a}..{b} of the run; on time without attack {100*quiet_share:.2f}% ({quiet_miss} misses), "
       f"under attack {100*attack_share:.2f}% ({attack_miss} misses); watchdog trips {p['watchdog_trips']}")
 sys.path.insert(0, sys.argv[2] + "/../processes")
 from stalls import machine_stalls, stalls_on, describe
