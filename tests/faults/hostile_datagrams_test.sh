@@ -55,10 +55,13 @@ label=after; memory
 wait $render || fail "the live renderer exited non-zero: $(tail -3 "$work/render.log")"
 finish_run "$scenario"
 cat "$work/attack.log"
-$PY - "$work" "$(dirname "$0")" "$plant_t0" "$attack_t0" "$attack_t1" <<'PY'
+sanitized=0
+grep -q "^AUGTASK_SANITIZE:BOOL=ON" "$BUILD/CMakeCache.txt" && sanitized=1
+$PY - "$work" "$(dirname "$0")" "$plant_t0" "$attack_t0" "$attack_t1" "$sanitized" <<'PY'
 import csv, json, math, sys
 w = sys.argv[1]
 plant_t0, attack_t0, attack_t1 = (float(x) for x in sys.argv[3:6])
+sanitized = sys.argv[6] == "1"
 p = json.load(open(f"{w}/plant.json"))
 st = [{k: int(v) for k, v in r.items()} for r in csv.DictReader(open(f"{w}/plant_status.csv"))]
 def window(a, b):  # statuses a..b (1 Hz, cumulative): on-time share and misses in between
@@ -87,7 +90,10 @@ for line in open(f"{w}/memory.txt"):
 # at most 64 MB resident and 16 MB locked: LCM keeps at most 16 MB of partial messages plus the
 # one being received (each bomb's 256 MB is never touched beyond one page; the plant and the
 # controller lock memory only as it is touched, see common/rt_setup.h), at most 1000 queued
-# messages per subscription, and a cache entry per channel name seen (10^5 names, ~20 MB).
+# messages per subscription, and a cache entry per channel name seen (10^5 names, ~10 MB).
+# Under ASan (which also makes mlockall a no-op) add its quarantine, which keeps up to 256 MB
+# of freed memory resident (quarantine_size_mb's default): measured +164 MB.
+rss_bound = (64 + (256 if sanitized else 0)) * 1024
 for name, by in sorted(mem.items()):
     rss0 = max(r for r, _ in by["before"]); lck0 = max(k for _, k in by["before"])
     peak_rss = max(r for v in by.values() for r, _ in v)
@@ -95,9 +101,16 @@ for name, by in sorted(mem.items()):
     per_mode = ", ".join(f"{m} {max(r for r, _ in v) // 1024} MB" for m, v in by.items() if m != "before")
     print(f"{name}: VmRSS {rss0 // 1024} MB before, peak {peak_rss // 1024} MB ({per_mode}); "
           f"VmLck {lck0 // 1024} MB before, peak {peak_lck // 1024} MB")
-    assert peak_rss - rss0 <= 64 * 1024, f"{name}: resident memory grew by {(peak_rss - rss0) // 1024} MB"
+    assert peak_rss - rss0 <= rss_bound, f"{name}: resident memory grew by {(peak_rss - rss0) // 1024} MB"
     assert peak_lck - lck0 <= 16 * 1024, f"{name}: locked memory grew by {(peak_lck - lck0) // 1024} MB"
-# The loop's deadlines and the watchdog, with fault_command_flood's bounds.
+# The loop's deadlines and the watchdog, with fault_command_flood's bounds. Not under ASan:
+# there each fragment bomb (ASan's malloc and free of 256 MB in LCM's receive thread) stalls
+# the process's loop, in the plant and the controller alike: 3700-4300 deadline misses in 5 s
+# of bombs, against none without ASan (docs/hostile-input-transport.md). That build checks
+# survival and memory, which is what it is for.
+if sanitized:
+    print("ASan build: deadline and watchdog bounds not checked (see the comment above)")
+    sys.exit(0)
 assert p["watchdog_trips"] <= stalls_on(stalls, 1), "the attacks stalled the loop into the watchdog"
 assert (1 - attack_share) <= 2 * (1 - quiet_share) + 0.01, "the attacks cost deadlines"
 PY
