@@ -14,7 +14,7 @@ target_link_libraries(augtask_scenario_json PUBLIC augtask_common PRIVATE nlohma
 # LCM transport, message checks and timing statistics shared by plant, controller and render.
 add_library(augtask_comm lcm_bus.cc messages.cc timing_stats.cc rt_setup.cc loop_log.cc)
 find_package(Threads REQUIRED)
-target_link_libraries(augtask_comm PUBLIC augtask_lcmtypes PkgConfig::LCM Threads::Threads)
+target_link_libraries(augtask_comm PUBLIC augtask_lcmtypes lcm Threads::Threads)
 
 # MuJoCo model loading shared by the plant and the renderer.
 find_package(tinyxml2 REQUIRED)
