@@ -264,22 +264,44 @@ TEST_F(RenderRunTest, UnwritableOutputFolderFailsNamingIt) {
   fs::remove_all(dir);
 }
 
-TEST_F(RenderRunTest, UrdfMujocoRejectsFailsNamingIt) {
-  const fs::path dir = TempDir("badurdf");
-  // urdfdom accepts a mesh it does not load; MuJoCo rejects the missing mesh file.
+// puma7 with one visual mesh on base_link; `mesh_bytes` (if not empty) is written as the mesh
+// file beside the URDF. Returns the scenario path.
+fs::path ScenarioWithMesh(const fs::path& dir, const std::string& mesh_bytes) {
   std::string urdf = ReadFile(std::string(AUGTASK_SOURCE_DIR) + "/models/puma7.urdf");
   const std::string anchor = "<link name=\"base_link\">";
-  ASSERT_NE(urdf.find(anchor), std::string::npos);
+  EXPECT_NE(urdf.find(anchor), std::string::npos);
   urdf.insert(urdf.find(anchor) + anchor.size(),
               "<visual><geometry><mesh filename=\"missing_mesh.stl\"/></geometry></visual>");
   const fs::path bad_urdf = dir / "bad.urdf";
   std::ofstream(bad_urdf) << urdf;
+  if (!mesh_bytes.empty()) std::ofstream(dir / "missing_mesh.stl", std::ios::binary) << mesh_bytes;
   std::string yaml = ReadFile(kScenario);
   const std::string key = "urdf: ../models/puma7.urdf";
-  ASSERT_NE(yaml.find(key), std::string::npos);
+  EXPECT_NE(yaml.find(key), std::string::npos);
   yaml.replace(yaml.find(key), key.size(), "urdf: " + bad_urdf.string());
   const fs::path scenario = dir / "bad.yaml";
   std::ofstream(scenario) << yaml;
+  return scenario;
+}
+
+TEST_F(RenderRunTest, UrdfMissingMeshIsDrawnAsCapsulesWithOneWarning) {
+  const fs::path dir = TempDir("missingmesh");
+  const fs::path scenario = ScenarioWithMesh(dir, "");
+  const fs::path log = MakeLog(dir, 0.1);
+  const Result r = RunShell(std::string(AUGTASK_RENDER_BIN) + " --scenario " + scenario.string() +
+                            " --channel-prefix " + kPrefix + " --log " + log.string() + " --out " +
+                            (dir / "out").string());
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("bad.urdf: 1 mesh(es) not found"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("missing_mesh.stl"), std::string::npos) << r.output;
+  EXPECT_TRUE(fs::exists(dir / "out" / "frames" / "frame_000000.png"));
+  fs::remove_all(dir);
+}
+
+TEST_F(RenderRunTest, UrdfMujocoRejectsFailsNamingIt) {
+  const fs::path dir = TempDir("badurdf");
+  // The mesh file is there but is no STL MuJoCo reads (a binary STL with zero faces).
+  const fs::path scenario = ScenarioWithMesh(dir, std::string(84, '\0'));
   const fs::path log = MakeLog(dir, 0.1);
 
   const Result r = RunShell(std::string(AUGTASK_RENDER_BIN) + " --scenario " + scenario.string() +
