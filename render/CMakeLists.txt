@@ -9,6 +9,8 @@ add_library(augtask_render
   video_writer.cc
   frame_output.cc
   render_messages.cc
+  offline_plan.cc
+  parallel_render.cc
   render_run.cc)
 target_link_libraries(augtask_render PUBLIC
   augtask_common augtask_mujoco augtask_lcmtypes PkgConfig::OSMESA PkgConfig::LIBPNG)

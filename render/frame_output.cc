@@ -54,11 +54,24 @@ std::string FrameOutput::video_path() const {
 std::string FrameOutput::video_encoder() const { return encoder_; }
 
 void FrameOutput::Write(const std::vector<unsigned char>& rgb) {
-  char name[32];
-  std::snprintf(name, sizeof(name), "frame_%06ld.png", frames_written_);
-  WritePng((fs::path(temp_frames_dir_) / name).string(), rgb.data(), width_, height_, 1);
+  WritePng(TempFramePath(frames_written_), rgb.data(), width_, height_, 1);
   if (writer_) writer_->Write(rgb.data());
   ++frames_written_;
+}
+
+std::string FrameOutput::TempFramePath(long index) const {
+  char name[32];
+  std::snprintf(name, sizeof(name), "frame_%06ld.png", index);
+  return (fs::path(temp_frames_dir_) / name).string();
+}
+
+void FrameOutput::WriteVideoFrame(const unsigned char* rgb) {
+  if (writer_) writer_->Write(rgb);
+}
+
+std::string FrameOutput::TempSidePath(const std::string& name) {
+  side_names_.push_back(name);
+  return (fs::path(out_dir_) / ("." + name + ".partial-" + std::to_string(getpid()))).string();
 }
 
 void FrameOutput::Commit() {
@@ -78,6 +91,15 @@ void FrameOutput::Commit() {
     if (ec)
       throw std::runtime_error(video_path() + ": cannot move the video there: " + ec.message());
   }
+  for (const std::string& name : side_names_) {
+    const fs::path final_path = fs::path(out_dir_) / name;
+    const fs::path temp =
+        fs::path(out_dir_) / ("." + name + ".partial-" + std::to_string(getpid()));
+    fs::remove(final_path, ec);
+    if (!fs::exists(temp)) continue;
+    fs::rename(temp, final_path, ec);
+    if (ec) throw std::runtime_error(final_path.string() + ": cannot move it there: " + ec.message());
+  }
   committed_ = true;
 }
 
@@ -86,6 +108,9 @@ void FrameOutput::Abort() noexcept {
   std::error_code ec;
   if (!temp_frames_dir_.empty()) fs::remove_all(temp_frames_dir_, ec);
   if (!temp_video_path_.empty()) fs::remove(temp_video_path_, ec);
+  for (const std::string& name : side_names_) {
+    fs::remove(fs::path(out_dir_) / ("." + name + ".partial-" + std::to_string(getpid())), ec);
+  }
 }
 
 }  // namespace augtask

@@ -28,6 +28,18 @@ class FrameOutput {
   /// @throws std::runtime_error naming the file on a write error.
   void Write(const std::vector<unsigned char>& rgb);
 
+  /// Temporary path of frame `index` (`<out>/.frames.partial-PID/frame_NNNNNN.png`), for
+  /// writers that fill frames out of order (the offline workers); after all of 0..n-1 are
+  /// written there, call AddWrittenFrames(n) and send each frame to WriteVideoFrame in order.
+  std::string TempFramePath(long index) const;
+  void AddWrittenFrames(long n) { frames_written_ += n; }
+  /// Sends the next video frame (width×height×3 bytes, top row first); no-op without video.
+  /// @throws std::runtime_error if ffmpeg no longer accepts data.
+  void WriteVideoFrame(const unsigned char* rgb);
+  /// Temporary path of a side file `<out>/NAME` (frames.csv, singular_moment.png), moved to
+  /// `<out>/NAME` by Commit() if it exists then (an old `<out>/NAME` is removed either way).
+  std::string TempSidePath(const std::string& name);
+
   /// Finishes the video and moves the frames to `<out>/frames/` (replacing an old one) and the
   /// video to `<out>/video.mp4`.
   /// @throws std::runtime_error naming the path if ffmpeg fails or a rename fails.
@@ -54,6 +66,7 @@ class FrameOutput {
   long frames_written_ = 0;
   std::string encoder_;
   std::unique_ptr<VideoWriter> writer_;
+  std::vector<std::string> side_names_;
 };
 
 }  // namespace augtask

@@ -27,6 +27,10 @@ int main(int argc, char** argv) {
                                "multisamples per pixel (default: 4 offline, 0 live, where 4x "
                                "would cost ~2.4x in llvmpipe and drop frames)")
                     ->check(CLI::Range(0, 16));
+  app.add_option("--workers", o.workers,
+                 "offline: worker processes rendering frame slots in turn (default: one per CPU; "
+                 "the frames are byte-identical for any number)")
+      ->check(CLI::Range(0, 64));
   app.add_flag("--video", o.video, "also encode <out>/video.mp4 with ffmpeg (H.264 or MPEG-4)");
   app.add_option("--until", o.until, "live: stop at this sim time (s; default: scenario duration)");
   app.add_option("--idle-timeout", o.idle_timeout,

@@ -8,6 +8,7 @@
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <lcm/lcm-cpp.hpp>
 #include <stdexcept>
 #include <thread>
@@ -17,6 +18,8 @@
 #include "common/scenario.h"
 #include "render/frame_clock.h"
 #include "render/frame_output.h"
+#include "render/offline_plan.h"
+#include "render/parallel_render.h"
 #include "render/render_messages.h"
 #include "render/scene_renderer.h"
 
@@ -47,20 +50,31 @@ class Progress {
   Clock::time_point last_;
 };
 
-// Everything both sources share: scenario, renderer, output, clock, counters.
+// Everything both sources share: scenario, output, clock, counters; live renders through
+// `renderer`, offline collects `plan` (rendered afterwards by worker processes, RenderPlan).
 struct RenderJob {
-  RenderJob(const RenderOptions& options, const Scenario& s)
+  RenderJob(const RenderOptions& options, const Scenario& s, bool offline)
       : scenario(s),
-        renderer(s, options.width, options.height, options.msaa),
+        num_joints(static_cast<int>(s.initial_q.size())),
+        renderer(offline ? nullptr
+                         : std::make_unique<SceneRenderer>(s, options.width, options.height,
+                                                           options.msaa)),
         output(options.out_dir.empty() ? (fs::path("out") / s.name).string() : options.out_dir,
                options.width, options.height, options.fps, options.video),
         clock(options.fps),
         progress(options.quiet),
-        render_delay_ms(options.render_delay_ms) {}
+        render_delay_ms(options.render_delay_ms),
+        singular_finder(s.solver.schedule.epsilon) {
+    plan.epsilon = s.solver.schedule.epsilon;
+  }
 
-  // Renders one frame of `state` with the newest status and writes it.
+  // Live: renders one frame of `state` with the newest status and writes it. Offline: plans it.
   void RenderFrame(const StateSample& state) {
-    renderer.Render(MakeFrameInput(state, status), &rgb);
+    if (!renderer) {
+      PlanFrame(state);
+      return;
+    }
+    renderer->Render(MakeFrameInput(state, status), &rgb);
     output.Write(rgb);
     if (render_delay_ms > 0) {
       std::this_thread::sleep_for(std::chrono::milliseconds(render_delay_ms));
@@ -72,19 +86,53 @@ struct RenderJob {
     if (summary.states_seen == 0) summary.t_first = 1e-6 * static_cast<double>(state.utime_sim);
     summary.t_last = 1e-6 * static_cast<double>(state.utime_sim);
     ++summary.states_seen;
-    renderer.ObserveState(summary.t_last, state.q);
+    if (renderer) {
+      renderer->ObserveState(summary.t_last, state.q);
+    } else {
+      plan.observed.push_back({summary.t_last, state.q});
+      last_state = state;
+    }
   }
 
   void OnStatus(const void* data, int size) {
     if (DecodeStatus(data, size, &status)) {
       ++summary.statuses_seen;
+      if (!renderer) PlanStatus();
     } else {
       ++summary.statuses_rejected;
     }
   }
 
+  // Offline: frame k shows this state and, once it arrives, the status of this very tick.
+  void PlanFrame(const StateSample& state) {
+    PlannedFrame frame;
+    frame.input = MakeFrameInput(state, status);
+    frame.observed = static_cast<long>(plan.observed.size());
+    frame.status_utime = status.valid ? status.utime_sim : -1;
+    plan.frames.push_back(std::move(frame));
+    planned_utime.push_back(state.utime_sim);
+  }
+
+  // Offline: a status updates the frames showing its tick, and may be the singular moment.
+  void PlanStatus() {
+    for (size_t k = plan.frames.size(); k-- > 0 && planned_utime[k] >= status.utime_sim;) {
+      if (planned_utime[k] != status.utime_sim) continue;
+      PlannedFrame& frame = plan.frames[k];
+      frame.input = MakeFrameInput({planned_utime[k], frame.input.q}, status);
+      frame.status_utime = status.utime_sim;
+    }
+    if (status.utime_sim == last_state.utime_sim && summary.states_seen > 0 &&
+        singular_finder.Feed(status.sigma_hat)) {
+      plan.has_singular = true;
+      plan.singular.input = MakeFrameInput(last_state, status);
+      plan.singular.observed = static_cast<long>(plan.observed.size());
+      plan.singular.status_utime = status.utime_sim;
+    }
+  }
+
   const Scenario& scenario;
-  SceneRenderer renderer;
+  int num_joints;
+  std::unique_ptr<SceneRenderer> renderer;  // live only
   FrameOutput output;
   FrameClock clock;
   Progress progress;
@@ -92,6 +140,10 @@ struct RenderJob {
   StatusSample status;
   RenderSummary summary;
   std::vector<unsigned char> rgb;
+  OfflinePlan plan;                   // offline only
+  std::vector<int64_t> planned_utime;  // offline: state time of each planned frame
+  StateSample last_state;              // offline: the newest state seen
+  SingularMomentFinder singular_finder;
 };
 
 // --- offline --------------------------------------------------------------------------------
@@ -151,7 +203,7 @@ LogScan ScanLog(const std::string& path, const std::string& state_channel, int n
 
 void RenderOffline(const std::string& path, const std::string& state_channel,
                    const std::string& status_channel, const LogScan& scan, RenderJob* job) {
-  const int n = job->renderer.num_joints();
+  const int n = job->num_joints;
   const long total = job->clock.CountSlots(scan.first_utime, scan.last_utime);
   job->summary.frame_slots = total;
 
@@ -184,6 +236,34 @@ void RenderOffline(const std::string& path, const std::string& state_channel,
     std::swap(previous, current);
     have_previous = true;
   }
+}
+
+// Renders the plan RenderOffline collected with worker processes, and writes the frames
+// table (<out>/frames.csv) and the singular-moment still (<out>/singular_moment.png).
+void RenderPlannedFrames(const RenderOptions& options, RenderJob* job) {
+  ParallelRenderSpec spec;
+  spec.width = options.width;
+  spec.height = options.height;
+  spec.msaa = options.msaa;
+  spec.workers = options.workers;
+  spec.render_delay_ms = options.render_delay_ms;
+  const std::string singular = job->output.TempSidePath("singular_moment.png");
+  WriteFramesCsv(job->plan, job->output.TempSidePath("frames.csv"));
+  const auto started = Clock::now();
+  Progress* progress = &job->progress;
+  const RenderSummary* summary = &job->summary;
+  const bool quiet = options.quiet;
+  RenderPlan(job->scenario, job->plan, spec, singular, &job->output, [&](long done, long total) {
+    if (done < total) {
+      progress->Print("augtask-render: frame %ld / %ld (t = %.2f s)\n", done, total,
+                      summary->t_last);
+    } else if (!quiet) {
+      const double wall = Seconds(Clock::now() - started);
+      std::fprintf(stderr, "augtask-render: frame %ld / %ld in %.2f s (%.1f fps, %d workers)\n",
+                   done, total, wall, wall > 0 ? done / wall : 0.0,
+                   ResolveWorkers(options.workers, total));
+    }
+  });
 }
 
 // --- live -----------------------------------------------------------------------------------
@@ -239,7 +319,7 @@ struct LcmHandle {
 void RenderLive(const std::string& url, const std::string& state_channel,
                 const std::string& status_channel, const RenderOptions& options, RenderJob* job) {
   LcmHandle lcm(url);
-  LiveInbox inbox(job->renderer.num_joints(), job);
+  LiveInbox inbox(job->num_joints, job);
   lcm_subscription_t* state_sub =
       lcm_subscribe(lcm.lcm, state_channel.c_str(), &LiveInbox::OnState, &inbox);
   lcm_subscription_t* status_sub =
@@ -334,10 +414,13 @@ RenderSummary RunRender(const RenderOptions& options) {
   if (!options.log_path.empty()) {
     scan = ScanLog(options.log_path, state_channel, static_cast<int>(scenario.initial_q.size()));
   }
-  RenderJob job(options, scenario);
+  const bool offline = !options.log_path.empty();
+  if (offline) SceneRenderer::CheckModel(scenario);  // before any output, without GL
+  RenderJob job(options, scenario, offline);
   try {
-    if (!options.log_path.empty()) {
+    if (offline) {
       RenderOffline(options.log_path, state_channel, status_channel, scan, &job);
+      RenderPlannedFrames(options, &job);
     } else {
       RenderLive(options.lcm_url.empty() ? scenario.lcm_url : options.lcm_url, state_channel,
                  status_channel, options, &job);

@@ -92,6 +92,8 @@ SceneRenderer::SceneRenderer(const Scenario& scenario, int width, int height, in
   floor_z_ = lowest - 0.002 * extent;
   grid_spacing_ = extent > 2.0 ? 0.5 : 0.25;
   floor_half_size_ = grid_spacing_ * std::ceil(1.5 * extent / grid_spacing_);
+  trail_width_px_ = std::max(2.0, height_ / 120.0);
+  epsilon_ = scenario.solver.schedule.epsilon;
 
   // Camera: the scenario's, else MuJoCo's default free camera from the model's extent.
   mjv_defaultCamera(&camera_);
@@ -127,6 +129,14 @@ SceneRenderer::SceneRenderer(const Scenario& scenario, int width, int height, in
                              "x" + std::to_string(height_) + " in the OSMesa context");
   }
   bottom_up_.resize(static_cast<size_t>(width_) * static_cast<size_t>(height_) * 3);
+}
+
+void SceneRenderer::CheckModel(const Scenario& scenario) {
+  const MjModelPtr model = LoadMujocoModel(scenario.urdf_path);
+  const KinematicChain chain =
+      KinematicChain::FromUrdfFile(scenario.urdf_path, scenario.base_link, scenario.tip_link);
+  JointQposAddresses(model.get(), chain.joint_names(), scenario.urdf_path);
+  BodyId(model.get(), scenario.tip_link, scenario.urdf_path);
 }
 
 SceneRenderer::~SceneRenderer() {
@@ -196,7 +206,7 @@ void SceneRenderer::AddMarkers(const FrameInput& in) {
     if (age <= kTrailWindow && previous != nullptr) {
       const float alpha = static_cast<float>(0.9 * (1.0 - age / kTrailWindow));
       const float rgba[4] = {kTrailRgb[0], kTrailRgb[1], kTrailRgb[2], alpha};
-      AddConnector(&scene_, mjGEOM_CAPSULE, 0.004 * extent, previous->p_WE.data(),
+      AddConnector(&scene_, mjGEOM_LINE, trail_width_px_, previous->p_WE.data(),
                    point.p_WE.data(), rgba);
     }
     previous = &point;
@@ -209,13 +219,13 @@ void SceneRenderer::DrawOverlay(const FrameInput& in) {
   char values[256];
   if (in.has_status) {
     const char* status = in.status == 0 ? "ok" : (in.status > 0 ? "degraded" : "FAILED");
-    std::snprintf(values, sizeof(values), "%.3f s\n%.5f\n%.5f\n%.4f\n%s", in.t, in.sigma_hat,
-                  in.lambda, in.w, status);
+    std::snprintf(values, sizeof(values), "%.3f s\n%.5f\n%.5f\n%.5f\n%.4f\n%s", in.t,
+                  in.sigma_hat, epsilon_, in.lambda, in.w, status);
   } else {
-    std::snprintf(values, sizeof(values), "%.3f s\n-\n-\n-\n-", in.t);
+    std::snprintf(values, sizeof(values), "%.3f s\n-\n%.5f\n-\n-\n-", in.t, epsilon_);
   }
-  mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, "sim time\nsigma_hat\nlambda\nw\nstatus",
-              values, &context_);
+  mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport,
+              "sim time\nsigma_hat\nepsilon\nlambda\nw\nstatus", values, &context_);
   // Top right: the scenario; bottom left: the legend.
   mjr_overlay(mjFONT_NORMAL, mjGRID_TOPRIGHT, viewport, scenario_name_.c_str(), nullptr, &context_);
   mjr_overlay(mjFONT_NORMAL, mjGRID_BOTTOMLEFT, viewport,

@@ -47,6 +47,10 @@ class SceneRenderer {
   ///   the tip body; naming OSMesa if no GL context can be made; for a non-positive size.
   SceneRenderer(const Scenario& scenario, int width, int height, int multisamples = 4);
   ~SceneRenderer();
+
+  /// The constructor's model checks without a GL context (for a process that forks renderers).
+  /// @throws std::runtime_error as the constructor, for the URDF, its joints and tip body.
+  static void CheckModel(const Scenario& scenario);
   SceneRenderer(const SceneRenderer&) = delete;
   SceneRenderer& operator=(const SceneRenderer&) = delete;
 
@@ -89,6 +93,8 @@ class SceneRenderer {
   double floor_z_ = 0.0;
   double floor_half_size_ = 2.0;
   double grid_spacing_ = 0.5;
+  double epsilon_ = 0.0;         // the scenario's ε, on the overlay
+  double trail_width_px_ = 4.0;  // line width of the trail (pixels), from the image height
   std::deque<TrailPoint> trail_;
   OsMesaContext gl_;
   mjvScene scene_;
