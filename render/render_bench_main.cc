@@ -1,9 +1,11 @@
 // augtask-render-bench: throughput of the renderer (render + readPixels, then + PNG) for a
-// scenario's robot at a given size. Not a test: prints frames per second.
+// scenario's robot at a given size, and what each stage and each part of the picture costs.
+// Not a test: prints frames per second and milliseconds per frame.
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <exception>
 #include <filesystem>
 #include <string>
@@ -24,6 +26,16 @@ std::vector<double> BenchQ(const augtask::Scenario& s, int i) {
   return q;
 }
 
+double CpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+double Seconds(Clock::time_point since) {
+  return std::chrono::duration<double>(Clock::now() - since).count();
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -33,50 +45,98 @@ int main(int argc, char** argv) {
   int height = 480;
   int frames = 200;
   int msaa = 4;
+  bool stages = false;
   std::string png_dir = "/tmp";
+  augtask::SceneRenderer::Parts parts;
+  bool no_floor = false, no_trail = false, no_overlay = false, no_markers = false;
   app.add_option("--scenario", scenario_path, "scenario YAML file")->required();
   app.add_option("--width", width, "pixels");
   app.add_option("--height", height, "pixels");
   app.add_option("--msaa", msaa, "multisamples per pixel (0: off)");
   app.add_option("--frames", frames, "frames per measurement")->check(CLI::Range(1, 100000));
   app.add_option("--png-dir", png_dir, "folder for the (overwritten) benchmark PNG");
+  app.add_flag("--stages", stages,
+               "also a third pass with glFinish between stages: ms per frame of scene, draw, "
+               "read and PNG");
+  app.add_flag("--no-floor", no_floor, "without ground plane and grid");
+  app.add_flag("--no-trail", no_trail, "without the end-effector path");
+  app.add_flag("--no-overlay", no_overlay, "without the text");
+  app.add_flag("--no-markers", no_markers, "without the desired end-effector sphere");
   CLI11_PARSE(app, argc, argv);
+  parts.floor = !no_floor;
+  parts.trail = !no_trail;
+  parts.overlay = !no_overlay;
+  parts.markers = !no_markers;
 
   try {
     const augtask::Scenario scenario = augtask::LoadScenario(scenario_path);
     augtask::SceneRenderer renderer(scenario, width, height, msaa);
+    renderer.set_parts(parts);
     std::vector<unsigned char> rgb;
     augtask::FrameInput in;
+    in.has_status = true;
+    in.x_desired.assign(scenario.tasks.size(), 0.0);
     const std::string png = (std::filesystem::path(png_dir) / "augtask_render_bench.png").string();
+    // The trail as offline: every state of a 1 kHz run (one per ms of sim time) is observed.
+    int tick = 0;
+    auto advance = [&](int i) {
+      const double t = i / 30.0;
+      for (; tick <= static_cast<int>(std::lround(t * 1000)); ++tick) {
+        renderer.ObserveState(1e-3 * tick, BenchQ(scenario, tick / 33));
+      }
+      in.t = t;
+      in.q = BenchQ(scenario, i);
+    };
 
     // Warm up (shader compilation, texture upload), then time both variants.
     for (int i = 0; i < 5; ++i) {
-      in.q = BenchQ(scenario, i);
+      advance(i);
       renderer.Render(in, &rgb);
     }
+    int i = 5;
     auto start = Clock::now();
-    for (int i = 0; i < frames; ++i) {
-      in.t = i / 30.0;
-      in.q = BenchQ(scenario, i);
-      renderer.ObserveState(in.t, in.q);
+    double cpu0 = CpuSeconds();
+    for (int k = 0; k < frames; ++k) {
+      advance(i++);
       renderer.Render(in, &rgb);
     }
-    const double render_s = std::chrono::duration<double>(Clock::now() - start).count();
+    const double render_s = Seconds(start);
+    const double render_cpu = CpuSeconds() - cpu0;
     start = Clock::now();
-    for (int i = 0; i < frames; ++i) {
-      in.t = (frames + i) / 30.0;
-      in.q = BenchQ(scenario, i);
-      renderer.ObserveState(in.t, in.q);
+    cpu0 = CpuSeconds();
+    for (int k = 0; k < frames; ++k) {
+      advance(i++);
       renderer.Render(in, &rgb);
       augtask::WritePng(png, rgb.data(), width, height, 1);
     }
-    const double png_s = std::chrono::duration<double>(Clock::now() - start).count();
-    std::filesystem::remove(png);
+    const double png_s = Seconds(start);
+    const double png_cpu = CpuSeconds() - cpu0;
     std::printf(
         "augtask-render-bench: %s %dx%d msaa %d, %d frames: render+readPixels %.1f fps "
-        "(%.2f ms), render+readPixels+PNG %.1f fps (%.2f ms)\n",
+        "(%.2f ms, CPU %.2f ms), render+readPixels+PNG %.1f fps (%.2f ms, CPU %.2f ms)\n",
         scenario.name.c_str(), width, height, msaa, frames, frames / render_s,
-        1e3 * render_s / frames, frames / png_s, 1e3 * png_s / frames);
+        1e3 * render_s / frames, 1e3 * render_cpu / frames, frames / png_s, 1e3 * png_s / frames,
+        1e3 * png_cpu / frames);
+    if (stages) {
+      renderer.set_profile(true);
+      const augtask::SceneRenderer::StageTimes before = renderer.stage_times();
+      double encode_s = 0.0;
+      for (int k = 0; k < frames; ++k) {
+        advance(i++);
+        renderer.Render(in, &rgb);
+        const double t = CpuSeconds();
+        augtask::WritePng(png, rgb.data(), width, height, 1);
+        encode_s += CpuSeconds() - t;
+      }
+      const augtask::SceneRenderer::StageTimes& after = renderer.stage_times();
+      const double f = 1e3 / frames;
+      std::printf(
+          "augtask-render-bench: stages (CPU ms per frame, glFinish between): scene %.2f, draw "
+          "%.2f, read %.2f, PNG %.2f (%.0f kB)\n",
+          f * (after.scene - before.scene), f * (after.draw - before.draw),
+          f * (after.read - before.read), f * encode_s, std::filesystem::file_size(png) / 1024.0);
+    }
+    std::filesystem::remove(png);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "augtask-render-bench: error: %s\n", e.what());
     return 1;

@@ -1,6 +1,9 @@
 #include "render/scene_renderer.h"
 
+#include <GL/gl.h>
+
 #include <algorithm>
+#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -118,6 +121,11 @@ SceneRenderer::SceneRenderer(const Scenario& scenario, int width, int height, in
   model_->vis.global.offheight = std::max(model_->vis.global.offheight, height_);
   mjv_defaultScene(&scene_);
   mjv_makeScene(model_.get(), &scene_, kMaxSceneGeoms);
+  // Nothing here casts shadows, reflects or has a skybox (URDF: no lights, materials or
+  // textures), but say so: each would be another pass over the scene in llvmpipe.
+  scene_.flags[mjRND_SHADOW] = 0;
+  scene_.flags[mjRND_REFLECTION] = 0;
+  scene_.flags[mjRND_SKYBOX] = 0;
   mjr_defaultContext(&context_);
   mjr_makeContext(model_.get(), &context_, mjFONTSCALE_150);
   mjr_setBuffer(mjFB_OFFSCREEN, &context_);
@@ -188,7 +196,7 @@ void SceneRenderer::AddMarkers(const FrameInput& in) {
   const std::array<double, 3> p_WE = CalcEndEffectorPosition(in.q);
 
   // Desired end-effector position: x_d of the x/y/z rows, the actual component otherwise.
-  if (in.has_status) {
+  if (in.has_status && parts_.markers) {
     mjtNum p_WD[3] = {p_WE[0], p_WE[1], p_WE[2]};
     for (int k = 0; k < 3; ++k) {
       const int row = position_row_[k];
@@ -200,6 +208,7 @@ void SceneRenderer::AddMarkers(const FrameInput& in) {
 
   // Trail: segments between observed points up to this frame's time, fading with age.
   const TrailPoint* previous = nullptr;
+  if (!parts_.trail) return;
   for (const TrailPoint& point : trail_) {
     if (point.t > in.t) break;
     const double age = in.t - point.t;
@@ -210,6 +219,11 @@ void SceneRenderer::AddMarkers(const FrameInput& in) {
                    point.p_WE.data(), rgba);
     }
     previous = &point;
+  }
+  // The last segment reaches the end-effector of this frame (points are kTrailSpacing apart).
+  if (previous != nullptr && in.t - previous->t <= kTrailWindow) {
+    const float rgba[4] = {kTrailRgb[0], kTrailRgb[1], kTrailRgb[2], 0.9f};
+    AddConnector(&scene_, mjGEOM_LINE, trail_width_px_, previous->p_WE.data(), p_WE.data(), rgba);
   }
 }
 
@@ -232,18 +246,34 @@ void SceneRenderer::DrawOverlay(const FrameInput& in) {
               "green: desired end-effector\nyellow: end-effector path (2 s)", nullptr, &context_);
 }
 
+namespace {
+
+// Seconds of wall time, or while profiling of CPU time of the whole process (llvmpipe's
+// rasterizer threads included), which a busy machine disturbs far less.
+double StageClock(bool cpu) {
+  timespec ts{};
+  clock_gettime(cpu ? CLOCK_PROCESS_CPUTIME_ID : CLOCK_MONOTONIC, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+}  // namespace
+
 void SceneRenderer::Render(const FrameInput& in, std::vector<unsigned char>* rgb) {
+  const double t0 = StageClock(profile_);
   // Scene of the robot at q, plus floor, markers and trail.
   SetJointPositions(in.q);
   mjv_updateScene(model_.get(), data_.get(), &option_, nullptr, &camera_, mjCAT_ALL, &scene_);
-  AddFloor();
+  if (parts_.floor) AddFloor();
   AddMarkers(in);
+  const double t1 = StageClock(profile_);
 
   // Render into MuJoCo's off-screen buffer, overlay the text, read back (bottom row first).
   const mjrRect viewport = {0, 0, width_, height_};
   mjr_setBuffer(mjFB_OFFSCREEN, &context_);
   mjr_render(viewport, &scene_, &context_);
-  DrawOverlay(in);
+  if (parts_.overlay) DrawOverlay(in);
+  if (profile_) glFinish();
+  const double t2 = StageClock(profile_);
   mjr_readPixels(bottom_up_.data(), nullptr, viewport, &context_);
 
   // Flip to top row first (PNG and ffmpeg order).
@@ -253,6 +283,11 @@ void SceneRenderer::Render(const FrameInput& in, std::vector<unsigned char>* rgb
     std::memcpy(rgb->data() + static_cast<size_t>(r) * row_bytes,
                 bottom_up_.data() + static_cast<size_t>(height_ - 1 - r) * row_bytes, row_bytes);
   }
+  const double t3 = StageClock(profile_);
+  stage_times_.scene += t1 - t0;
+  stage_times_.draw += t2 - t1;
+  stage_times_.read += t3 - t2;
+  ++stage_times_.frames;
 }
 
 }  // namespace augtask

@@ -35,7 +35,7 @@ class SceneRenderer {
  public:
   /// Sim-time length of the end-effector trail (s) and the spacing of its points (s).
   static constexpr double kTrailWindow = 2.0;
-  static constexpr double kTrailSpacing = 0.005;
+  static constexpr double kTrailSpacing = 0.02;
 
   /// Loads the scenario's URDF with MuJoCo and maps the chain's joints (from the scenario's
   /// URDF chain, base_link → tip_link) to qpos addresses; the end-effector is the body named
@@ -66,6 +66,28 @@ class SceneRenderer {
   /// Renders one frame and reads it back: `rgb` becomes width×height×3 bytes, top row first.
   /// Trail points later than in.t are not drawn. Precondition: in.q.size() == num_joints().
   void Render(const FrameInput& in, std::vector<unsigned char>* rgb);
+
+  /// Time spent in each stage of Render() since construction (s): wall time, or while
+  /// profiling (set_profile(true): the bench) CPU time of the whole process with glFinish
+  /// between the stages (else drawing overlaps the read and `draw` is only the time to queue
+  /// it).
+  struct StageTimes {
+    double scene = 0.0;  ///< kinematics, mjv_updateScene, floor, markers, trail
+    double draw = 0.0;   ///< mjr_render + overlay (+ glFinish while profiling)
+    double read = 0.0;   ///< multisample resolve + glReadPixels + flip to top row first
+    long frames = 0;
+  };
+  const StageTimes& stage_times() const { return stage_times_; }
+  /// What a frame draws besides the robot (all on by default; the bench turns parts off to
+  /// measure what each costs).
+  struct Parts {
+    bool floor = true;    ///< ground plane and grid
+    bool markers = true;  ///< desired end-effector sphere
+    bool trail = true;    ///< end-effector path
+    bool overlay = true;  ///< text
+  };
+  void set_parts(const Parts& parts) { parts_ = parts; }
+  void set_profile(bool on) { profile_ = on; }
 
   /// Position of the end-effector body (m, in W) at q (runs mj_kinematics).
   std::array<double, 3> CalcEndEffectorPosition(const std::vector<double>& q);
@@ -102,6 +124,9 @@ class SceneRenderer {
   mjvCamera camera_;
   mjvOption option_;
   std::vector<unsigned char> bottom_up_;  // glReadPixels order
+  StageTimes stage_times_;
+  Parts parts_;
+  bool profile_ = false;
 };
 
 }  // namespace augtask
