@@ -31,6 +31,10 @@ int main(int argc, char** argv) {
                  "offline: worker processes rendering frame slots in turn (default: one per CPU; "
                  "the frames are byte-identical for any number)")
       ->check(CLI::Range(0, 64));
+  bool live_normal = false;
+  app.add_flag("--live-normal-priority", live_normal,
+               "live: stay at normal scheduling (default: SCHED_IDLE, so that the renderer only "
+               "gets CPU time the loop does not want and drops frames instead)");
   app.add_flag("--video", o.video, "also encode <out>/video.mp4 with ffmpeg (H.264 or MPEG-4)");
   app.add_option("--until", o.until, "live: stop at this sim time (s; default: scenario duration)");
   app.add_option("--idle-timeout", o.idle_timeout,
@@ -43,6 +47,7 @@ int main(int argc, char** argv) {
   app.add_flag("--quiet", o.quiet, "no progress lines");
   CLI11_PARSE(app, argc, argv);
   o.channel_prefix_set = prefix->count() > 0;
+  o.live_idle = !live_normal;
   if (msaa->count() == 0) o.msaa = o.log_path.empty() ? 0 : 4;  // live: speed over smooth edges
 
   try {

@@ -1,12 +1,15 @@
 #include "render/render_run.h"
 
 #include <lcm/lcm.h>
+#include <sched.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <csignal>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <memory>
 #include <lcm/lcm-cpp.hpp>
@@ -372,7 +375,12 @@ void RenderLive(const std::string& url, const std::string& state_channel,
       clock_started = true;
     }
     due += job->clock.Advance(newest.utime_sim).count();
-    if (due > 0) {
+    // At most fps frames per second of wall time too (a lockstep run is faster than real
+    // time): a slot that would exceed the budget is dropped, not rendered.
+    const double budget = options.fps * Seconds(Clock::now() - started) + 2.0;
+    if (due > 0 && static_cast<double>(job->output.frames_written()) >= budget) {
+      job->summary.frames_dropped += due;
+    } else if (due > 0) {
       job->summary.frames_dropped += due - 1;
       job->RenderFrame(newest);
       job->progress.Print("augtask-render: t = %.2f s, frames written %ld, dropped %ld\n",
@@ -392,6 +400,21 @@ void RenderLive(const std::string& url, const std::string& state_channel,
   job->summary.frame_slots =
       job->clock.CountSlots(static_cast<int64_t>(std::llround(1e6 * job->summary.t_first)),
                             static_cast<int64_t>(std::llround(1e6 * job->summary.t_last)));
+}
+
+// Live: SCHED_IDLE for this thread and every thread made after it (llvmpipe's rasterizers,
+// made with the GL context), so that the renderer only gets CPU time nothing else wants: the
+// loop's processes and their LCM threads (SCHED_OTHER) always go first, and the renderer drops
+// frames instead. Not fatal if refused (a warning).
+void EnterIdleScheduling(bool quiet) {
+  sched_param param{};
+  param.sched_priority = 0;
+  if (sched_setscheduler(0, SCHED_IDLE, &param) != 0) {
+    std::fprintf(stderr, "augtask-render: warning: SCHED_IDLE refused (%s): rendering competes "
+                 "with the loop\n", std::strerror(errno));
+  } else if (!quiet) {
+    std::fprintf(stderr, "augtask-render: live rendering at SCHED_IDLE (only idle CPU time)\n");
+  }
 }
 
 }  // namespace
@@ -416,6 +439,7 @@ RenderSummary RunRender(const RenderOptions& options) {
   }
   const bool offline = !options.log_path.empty();
   if (offline) SceneRenderer::CheckModel(scenario);  // before any output, without GL
+  if (!offline && options.live_idle) EnterIdleScheduling(options.quiet);
   RenderJob job(options, scenario, offline);
   try {
     if (offline) {

@@ -17,6 +17,7 @@ struct RenderOptions {
   int fps = 30;                     ///< frames per second of sim time
   int msaa = 4;                     ///< multisamples of the off-screen buffer (0: off, faster)
   int workers = 0;                  ///< offline: worker processes (<= 0: one per CPU)
+  bool live_idle = true;            ///< live: run at SCHED_IDLE (never takes the loop's CPU)
   bool video = false;               ///< also write <out>/video.mp4
   int render_delay_ms = 0;     ///< debug: extra wall time per rendered frame (forces live drops)
   double until = -1.0;         ///< live: stop at this sim time (s); < 0: the scenario's duration

@@ -36,6 +36,7 @@ TARGETS = {
     "rtt_p50_us": 100.0,
     "compute_p999_us": 5.0,
     "render_adds": 0.10,  # loaded miss rate <= 1.1 x unloaded
+    "render_fps": 25.0,  # live frames written per second (640x480, no MSAA, 30 asked)
 }
 
 
@@ -596,6 +597,14 @@ def evaluate_targets(rep):
         targets.append({"target": "rendering adds <= 10% to the miss rate",
                         "measured": ratio(b, a), "unit": "x",
                         "detail": f"{pct(b)} with render vs {pct(a)} without", "met": bool(met)})
+    r = (loaded or {}).get("render")
+    if r and r["frame_slots"]:
+        # Slots are 1/30 s of sim time (realtime: of wall time): written per second of the run.
+        fps = 30.0 * r["frames_written"] / r["frame_slots"]
+        targets.append({"target": "live render >= 25 fps written (640x480, no MSAA)",
+                        "measured": fps, "unit": "fps",
+                        "detail": f"{r['frames_written']} written, {r['frames_dropped']} dropped "
+                                  f"of {r['frame_slots']} slots", "met": fps >= TARGETS["render_fps"]})
     return targets
 
 
@@ -701,7 +710,7 @@ def markdown(rep):
     lines.append("| --- | --- | --- |")
     for t in rep["targets"]:
         m = t["measured"]
-        ms = "–" if m is None else (fmt_ratio(m) if t["unit"] == "x" else f"{fmt_us(m)} µs")
+        ms = "–" if m is None else (fmt_ratio(m) if t["unit"] == "x" else (f"{m:.1f} fps" if t["unit"] == "fps" else f"{fmt_us(m)} µs"))
         lines.append(f"| {t['target'].replace('<=', '≤').replace(' us', ' µs').replace(' x ', ' × ')} "
                      f"| {ms} ({t['detail'].replace(' us', ' µs')}) | {'yes' if t['met'] else 'no'} |")
     lines.append("")
