@@ -4,6 +4,7 @@
 import argparse
 import csv
 import html
+import math
 import os
 import re
 import shutil
@@ -36,16 +37,38 @@ def singular_moment(run_csv, epsilon):
     return (late or times)[0]
 
 
+def singular_still(run_dir):
+    """The renderer's singular-moment still (augtask-render: the first tick with sigma-hat < eps,
+    its own sigma-hat, eps, lambda and w on the overlay, the row "singular" of frames.csv), as
+    (caption, path relative to the run folder), or None."""
+    table = os.path.join(run_dir, "frames.csv")
+    if not os.path.exists(os.path.join(run_dir, "singular_moment.png")) or not os.path.exists(table):
+        return None
+    for r in csv.DictReader(open(table)):
+        if r["frame"] == "singular":
+            return (f"singular moment: first tick with sigma-hat < eps, t = {float(r['t']):.3f} s "
+                    f"(sigma-hat {float(r['sigma_hat']):.5f} < eps {float(r['epsilon']):g}, "
+                    f"lambda {float(r['lambda']):.5f}, w {float(r['w']):.4f})",
+                    "singular_moment.png")
+    return None
+
+
 def frames_for(run_dir, t_singular, fps=30):
-    frames = sorted(f for f in os.listdir(os.path.join(run_dir, "frames")) if f.endswith(".png")) \
+    """(caption, path relative to the run folder) of the start, singular-moment and end pictures."""
+    frames = sorted(f for f in os.listdir(os.path.join(run_dir, "frames"))
+                    if f.startswith("frame_") and f.endswith(".png")) \
         if os.path.isdir(os.path.join(run_dir, "frames")) else []
     if not frames:
         return []
-    picks = [("start", frames[0])]
-    if t_singular is not None:
-        k = min(int(round(t_singular * fps)), len(frames) - 1)
-        picks.append((f"singular moment, t = {t_singular:.3f} s", frames[k]))
-    picks.append(("end", frames[-1]))
+    picks = [("start", "frames/" + frames[0])]
+    still = singular_still(run_dir)
+    if still:
+        picks.append(still)
+    elif t_singular is not None:
+        # No still (a live render): the first frame at or after the tick, which shows a later one.
+        k = min(int(math.ceil(t_singular * fps - 1e-9)), len(frames) - 1)
+        picks.append((f"near the singular moment, t = {t_singular:.3f} s (frame {k})", "frames/" + frames[k]))
+    picks.append(("end", "frames/" + frames[-1]))
     return picks
 
 
@@ -70,7 +93,7 @@ def main():
                     shutil.copy(src, os.path.join(a.update_docs, f"{name}_{fig}"))
             picks = frames_for(run_dir, singular_moment(os.path.join(run_dir, "run.csv"), keys["epsilon"]))
             if len(picks) >= 2:
-                shutil.copy(os.path.join(run_dir, "frames", picks[1][1]), os.path.join(a.update_docs, f"{name}_frame.png"))
+                shutil.copy(os.path.join(run_dir, picks[1][1]), os.path.join(a.update_docs, f"{name}_frame.png"))
         with open(os.path.join(a.update_docs, "SOURCE.md"), "w") as f:
             f.write(f"Made by `scripts/demo --update-docs` (the only way to make them) from commit {a.commit}.\n")
         print(f"make_index: updated {a.update_docs}")
@@ -94,7 +117,7 @@ def main():
         if os.path.exists(os.path.join(run_dir, "video.mp4")):
             md += [f"Video: [{name}/video.mp4]({name}/video.mp4)", ""]
         for cap, frame in picks:
-            md += [f"![{cap}]({name}/frames/{frame})", ""]
+            md += [f"![{cap}]({name}/{frame})", ""]
         md += [f"Run directory: `{name}/` (log.lcm, run.csv, states.csv, summary.json, logs).", ""]
         body.append((name, keys, report, figs, picks))
     with open(os.path.join(a.out, "index.md"), "w") as f:
@@ -120,7 +143,7 @@ def main():
         if os.path.exists(os.path.join(a.out, name, "video.mp4")):
             h.append(f"<video controls src='{name}/video.mp4' width='640'></video>")
         for cap, frame in picks:
-            h.append(f"<p>{html.escape(cap)}</p><img src='{name}/frames/{frame}'>")
+            h.append(f"<p>{html.escape(cap)}</p><img src='{name}/{frame}'>")
     with open(os.path.join(a.out, "index.html"), "w") as f:
         f.write("\n".join(h) + "\n")
     print(f"make_index: {os.path.join(a.out, 'index.md')} and index.html")

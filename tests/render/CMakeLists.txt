@@ -8,5 +8,6 @@ target_link_libraries(augtask-render-test-log PRIVATE augtask_render_test_log CL
 augtask_test(render_test scene_renderer_test.cc render_run_test.cc)
 target_link_libraries(render_test PRIVATE augtask_render augtask_render_test_log)
 target_compile_definitions(render_test PRIVATE
-  AUGTASK_RENDER_BIN="$<TARGET_FILE:augtask-render>")
-add_dependencies(render_test augtask-render)
+  AUGTASK_RENDER_BIN="$<TARGET_FILE:augtask-render>"
+  AUGTASK_LOG2CSV_BIN="$<TARGET_FILE:augtask-log2csv>")
+add_dependencies(render_test augtask-render augtask-log2csv)

@@ -4,6 +4,8 @@
 #include <unistd.h>
 
 #include <augtask_msgs/joint_state_t.hpp>
+#include <algorithm>
+#include <cmath>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -214,6 +216,130 @@ TEST_F(RenderRunTest, LiveUnderLoadDropsAndCountsFrames) {
   EXPECT_GE(slots, static_cast<long>(0.8 * until * 30)) << output;
   EXPECT_LE(slots, static_cast<long>(until * 30) + 2) << output;
   EXPECT_EQ(static_cast<long>(Frames(dir / "out").size()), written);
+  fs::remove_all(dir);
+}
+
+// Offline, frame k goes to worker k mod N: 1, 2 and 3 workers give the same frames, byte for
+// byte, the same singular-moment still and frames table, and the video the same frame count.
+TEST_F(RenderRunTest, OfflineOneOrManyWorkersGiveIdenticalFrames) {
+  const fs::path dir = TempDir("workers");
+  const fs::path log = MakeLog(dir, 0.7);
+  std::vector<std::vector<fs::path>> frames;
+  for (int workers : {1, 2, 3}) {
+    const fs::path out = dir / ("w" + std::to_string(workers));
+    const Result r = RunShell(Render("--quiet --video --workers " + std::to_string(workers) +
+                                     " --log " + log.string() + " --out " + out.string()));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    long written = 0, dropped = 0, slots = 0;
+    ASSERT_TRUE(ParseSummary(r.output, &written, &dropped, &slots)) << r.output;
+    EXPECT_EQ(written, slots);
+    EXPECT_EQ(dropped, 0);
+    frames.push_back(Frames(out));
+    ASSERT_EQ(frames.back().size(), 21u);  // 0.7 s x 30 fps
+    ASSERT_TRUE(fs::exists(out / "singular_moment.png"));
+    const Result probe = RunShell(
+        "ffprobe -v error -select_streams v:0 -count_frames -show_entries "
+        "stream=nb_read_frames -of default=noprint_wrappers=1 " +
+        (out / "video.mp4").string());
+    EXPECT_NE(probe.output.find("nb_read_frames=21"), std::string::npos) << probe.output;
+  }
+  for (size_t w = 1; w < frames.size(); ++w) {
+    for (size_t i = 0; i < frames[0].size(); ++i) {
+      EXPECT_EQ(frames[0][i].filename(), frames[w][i].filename());
+      EXPECT_TRUE(ReadFile(frames[0][i]) == ReadFile(frames[w][i]))
+          << frames[w][i] << " differs from " << frames[0][i];
+    }
+    const fs::path a = frames[0][0].parent_path().parent_path();
+    const fs::path b = frames[w][0].parent_path().parent_path();
+    EXPECT_TRUE(ReadFile(a / "singular_moment.png") == ReadFile(b / "singular_moment.png"));
+    EXPECT_TRUE(ReadFile(a / "frames.csv") == ReadFile(b / "frames.csv"));
+  }
+  // Different frames do differ (the comparison above can fail).
+  EXPECT_FALSE(ReadFile(frames[0][0]) == ReadFile(frames[0][10]));
+  fs::remove_all(dir);
+}
+
+// Splits a CSV line at commas.
+std::vector<std::string> SplitCsv(const std::string& line) {
+  std::vector<std::string> cells;
+  std::string cell;
+  for (char c : line) {
+    if (c == ',') {
+      cells.push_back(cell);
+      cell.clear();
+    } else if (c != '\r') {
+      cell += c;
+    }
+  }
+  cells.push_back(cell);
+  return cells;
+}
+
+// The singular-moment still shows the first tick whose sigma-hat < epsilon after one with
+// sigma-hat >= epsilon, found independently in the run's CSV (augtask-log2csv of the log), with
+// that tick's own sigma-hat, lambda and w; each frame's row shows the status of its own tick.
+TEST_F(RenderRunTest, SingularMomentStillIsTheFirstTickBelowEpsilonOfTheRunCsv) {
+  const fs::path dir = TempDir("singular");
+  const fs::path log = MakeLog(dir, 1.0);  // sigma-hat = 0.05 + 0.04 cos(2 pi t) dips below 0.03
+  const fs::path out = dir / "out";
+  const Result r = RunShell(Render("--quiet --log " + log.string() + " --out " + out.string()));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const Result csv = RunShell(std::string(AUGTASK_LOG2CSV_BIN) + " --scenario " + kScenario +
+                              " --channel-prefix " + kPrefix + " --log " + log.string() +
+                              " --csv " + (dir / "run.csv").string());
+  ASSERT_EQ(csv.exit_code, 0) << csv.output;
+
+  // The run CSV: t and sigma_hat, lambda, w of every tick.
+  std::ifstream run(dir / "run.csv");
+  std::string line;
+  ASSERT_TRUE(std::getline(run, line));
+  const std::vector<std::string> header = SplitCsv(line);
+  auto column = [&](const std::string& name) {
+    return static_cast<size_t>(std::find(header.begin(), header.end(), name) - header.begin());
+  };
+  const size_t t_col = column("t"), s_col = column("sigma_hat"), l_col = column("lambda"),
+               w_col = column("w");
+  ASSERT_LT(w_col, header.size());
+  const double epsilon = scenario_.solver.schedule.epsilon;
+  std::vector<std::vector<double>> ticks;  // t, sigma_hat, lambda, w
+  while (std::getline(run, line)) {
+    const std::vector<std::string> c = SplitCsv(line);
+    ticks.push_back({std::stod(c[t_col]), std::stod(c[s_col]), std::stod(c[l_col]),
+                     std::stod(c[w_col])});
+  }
+  size_t first = 0;
+  for (size_t i = 1; i < ticks.size() && first == 0; ++i) {
+    if (ticks[i][1] < epsilon && ticks[i - 1][1] >= epsilon) first = i;
+  }
+  ASSERT_GT(first, 0u) << "the synthetic run never enters sigma-hat < epsilon";
+
+  // frames.csv: the "singular" row, and the rows of the frames.
+  std::ifstream table(out / "frames.csv");
+  ASSERT_TRUE(std::getline(table, line));
+  EXPECT_EQ(line, "frame,t,utime_status,sigma_hat,epsilon,lambda,w,status");
+  bool found = false;
+  long frames = 0;
+  while (std::getline(table, line)) {
+    const std::vector<std::string> c = SplitCsv(line);
+    ASSERT_EQ(c.size(), 8u) << line;
+    const double t = std::stod(c[1]);
+    if (c[0] != "singular") {
+      ++frames;
+      // Each frame shows the status of the tick of its state.
+      EXPECT_EQ(std::stoll(c[2]), std::llround(t * 1e6)) << line;
+      continue;
+    }
+    found = true;
+    EXPECT_NEAR(t, ticks[first][0], 1e-9) << line;
+    EXPECT_NEAR(std::stod(c[3]), ticks[first][1], 1e-9) << line;
+    EXPECT_NEAR(std::stod(c[4]), epsilon, 1e-12) << line;
+    EXPECT_NEAR(std::stod(c[5]), ticks[first][2], 1e-9) << line;
+    EXPECT_NEAR(std::stod(c[6]), ticks[first][3], 1e-9) << line;
+    EXPECT_LT(std::stod(c[3]), epsilon);
+  }
+  EXPECT_TRUE(found) << "no singular row in frames.csv";
+  EXPECT_EQ(frames, 30);
+  EXPECT_TRUE(fs::exists(out / "singular_moment.png"));
   fs::remove_all(dir);
 }
 

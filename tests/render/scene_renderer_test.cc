@@ -16,6 +16,7 @@
 #include "common/mujoco_model.h"
 #include "common/scenario.h"
 #include "render/frame_clock.h"
+#include "render/offline_plan.h"
 #include "render/png_writer.h"
 
 namespace augtask {
@@ -168,6 +169,33 @@ TEST_F(SceneRendererTest, SameInputRendersIdentically) {
 
 TEST_F(SceneRendererTest, RejectsNonPositiveSize) {
   EXPECT_THROW(SceneRenderer(scenario_, 0, 10), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace augtask
+
+namespace augtask {
+namespace {
+
+// Entering sigma-hat < epsilon is the singular moment; a run that starts inside falls back to
+// its first tick until it enters from above.
+TEST(SingularMomentFinder, FirstEntryBelowEpsilonElseFirstTickBelow) {
+  SingularMomentFinder entry(0.03);
+  EXPECT_FALSE(entry.Feed(0.05));
+  EXPECT_FALSE(entry.Feed(0.03));  // not below
+  EXPECT_TRUE(entry.Feed(0.029));
+  EXPECT_TRUE(entry.entered());
+  EXPECT_FALSE(entry.Feed(0.01));
+  EXPECT_FALSE(entry.Feed(0.05));
+  EXPECT_FALSE(entry.Feed(0.02));  // a second entry is not the first
+
+  SingularMomentFinder inside(0.03);
+  EXPECT_TRUE(inside.Feed(0.0));  // fallback: inside from the start
+  EXPECT_FALSE(inside.entered());
+  EXPECT_FALSE(inside.Feed(0.01));
+  EXPECT_FALSE(inside.Feed(0.04));
+  EXPECT_TRUE(inside.Feed(0.02));  // the entry replaces the fallback
+  EXPECT_TRUE(inside.entered());
 }
 
 }  // namespace
