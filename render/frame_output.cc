@@ -98,7 +98,8 @@ void FrameOutput::Commit() {
     fs::remove(final_path, ec);
     if (!fs::exists(temp)) continue;
     fs::rename(temp, final_path, ec);
-    if (ec) throw std::runtime_error(final_path.string() + ": cannot move it there: " + ec.message());
+    if (ec)
+      throw std::runtime_error(final_path.string() + ": cannot move it there: " + ec.message());
   }
   committed_ = true;
 }

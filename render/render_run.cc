@@ -4,15 +4,15 @@
 #include <sched.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <csignal>
-#include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <memory>
 #include <lcm/lcm-cpp.hpp>
+#include <memory>
 #include <stdexcept>
 #include <thread>
 #include <utility>
@@ -143,7 +143,7 @@ struct RenderJob {
   StatusSample status;
   RenderSummary summary;
   std::vector<unsigned char> rgb;
-  OfflinePlan plan;                   // offline only
+  OfflinePlan plan;                    // offline only
   std::vector<int64_t> planned_utime;  // offline: state time of each planned frame
   StateSample last_state;              // offline: the newest state seen
   SingularMomentFinder singular_finder;
@@ -410,8 +410,10 @@ void EnterIdleScheduling(bool quiet) {
   sched_param param{};
   param.sched_priority = 0;
   if (sched_setscheduler(0, SCHED_IDLE, &param) != 0) {
-    std::fprintf(stderr, "augtask-render: warning: SCHED_IDLE refused (%s): rendering competes "
-                 "with the loop\n", std::strerror(errno));
+    std::fprintf(stderr,
+                 "augtask-render: warning: SCHED_IDLE refused (%s): rendering competes "
+                 "with the loop\n",
+                 std::strerror(errno));
   } else if (!quiet) {
     std::fprintf(stderr, "augtask-render: live rendering at SCHED_IDLE (only idle CPU time)\n");
   }

@@ -3,10 +3,10 @@
 #include <GL/gl.h>
 
 #include <algorithm>
-#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 #include <stdexcept>
 
 #include "controller/kinematic_chain.h"
@@ -215,8 +215,8 @@ void SceneRenderer::AddMarkers(const FrameInput& in) {
     if (age <= kTrailWindow && previous != nullptr) {
       const float alpha = static_cast<float>(0.9 * (1.0 - age / kTrailWindow));
       const float rgba[4] = {kTrailRgb[0], kTrailRgb[1], kTrailRgb[2], alpha};
-      AddConnector(&scene_, mjGEOM_LINE, trail_width_px_, previous->p_WE.data(),
-                   point.p_WE.data(), rgba);
+      AddConnector(&scene_, mjGEOM_LINE, trail_width_px_, previous->p_WE.data(), point.p_WE.data(),
+                   rgba);
     }
     previous = &point;
   }
@@ -233,8 +233,8 @@ void SceneRenderer::DrawOverlay(const FrameInput& in) {
   char values[256];
   if (in.has_status) {
     const char* status = in.status == 0 ? "ok" : (in.status > 0 ? "degraded" : "FAILED");
-    std::snprintf(values, sizeof(values), "%.3f s\n%.5f\n%.5f\n%.5f\n%.4f\n%s", in.t,
-                  in.sigma_hat, epsilon_, in.lambda, in.w, status);
+    std::snprintf(values, sizeof(values), "%.3f s\n%.5f\n%.5f\n%.5f\n%.4f\n%s", in.t, in.sigma_hat,
+                  epsilon_, in.lambda, in.w, status);
   } else {
     std::snprintf(values, sizeof(values), "%.3f s\n-\n%.5f\n-\n-\n-", in.t, epsilon_);
   }

@@ -3,10 +3,10 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <augtask_msgs/joint_state_t.hpp>
 #include <algorithm>
-#include <cmath>
+#include <augtask_msgs/joint_state_t.hpp>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -304,8 +304,8 @@ TEST_F(RenderRunTest, SingularMomentStillIsTheFirstTickBelowEpsilonOfTheRunCsv) 
   std::vector<std::vector<double>> ticks;  // t, sigma_hat, lambda, w
   while (std::getline(run, line)) {
     const std::vector<std::string> c = SplitCsv(line);
-    ticks.push_back({std::stod(c[t_col]), std::stod(c[s_col]), std::stod(c[l_col]),
-                     std::stod(c[w_col])});
+    ticks.push_back(
+        {std::stod(c[t_col]), std::stod(c[s_col]), std::stod(c[l_col]), std::stod(c[w_col])});
   }
   size_t first = 0;
   for (size_t i = 1; i < ticks.size() && first == 0; ++i) {
