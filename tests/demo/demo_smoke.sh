@@ -25,4 +25,9 @@ for l in $links; do
   esac
   n=$((n + 1))
 done
+# The singular-moment picture is the renderer's still of the first tick with sigma-hat < eps, and
+# the demo ends with each stage's wall time.
+grep -q "](planar2_line/singular_moment.png)" "$index" || fail "the index shows no singular-moment still"
+grep -q "^render .*[0-9]" "$work/demo.log" || fail "no render stage time in the demo's output"
+grep -q "^after the build: .* s wall, of which render" "$work/demo.log" || fail "no stage summary"
 echo "demo_smoke: $rows claims pass; $n linked files present"
