@@ -1,9 +1,12 @@
 #include "render/scene_renderer.h"
 
+#include <GL/gl.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 #include <stdexcept>
 
 #include "controller/kinematic_chain.h"
@@ -92,6 +95,8 @@ SceneRenderer::SceneRenderer(const Scenario& scenario, int width, int height, in
   floor_z_ = lowest - 0.002 * extent;
   grid_spacing_ = extent > 2.0 ? 0.5 : 0.25;
   floor_half_size_ = grid_spacing_ * std::ceil(1.5 * extent / grid_spacing_);
+  trail_width_px_ = std::max(2.0, height_ / 120.0);
+  epsilon_ = scenario.solver.schedule.epsilon;
 
   // Camera: the scenario's, else MuJoCo's default free camera from the model's extent.
   mjv_defaultCamera(&camera_);
@@ -116,6 +121,11 @@ SceneRenderer::SceneRenderer(const Scenario& scenario, int width, int height, in
   model_->vis.global.offheight = std::max(model_->vis.global.offheight, height_);
   mjv_defaultScene(&scene_);
   mjv_makeScene(model_.get(), &scene_, kMaxSceneGeoms);
+  // Nothing here casts shadows, reflects or has a skybox (URDF: no lights, materials or
+  // textures), but say so: each would be another pass over the scene in llvmpipe.
+  scene_.flags[mjRND_SHADOW] = 0;
+  scene_.flags[mjRND_REFLECTION] = 0;
+  scene_.flags[mjRND_SKYBOX] = 0;
   mjr_defaultContext(&context_);
   mjr_makeContext(model_.get(), &context_, mjFONTSCALE_150);
   mjr_setBuffer(mjFB_OFFSCREEN, &context_);
@@ -127,6 +137,14 @@ SceneRenderer::SceneRenderer(const Scenario& scenario, int width, int height, in
                              "x" + std::to_string(height_) + " in the OSMesa context");
   }
   bottom_up_.resize(static_cast<size_t>(width_) * static_cast<size_t>(height_) * 3);
+}
+
+void SceneRenderer::CheckModel(const Scenario& scenario) {
+  const MjModelPtr model = LoadMujocoModel(scenario.urdf_path);
+  const KinematicChain chain =
+      KinematicChain::FromUrdfFile(scenario.urdf_path, scenario.base_link, scenario.tip_link);
+  JointQposAddresses(model.get(), chain.joint_names(), scenario.urdf_path);
+  BodyId(model.get(), scenario.tip_link, scenario.urdf_path);
 }
 
 SceneRenderer::~SceneRenderer() {
@@ -178,7 +196,7 @@ void SceneRenderer::AddMarkers(const FrameInput& in) {
   const std::array<double, 3> p_WE = CalcEndEffectorPosition(in.q);
 
   // Desired end-effector position: x_d of the x/y/z rows, the actual component otherwise.
-  if (in.has_status) {
+  if (in.has_status && parts_.markers) {
     mjtNum p_WD[3] = {p_WE[0], p_WE[1], p_WE[2]};
     for (int k = 0; k < 3; ++k) {
       const int row = position_row_[k];
@@ -190,16 +208,22 @@ void SceneRenderer::AddMarkers(const FrameInput& in) {
 
   // Trail: segments between observed points up to this frame's time, fading with age.
   const TrailPoint* previous = nullptr;
+  if (!parts_.trail) return;
   for (const TrailPoint& point : trail_) {
     if (point.t > in.t) break;
     const double age = in.t - point.t;
     if (age <= kTrailWindow && previous != nullptr) {
       const float alpha = static_cast<float>(0.9 * (1.0 - age / kTrailWindow));
       const float rgba[4] = {kTrailRgb[0], kTrailRgb[1], kTrailRgb[2], alpha};
-      AddConnector(&scene_, mjGEOM_CAPSULE, 0.004 * extent, previous->p_WE.data(),
-                   point.p_WE.data(), rgba);
+      AddConnector(&scene_, mjGEOM_LINE, trail_width_px_, previous->p_WE.data(), point.p_WE.data(),
+                   rgba);
     }
     previous = &point;
+  }
+  // The last segment reaches the end-effector of this frame (points are kTrailSpacing apart).
+  if (previous != nullptr && in.t - previous->t <= kTrailWindow) {
+    const float rgba[4] = {kTrailRgb[0], kTrailRgb[1], kTrailRgb[2], 0.9f};
+    AddConnector(&scene_, mjGEOM_LINE, trail_width_px_, previous->p_WE.data(), p_WE.data(), rgba);
   }
 }
 
@@ -209,31 +233,47 @@ void SceneRenderer::DrawOverlay(const FrameInput& in) {
   char values[256];
   if (in.has_status) {
     const char* status = in.status == 0 ? "ok" : (in.status > 0 ? "degraded" : "FAILED");
-    std::snprintf(values, sizeof(values), "%.3f s\n%.5f\n%.5f\n%.4f\n%s", in.t, in.sigma_hat,
-                  in.lambda, in.w, status);
+    std::snprintf(values, sizeof(values), "%.3f s\n%.5f\n%.5f\n%.5f\n%.4f\n%s", in.t, in.sigma_hat,
+                  epsilon_, in.lambda, in.w, status);
   } else {
-    std::snprintf(values, sizeof(values), "%.3f s\n-\n-\n-\n-", in.t);
+    std::snprintf(values, sizeof(values), "%.3f s\n-\n%.5f\n-\n-\n-", in.t, epsilon_);
   }
-  mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, "sim time\nsigma_hat\nlambda\nw\nstatus",
-              values, &context_);
+  mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport,
+              "sim time\nsigma_hat\nepsilon\nlambda\nw\nstatus", values, &context_);
   // Top right: the scenario; bottom left: the legend.
   mjr_overlay(mjFONT_NORMAL, mjGRID_TOPRIGHT, viewport, scenario_name_.c_str(), nullptr, &context_);
   mjr_overlay(mjFONT_NORMAL, mjGRID_BOTTOMLEFT, viewport,
               "green: desired end-effector\nyellow: end-effector path (2 s)", nullptr, &context_);
 }
 
+namespace {
+
+// Seconds of wall time, or while profiling of CPU time of the whole process (llvmpipe's
+// rasterizer threads included), which a busy machine disturbs far less.
+double StageClock(bool cpu) {
+  timespec ts{};
+  clock_gettime(cpu ? CLOCK_PROCESS_CPUTIME_ID : CLOCK_MONOTONIC, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+}  // namespace
+
 void SceneRenderer::Render(const FrameInput& in, std::vector<unsigned char>* rgb) {
+  const double t0 = StageClock(profile_);
   // Scene of the robot at q, plus floor, markers and trail.
   SetJointPositions(in.q);
   mjv_updateScene(model_.get(), data_.get(), &option_, nullptr, &camera_, mjCAT_ALL, &scene_);
-  AddFloor();
+  if (parts_.floor) AddFloor();
   AddMarkers(in);
+  const double t1 = StageClock(profile_);
 
   // Render into MuJoCo's off-screen buffer, overlay the text, read back (bottom row first).
   const mjrRect viewport = {0, 0, width_, height_};
   mjr_setBuffer(mjFB_OFFSCREEN, &context_);
   mjr_render(viewport, &scene_, &context_);
-  DrawOverlay(in);
+  if (parts_.overlay) DrawOverlay(in);
+  if (profile_) glFinish();
+  const double t2 = StageClock(profile_);
   mjr_readPixels(bottom_up_.data(), nullptr, viewport, &context_);
 
   // Flip to top row first (PNG and ffmpeg order).
@@ -243,6 +283,11 @@ void SceneRenderer::Render(const FrameInput& in, std::vector<unsigned char>* rgb
     std::memcpy(rgb->data() + static_cast<size_t>(r) * row_bytes,
                 bottom_up_.data() + static_cast<size_t>(height_ - 1 - r) * row_bytes, row_bytes);
   }
+  const double t3 = StageClock(profile_);
+  stage_times_.scene += t1 - t0;
+  stage_times_.draw += t2 - t1;
+  stage_times_.read += t3 - t2;
+  ++stage_times_.frames;
 }
 
 }  // namespace augtask
