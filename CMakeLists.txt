@@ -35,6 +35,8 @@ find_package(GTest REQUIRED)
 find_package(mujoco REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LCM REQUIRED IMPORTED_TARGET lcm)
+# Optional authentication of states and commands (common/message_auth.h): Debian's libsodium.
+pkg_check_modules(SODIUM REQUIRED IMPORTED_TARGET libsodium)
 
 # System headers for the dependencies: their own warnings are not ours to fix.
 include_directories(SYSTEM ${urdfdom_INCLUDE_DIRS})

@@ -8,9 +8,11 @@ add_library(augtask_common ${AUGTASK_COMMON_SOURCES})
 target_link_libraries(augtask_common PUBLIC augtask_core yaml-cpp)
 
 # LCM transport, message checks and timing statistics shared by plant, controller and render.
-add_library(augtask_comm lcm_bus.cc messages.cc timing_stats.cc rt_setup.cc loop_log.cc)
+add_library(augtask_comm lcm_bus.cc messages.cc timing_stats.cc rt_setup.cc loop_log.cc
+            message_auth.cc)
 find_package(Threads REQUIRED)
-target_link_libraries(augtask_comm PUBLIC augtask_lcmtypes PkgConfig::LCM Threads::Threads)
+target_link_libraries(augtask_comm PUBLIC augtask_lcmtypes PkgConfig::LCM Threads::Threads
+                      PkgConfig::SODIUM)
 
 # MuJoCo model loading shared by the plant and the renderer.
 add_library(augtask_mujoco ${CMAKE_CURRENT_SOURCE_DIR}/mujoco_model.cc)

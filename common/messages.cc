@@ -14,6 +14,8 @@ const char* ToString(Reject reason) {
     case Reject::kFutureSeq: return "answers a future state";
     case Reject::kStale: return "stale (older than the applied command)";
     case Reject::kOutOfLimits: return "position outside the joint limits";
+    case Reject::kOtherController: return "from another controller than the one in control";
+    case Reject::kBadTag: return "missing or wrong auth tag";
   }
   return "unknown";
 }
@@ -34,9 +36,14 @@ Reject CheckState(const augtask_msgs::joint_state_t& msg, int n) noexcept {
 }
 
 Reject CheckCommand(const augtask_msgs::joint_command_t& msg, int n, int64_t session_id,
-                    int64_t newest_published_seq, int64_t newest_applied_seq,
-                    const double* lower, const double* upper, double margin) noexcept {
+                    int64_t granted_controller_id, int64_t newest_published_seq,
+                    int64_t newest_applied_seq, const double* lower, const double* upper,
+                    double margin) noexcept {
   if (msg.session_id != session_id) return Reject::kWrongSession;
+  if (msg.controller_id == 0 ||
+      (granted_controller_id != 0 && msg.controller_id != granted_controller_id)) {
+    return Reject::kOtherController;
+  }
   if (msg.num_joints != n || n < 1 || n > kWireCapacity) return Reject::kJointCount;
   if (!AllFinite(msg.position, n) || !AllFinite(msg.velocity, n)) return Reject::kNonFinite;
   if (msg.seq_answered > newest_published_seq) return Reject::kFutureSeq;

@@ -25,7 +25,12 @@ enum class Reject : int8_t {
   kFutureSeq,        ///< command answers a state not yet published
   kStale,            ///< command answers a state older than the newest applied command
   kOutOfLimits,      ///< commanded position beyond the joint limits by more than the margin
+  kOtherController,  ///< command from another controller than the one granted (or id 0)
+  kBadTag,           ///< missing or wrong auth tag while a key is set (common/message_auth.h)
 };
+
+/// Number of Reject values (for per-reason counters).
+inline constexpr int kNumRejectReasons = static_cast<int>(Reject::kBadTag) + 1;
 
 /// Human-readable name of a reject reason.
 const char* ToString(Reject reason);
@@ -42,11 +47,13 @@ Reject Decode(const void* data, uint32_t size, Msg* msg) noexcept {
 /// Checks a decoded state: joint count n and finite used entries.
 Reject CheckState(const augtask_msgs::joint_state_t& msg, int n) noexcept;
 
-/// Checks a decoded command against the plant's session, the newest published seq, the newest
-/// applied seq and the joint limits (a command beyond a limit by more than `margin` is
-/// rejected; within the margin it is clamped later).
+/// Checks a decoded command against the plant's session, the controller granted control
+/// (`granted_controller_id`, 0 = none yet: any non-zero id passes), the newest published seq,
+/// the newest applied seq and the joint limits (a command beyond a limit by more than `margin`
+/// is rejected; within the margin it is clamped later). Checked in that order.
 Reject CheckCommand(const augtask_msgs::joint_command_t& msg, int n, int64_t session_id,
-                    int64_t newest_published_seq, int64_t newest_applied_seq,
-                    const double* lower, const double* upper, double margin) noexcept;
+                    int64_t granted_controller_id, int64_t newest_published_seq,
+                    int64_t newest_applied_seq, const double* lower, const double* upper,
+                    double margin) noexcept;
 
 }  // namespace augtask

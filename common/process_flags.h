@@ -15,6 +15,7 @@ namespace augtask {
 /// real-time set-up. Register with Add(), then Load() the scenario after parsing.
 struct ProcessFlags {
   std::string scenario_path, url, prefix, summary_json, histograms_csv;
+  std::string auth_key;  ///< --auth-key FILE (overrides the scenario's lcm.auth_key_file)
   double duration = -1.0;
   bool forever = false, quiet = false, no_mlock = false, pm_qos = false;
   int rt_priority = 80;
@@ -37,6 +38,10 @@ struct ProcessFlags {
     app.add_flag("--pm-qos", pm_qos,
                  "hold /dev/cpu_dma_latency at 0 (no deep idle states: faster wake-ups)");
     app.add_flag("--quiet", quiet, "print errors only");
+    app.add_option("--auth-key", auth_key,
+                   "shared key file (32 random bytes, chmod 600) authenticating states and "
+                   "commands (default: the scenario's lcm.auth_key_file; none: no "
+                   "authentication); plant and controller need the same key");
   }
 
   /// Loads the scenario; on error prints "NAME: error: ..." and returns false.
@@ -55,6 +60,10 @@ struct ProcessFlags {
   /// Seconds to run: 0 (forever) with --forever, else --duration or the scenario's.
   double Duration(const Scenario& s) const {
     return forever ? 0.0 : (duration > 0 ? duration : s.duration);
+  }
+  /// The auth key file: --auth-key, else the scenario's (empty: no authentication).
+  std::string AuthKeyFile(const Scenario& s) const {
+    return auth_key.empty() ? s.auth_key_file : auth_key;
   }
   RtSettings Rt() const { return {!no_mlock, rt_priority, cpu, pm_qos}; }
 };

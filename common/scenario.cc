@@ -311,6 +311,12 @@ Scenario LoadScenario(const std::string& path) {
     MapReader lcm = top.Map("lcm");
     s.lcm_url = lcm.String("url", s.lcm_url);
     s.channel_prefix = lcm.String("channel_prefix", s.channel_prefix);
+    // Authentication key (docs/security.md): a path, relative to this file's folder. The file
+    // itself is read (and checked) by plant and controller at start.
+    s.auth_key_file = lcm.String("auth_key_file", "");
+    if (!s.auth_key_file.empty() && s.auth_key_file[0] != '/') {
+      s.auth_key_file = DirName(path) + "/" + s.auth_key_file;
+    }
     lcm.CheckNoUnknownKeys();
   }
 

@@ -59,6 +59,9 @@ struct Scenario {
   double lockstep_timeout = 2.0;  ///< s the lockstep plant waits for a command before failing
   std::string lcm_url = "udpm://239.255.76.67:7667?ttl=0";
   std::string channel_prefix = "augtask/";
+  /// lcm.auth_key_file: shared key authenticating states and commands (docs/security.md),
+  /// relative to the scenario file's folder; empty: none. Read by plant and controller only.
+  std::string auth_key_file;
   CameraSpec camera;
 
   /// Number of ticks in the run: round(duration / period).

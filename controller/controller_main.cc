@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
   o.csv = csv;
   o.histograms_csv = f.histograms_csv;
   o.quiet = f.quiet;
+  o.auth_key_file = f.AuthKeyFile(s);
   o.rt = f.Rt();
   return augtask::RunController(s, o);
 }

@@ -8,18 +8,32 @@
 #include <cstdio>
 #include <fstream>
 #include <memory>
+#include <random>
 
 #include "common/lcm_bus.h"
 #include "common/loop_log.h"
+#include "common/message_auth.h"
 #include "common/messages.h"
 #include "common/run_record.h"
 #include "common/timing_stats.h"
+#include "controller/progress_window.h"
+#include "controller/seq_follower.h"
 
 namespace augtask {
 namespace {
 
 std::atomic<bool> g_stop{false};
 void OnSignal(int) { g_stop = true; }
+
+// A random controller id, drawn once at start: positive, non-zero (0 means "none" on the wire).
+int64_t DrawControllerId() {
+  std::random_device rd;
+  int64_t id = 0;
+  while (id <= 0) {
+    id = static_cast<int64_t>((static_cast<uint64_t>(rd()) << 32 | rd()) >> 1);
+  }
+  return id;
+}
 
 class ControllerNode {
  public:
@@ -32,7 +46,9 @@ class ControllerNode {
         reference_(s.TrajectorySpecs()),
         n_(solver_.num_joints()),
         rows_(solver_.num_rows()),
-        result_(solver_.MakeResult()) {
+        result_(solver_.MakeResult()),
+        auth_(o.auth_key_file.empty() ? MessageAuth() : MessageAuth::FromKeyFile(o.auth_key_file)),
+        controller_id_(DrawControllerId()) {
     silence_ns_ = static_cast<int64_t>(o.plant_silence * 1e9);
     for (int i = 0; i < n_; ++i) {
       lower_[i] = solver_.chain().limits(i).lower;
@@ -51,9 +67,12 @@ class ControllerNode {
     rt_ = rt;
     if (!o_.quiet) std::printf("augtask-controller: real-time set-up: %s\n", rt.Summary().c_str());
     if (!o_.quiet) {
-      std::printf("augtask-controller: %s, %d joints, %d task rows, LCM %s, channels %s*; "
-                  "waiting for the plant\n",
-                  s_.name.c_str(), n_, rows_, o_.lcm_url.c_str(), o_.channel_prefix.c_str());
+      std::printf("augtask-controller: %s, %d joints, %d task rows, LCM %s, channels %s*, "
+                  "controller id %" PRId64 ", %s; waiting for the plant\n",
+                  s_.name.c_str(), n_, rows_, o_.lcm_url.c_str(), o_.channel_prefix.c_str(),
+                  controller_id_,
+                  auth_.enabled() ? "states and commands authenticated (key file)"
+                                  : "no authentication key");
       std::fflush(stdout);
     }
     const long ticks_to_run = o_.duration > 0 ? std::lround(o_.duration / s_.solver.period) : -1;
@@ -72,12 +91,24 @@ class ControllerNode {
       have_new_ = false;
       const augtask_msgs::joint_state_t& st = newest_;
 
+      // One controller at a time: the plant names the controller it obeys in every state.
+      // Another id in kOtherControllerStates states in a row: that one holds the plant; do not
+      // fight it (send nothing), say so and exit.
+      if (st.controller_id != 0 && st.controller_id != controller_id_) {
+        if (++other_controller_states_ >= kOtherControllerStates) {
+          other_controller_id_ = st.controller_id;
+          break;
+        }
+        continue;
+      }
+      other_controller_states_ = 0;
+
       // (Re)initialise on a new plant run or when its seq goes backwards.
       if (!bound_ || st.session_id != session_id_) {
         Initialise(st);
       } else if (st.seq == last_seq_) {
         // Same state again (lockstep re-send): answer with the same command.
-        bus_.Publish(channels_.command, command_, buffer_, kMaxMessageBytes);
+        PublishAuthenticated(bus_, channels_.command, command_, buffer_, kMaxMessageBytes, auth_);
         continue;
       } else if (st.seq > last_seq_ + 1) {
         seq_gaps_ += st.seq - last_seq_ - 1;
@@ -89,17 +120,25 @@ class ControllerNode {
         done_ = true;
         break;
       }
-      TickAndPublish(st, k);
+      // Once per simulated second (even if that second's first tick was missed): how the
+      // last second went, before this tick starts the next one.
       const long second = k / std::lround(1.0 / s_.solver.period);
-      if (!o_.quiet && second > last_progress_s_) {  // once per simulated second, even if
-        last_progress_s_ = second;                  // that second's first tick was missed
-        log_.Printf("augtask-controller: t = %ld s, sigma-hat %.4f, lambda %.4f, w %.3f",
-                    second, result_.sigma_hat, result_.lambda, result_.w);
+      if (second > last_progress_s_) {
+        if (!o_.quiet) PrintProgress(second);
+        last_progress_s_ = second;
+        progress_.Reset();
       }
+      TickAndPublish(st, k);
     }
     log_.Flush();
+    if (other_controller_id_ != 0) {
+      std::fprintf(stderr,
+                   "augtask-controller: the plant is controlled by another controller (id %" PRId64
+                   "); exiting\n",
+                   other_controller_id_);
+    }
     PrintSummary();
-    return 0;
+    return other_controller_id_ != 0 ? 3 : 0;
   }
 
  private:
@@ -107,9 +146,24 @@ class ControllerNode {
     static_cast<ControllerNode*>(user)->OnState(rbuf);
   }
 
+  // The progress line (a LoopLog line: no I/O here) over the ticks of second - 1 .. second.
+  void PrintProgress(long second) noexcept {
+    log_.Printf("augtask-controller: t = %ld s, last second (%" PRId64
+                " ticks): min sigma-hat %.4g, damped %.1f%%, max |e_pos| %.3g m, max |e_rot| "
+                "%.3g rad, max |e_c| %.3g",
+                second, progress_.ticks, progress_.ticks > 0 ? progress_.min_sigma_hat : 0.0,
+                100.0 * progress_.damped_fraction(), progress_.max_e_pos, progress_.max_e_rot,
+                progress_.max_e_c);
+  }
+
   // Decodes and checks a state; keeps the newest valid one. noexcept, no allocation.
   void OnState(const lcm_recv_buf_t* rbuf) noexcept {
     Reject r = Decode(rbuf->data, rbuf->data_size, &incoming_);
+    if (r == Reject::kNone &&
+        !auth_.Verify(rbuf->data, rbuf->data_size, verify_buffer_, kMaxMessageBytes)) {
+      r = Reject::kBadTag;
+      ++states_bad_tag_;
+    }
     if (r == Reject::kNone) r = CheckState(incoming_, n_);
     if (r != Reject::kNone) {
       ++states_rejected_;
@@ -125,13 +179,17 @@ class ControllerNode {
         return;
       }
     } else if (bound_) {
-      // Same run: seq only grows (a restarted plant has a new session id), and not by more
-      // than a second's worth at once; anything else is a duplicate or a forgery.
-      if (incoming_.seq < last_seq_ || incoming_.seq > last_seq_ + kMaxSeqJump) {
+      // Same run: follow the plant's sequence (controller/seq_follower.h). Older states are
+      // duplicates or replays; a jump ahead is held, not acted on, until the plant's own next
+      // states confirm it. Both are counted as rejected (bad seq).
+      const SeqVerdict v = seq_.Next(incoming_.seq, now);
+      if (v == SeqVerdict::kOld || v == SeqVerdict::kHeld) {
         ++states_rejected_;
         ++states_bad_seq_;
+        if (v == SeqVerdict::kHeld) ++states_seq_held_;
         return;
       }
+      if (v == SeqVerdict::kAdopted) ++seq_jumps_adopted_;
       last_bound_state_ns_ = now;
     }
     // Positions beyond the joint limits (more than the plant's clamping margin) are garbage.
@@ -162,6 +220,8 @@ class ControllerNode {
     seq0_ = st.seq;
     last_progress_s_ = 0;
     last_seq_ = st.seq - 1;
+    seq_.Reset(st.seq);
+    progress_.Reset();
     for (int i = 0; i < n_; ++i) q_[i] = st.position[i];
     solver_.Reset(q_, true, &x0_);
     reference_.SetInitialValues(x0_);
@@ -171,6 +231,7 @@ class ControllerNode {
     command_.seq_answered = st.seq;
     command_.utime_sim_answered = st.utime_sim;
     command_.session_id = st.session_id;
+    command_.controller_id = controller_id_;
     command_.num_joints = n_;
   }
 
@@ -182,7 +243,7 @@ class ControllerNode {
       command_.velocity[i] = 0.0;
     }
     command_.utime_wall = MonotonicUs();
-    bus_.Publish(channels_.command, command_, buffer_, kMaxMessageBytes);
+    PublishAuthenticated(bus_, channels_.command, command_, buffer_, kMaxMessageBytes, auth_);
   }
 
   // The 1 kHz path: tick, command, status. No allocation, no locks, no I/O but LCM.
@@ -211,7 +272,7 @@ class ControllerNode {
       }
     }
     command_.utime_wall = MonotonicUs();
-    bus_.Publish(channels_.command, command_, buffer_, kMaxMessageBytes);
+    PublishAuthenticated(bus_, channels_.command, command_, buffer_, kMaxMessageBytes, auth_);
 
     // Then the status.
     status_.utime_wall = MonotonicUs();
@@ -253,6 +314,7 @@ class ControllerNode {
     max_e_pos_ = std::max(max_e_pos_, e.position);
     max_e_rot_ = std::max(max_e_rot_, e.orientation);
     max_e_c_ = std::max(max_e_c_, e.constraint);
+    progress_.Add(result_.sigma_hat, result_.lambda, e.position, e.orientation, e.constraint);
   }
 
   void WriteCsv() {
@@ -286,7 +348,9 @@ class ControllerNode {
         ", \"max_e_pos_m\": %.6g, \"max_e_rot_rad\": %.6g, \"max_e_c\": %.6g"
         ", \"failed_ticks\": %" PRId64 ", \"states_rejected\": %" PRId64
         ", \"states_wrong_session\": %" PRId64 ", \"states_bad_seq\": %" PRId64
-        ", \"states_out_of_limits\": %" PRId64
+        ", \"states_out_of_limits\": %" PRId64 ", \"states_seq_held\": %" PRId64
+        ", \"seq_jumps_adopted\": %" PRId64 ", \"states_bad_tag\": %" PRId64
+        ", \"auth\": %s, \"controller_id\": %" PRId64 ", \"other_controller_id\": %" PRId64
         ", \"states_skipped\": %" PRId64 ", \"seq_gaps\": %" PRId64
         ", \"initialisations\": %" PRId64 ", \"plant_losses\": %" PRId64
         ", \"compute_p50_ns\": %" PRId64 ", \"compute_p99_ns\": %" PRId64
@@ -295,7 +359,9 @@ class ControllerNode {
         ", \"loop_log_dropped\": %" PRId64 "}",
         s_.name.c_str(), done_ ? "true" : "false", ticks_, max_e_pos_, max_e_rot_, max_e_c_,
         failed_ticks_, states_rejected_, states_wrong_session_, states_bad_seq_,
-        states_out_of_limits_, states_skipped_, seq_gaps_, initialisations_,
+        states_out_of_limits_, states_seq_held_, seq_jumps_adopted_, states_bad_tag_,
+        auth_.enabled() ? "true" : "false", controller_id_, other_controller_id_,
+        states_skipped_, seq_gaps_, initialisations_,
         plant_losses_, compute_.PercentileNs(0.5), compute_.PercentileNs(0.99),
         compute_.PercentileNs(0.999), compute_.max_ns(), rt_.mlock.ok ? 1 : 0,
         rt_.fifo.ok ? 1 : 0, rt_.affinity.ok ? 1 : 0, rt_.Summary().c_str(), log_.dropped());
@@ -332,6 +398,17 @@ class ControllerNode {
   VectorX x0_;
   ReferenceSample sample_;
   RunRecord record_;
+  MessageAuth auth_;              ///< the shared key, or none
+  const int64_t controller_id_;   ///< drawn at start, carried in every command
+  SeqFollower seq_;               ///< the bound plant's sequence as it produces it
+  ProgressWindow progress_;       ///< the ticks of the current second (progress line)
+  uint8_t verify_buffer_[kMaxMessageBytes] = {};  ///< a state copied to check its tag
+  int other_controller_states_ = 0;  ///< states in a row naming another controller
+  int64_t other_controller_id_ = 0;  ///< the controller in control when this one gave up
+  static constexpr int kOtherControllerStates = 3;
+  int64_t states_seq_held_ = 0;      ///< jumps ahead held and not acted on (in states_bad_seq)
+  int64_t seq_jumps_adopted_ = 0;    ///< jumps the plant's next states confirmed
+  int64_t states_bad_tag_ = 0;       ///< states with a missing or wrong tag (key set)
 
   augtask_msgs::joint_state_t incoming_{};
   augtask_msgs::joint_state_t newest_{};
@@ -352,7 +429,6 @@ class ControllerNode {
   int64_t states_out_of_limits_ = 0;
   double lower_[kWireCapacity] = {};
   double upper_[kWireCapacity] = {};
-  static constexpr int64_t kMaxSeqJump = 1000;
 
   int64_t ticks_ = 0, failed_ticks_ = 0, states_rejected_ = 0, states_skipped_ = 0;
   int64_t seq_gaps_ = 0, initialisations_ = 0, plant_losses_ = 0;

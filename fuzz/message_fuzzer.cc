@@ -18,7 +18,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   }
   augtask_msgs::joint_command_t command{};
   if (augtask::Decode(data, n, &command) == augtask::Reject::kNone) {
-    (void)augtask::CheckCommand(command, 7, 42, 1000, 10, lower, upper, 0.1);
+    (void)augtask::CheckCommand(command, 7, 42, 0, 1000, 10, lower, upper, 0.1);
   }
   // Random bytes rarely carry a valid type fingerprint, so also feed the checks arbitrary
   // field values directly, and through an encode/decode round trip.
@@ -29,7 +29,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     std::memcpy(&c.num_joints, data + 16, sizeof(int32_t));
     const size_t rest = size - 20;
     std::memcpy(c.position, data + 20, rest < sizeof(c.position) ? rest : sizeof(c.position));
-    (void)augtask::CheckCommand(c, 7, 42, 1000, 10, lower, upper, 0.1);
+    (void)augtask::CheckCommand(c, 7, 42, 5, 1000, 10, lower, upper, 0.1);
     uint8_t buf[2048];
     const int len = c.getEncodedSize();
     if (len <= static_cast<int>(sizeof buf) && c.encode(buf, 0, len) == len) {
@@ -37,7 +37,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       if (augtask::Decode(buf, static_cast<uint32_t>(len), &back) != augtask::Reject::kNone) {
         __builtin_trap();  // a valid encoding must decode
       }
-      (void)augtask::CheckCommand(back, 7, 42, 1000, 10, lower, upper, 0.1);
+      (void)augtask::CheckCommand(back, 7, 42, 5, 1000, 10, lower, upper, 0.1);
     }
     augtask_msgs::joint_state_t s{};
     std::memcpy(&s.num_joints, data + 16, sizeof(int32_t));

@@ -36,6 +36,7 @@ int main(int argc, char** argv) {
   o.summary_json = f.summary_json;
   o.histograms_csv = f.histograms_csv;
   o.quiet = f.quiet;
+  o.auth_key_file = f.AuthKeyFile(s);
   o.rt = f.Rt();
   return augtask::RunPlant(s, o);
 }

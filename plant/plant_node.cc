@@ -15,6 +15,7 @@
 
 #include "common/lcm_bus.h"
 #include "common/loop_log.h"
+#include "common/message_auth.h"
 #include "common/messages.h"
 #include "common/mujoco_model.h"
 #include "common/timing_stats.h"
@@ -52,7 +53,8 @@ class PlantNode {
         chain_(KinematicChain::FromUrdfFile(s.urdf_path, s.base_link, s.tip_link)),
         n_(chain_.num_joints()),
         period_ns_(static_cast<int64_t>(std::llround(s.solver.period * 1e9))),
-        watchdog_ticks_(std::max<int64_t>(1, std::llround(o.watchdog / s.solver.period))) {
+        watchdog_ticks_(std::max<int64_t>(1, std::llround(o.watchdog / s.solver.period))),
+        auth_(o.auth_key_file.empty() ? MessageAuth() : MessageAuth::FromKeyFile(o.auth_key_file)) {
     model_ = LoadMujocoModel(s.urdf_path);
     data_ = MakeMujocoData(model_.get());
     const std::vector<int> qpos =
@@ -83,10 +85,12 @@ class PlantNode {
     if (!o_.quiet) std::printf("augtask-plant: real-time set-up: %s\n", rt_.Summary().c_str());
     if (!o_.quiet) {
       std::printf("augtask-plant: %s, %d joints, servo %s, %s, %.0f Hz, session %" PRId64
-                  ", LCM %s, channels %s*\n",
+                  ", LCM %s, channels %s*, %s\n",
                   s_.name.c_str(), n_, ToString(s_.servo), ToString(o_.timing),
                   1e9 / static_cast<double>(period_ns_), session_id_, o_.lcm_url.c_str(),
-                  o_.channel_prefix.c_str());
+                  o_.channel_prefix.c_str(),
+                  auth_.enabled() ? "states and commands authenticated (key file)"
+                                  : "no authentication key");
       std::fflush(stdout);
     }
     const int64_t last_seq = o_.duration > 0
@@ -150,9 +154,13 @@ class PlantNode {
   void OnCommand(const lcm_recv_buf_t* rbuf) noexcept {
     const int64_t now = MonotonicNs();
     Reject r = Decode(rbuf->data, rbuf->data_size, &incoming_);
+    if (r == Reject::kNone &&
+        !auth_.Verify(rbuf->data, rbuf->data_size, verify_buffer_, kMaxMessageBytes)) {
+      r = Reject::kBadTag;
+    }
     if (r == Reject::kNone) {
-      r = CheckCommand(incoming_, n_, session_id_, seq_, newest_applied_seq_, lower_, upper_,
-                       kLimitMargin);
+      r = CheckCommand(incoming_, n_, session_id_, granted_id_, seq_, newest_applied_seq_, lower_,
+                       upper_, kLimitMargin);
     }
     if (r != Reject::kNone) {
       ++rejected_;
@@ -164,11 +172,22 @@ class PlantNode {
       if (incoming_.seq_answered > newest_applied_seq_) last_late_arrival_seq_ = seq_;
       return;
     }
+    if (granted_id_ == 0) Grant(incoming_.controller_id);
     newest_ = incoming_;
     have_newest_ = true;
     if (newest_.seq_answered == seq_) {
       rtt_.Add(now - state_publish_ns_);
       answered_ = true;
+    }
+  }
+
+  // One controller at a time: the first valid, timely command's controller gets control.
+  void Grant(int64_t controller_id) noexcept {
+    granted_id_ = controller_id;
+    ++grants_;
+    if (!o_.quiet) {
+      log_.Printf("augtask-plant: control granted to controller %" PRId64 " at seq %" PRId64,
+                  controller_id, seq_);
     }
   }
 
@@ -251,6 +270,14 @@ class PlantNode {
         seq_ - last_valid_cmd_seq_ >= watchdog_ticks_) {
       servo_->Hold();
       holding_ = true;
+      // The controller went silent and the brakes are on: control may pass to another one.
+      if (granted_id_ != 0) {
+        if (!o_.quiet) {
+          log_.Printf("augtask-plant: control of controller %" PRId64 " released (holding)",
+                      granted_id_);
+        }
+        granted_id_ = 0;
+      }
       if (engaged_) {
         ++watchdog_trips_;
         const bool late = seq_ - last_late_arrival_seq_ < kLateRecent;
@@ -274,8 +301,9 @@ class PlantNode {
     state_.session_id = session_id_;
     state_.num_joints = n_;
     state_.holding = holding_ ? 1 : 0;
+    state_.controller_id = granted_id_;
     servo_->GetState(state_.position, state_.velocity);
-    bus_.Publish(channels_.state, state_, buffer_, kMaxMessageBytes);
+    PublishAuthenticated(bus_, channels_.state, state_, buffer_, kMaxMessageBytes, auth_);
   }
 
   void FillStatus() noexcept {
@@ -303,6 +331,9 @@ class PlantNode {
     status_.rtt_p50_us = static_cast<int32_t>(rtt_.PercentileNs(0.5) / 1000);
     status_.rtt_p99_us = static_cast<int32_t>(rtt_.PercentileNs(0.99) / 1000);
     status_.rtt_max_us = static_cast<int32_t>(rtt_.max_ns() / 1000);
+    status_.controller_id = granted_id_;
+    status_.rejected_other_controller = rejected_by_[static_cast<int>(Reject::kOtherController)];
+    status_.rejected_bad_tag = rejected_by_[static_cast<int>(Reject::kBadTag)];
   }
 
   void PublishStatus() noexcept {
@@ -322,7 +353,9 @@ class PlantNode {
         ", \"rejected_wrong_session\": %" PRId64 ", \"rejected_decode\": %" PRId64
         ", \"rejected_joint_count\": %" PRId64 ", \"rejected_non_finite\": %" PRId64
         ", \"rejected_future_seq\": %" PRId64 ", \"rejected_stale\": %" PRId64
-        ", \"rejected_out_of_limits\": %" PRId64 ", \"watchdog_trips\": %" PRId64
+        ", \"rejected_out_of_limits\": %" PRId64 ", \"rejected_other_controller\": %" PRId64
+        ", \"rejected_bad_tag\": %" PRId64 ", \"auth\": %s, \"controller_id\": %" PRId64
+        ", \"control_grants\": %" PRId64 ", \"watchdog_trips\": %" PRId64
         ", \"watchdog_trips_late\": %" PRId64 ", \"soft_starts_after_misses\": %" PRId64
         ", \"holding_at_exit\": %d"
         ", \"mlock_ok\": %d, \"fifo_ok\": %d, \"affinity_ok\": %d"
@@ -342,7 +375,9 @@ class PlantNode {
         rejected_by_[static_cast<int>(Reject::kNonFinite)],
         rejected_by_[static_cast<int>(Reject::kFutureSeq)],
         rejected_by_[static_cast<int>(Reject::kStale)],
-        rejected_by_[static_cast<int>(Reject::kOutOfLimits)], status_.watchdog_trips,
+        rejected_by_[static_cast<int>(Reject::kOutOfLimits)], status_.rejected_other_controller,
+        status_.rejected_bad_tag, auth_.enabled() ? "true" : "false", granted_id_, grants_,
+        status_.watchdog_trips,
         watchdog_trips_late_, soft_starts_, status_.holding, status_.mlock_ok, status_.fifo_ok,
         status_.affinity_ok, misses_in_stall_, holding_ticks_, rt_.Summary().c_str(),
         status_.period_p50_ns, status_.period_p99_ns, status_.period_max_ns, status_.wakeup_p50_ns,
@@ -376,6 +411,10 @@ class PlantNode {
   double lower_[kWireCapacity] = {};
   double upper_[kWireCapacity] = {};
   int64_t session_id_ = 1;
+  MessageAuth auth_;        ///< the shared key, or none
+  int64_t granted_id_ = 0;  ///< controller in control (the states say so), 0 = none
+  int64_t grants_ = 0;      ///< times control was granted
+  uint8_t verify_buffer_[kMaxMessageBytes] = {};  ///< a command copied to check its tag
 
   int64_t seq_ = 0;
   int64_t newest_applied_seq_ = -1;
@@ -392,7 +431,7 @@ class PlantNode {
   uint8_t buffer_[kMaxMessageBytes] = {};
 
   int64_t on_time_ = 0, misses_ = 0, skipped_ = 0, late_ = 0, rejected_ = 0;
-  int64_t rejected_by_[8] = {};
+  int64_t rejected_by_[kNumRejectReasons] = {};
   int64_t watchdog_trips_ = 0;
   int64_t soft_starts_ = 0;  ///< soft starts after a gap of >= kSoftStartGap states (see there)
   int64_t watchdog_trips_late_ = 0;  ///< trips while late answers kept coming (alive, too slow)

@@ -17,6 +17,9 @@ struct PlantOptions {
   double lockstep_timeout = 2.0;  ///< s to wait for each command in lockstep (10× for the first)
   std::string summary_json;       ///< write the final counters here as JSON (optional)
   std::string histograms_csv;     ///< write the period, wake-up and round-trip histograms here
+  /// Shared key file (32 bytes, not readable by other users) authenticating states and
+  /// commands (docs/security.md); empty: no authentication.
+  std::string auth_key_file;
   RtSettings rt;            ///< mlockall, SCHED_FIFO, CPU affinity (reported, never fatal)
   bool quiet = false;
 };
@@ -30,6 +33,10 @@ struct PlantOptions {
 /// none, but the trip is counted apart as one after late answers) the arm holds its position and
 /// the state says so; a fresh command resumes it (targets are rate-limited, so no jump).
 /// Commands must echo this run's random session id (a stranger's commands are rejected).
+/// One controller at a time: the first valid command's controller id is granted control and
+/// published in every state; other ids' commands are rejected and counted. Control is released
+/// only when the watchdog trips (the controller went silent, the arm is held).
+/// With a key, states are signed and commands without the right tag are dropped and counted.
 /// @return the process exit code: 0 done, 1 set-up error, 2 lockstep timeout.
 int RunPlant(const Scenario& scenario, const PlantOptions& options);
 

@@ -34,6 +34,12 @@ target_link_libraries(scenario_test PRIVATE augtask_common)
 augtask_test(loop_log_test common/loop_log_test.cc)
 target_link_libraries(loop_log_test PRIVATE augtask_comm)
 
+augtask_test(message_auth_test common/message_auth_test.cc)
+target_link_libraries(message_auth_test PRIVATE augtask_comm)
+
+augtask_test(seq_follower_test controller/seq_follower_test.cc)
+target_link_libraries(seq_follower_test PRIVATE augtask_controller_node)
+
 augtask_test(joint_servo_test plant/joint_servo_test.cc)
 target_link_libraries(joint_servo_test PRIVATE augtask_plant)
 

@@ -49,13 +49,18 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"command", "state"}));
   app.add_option("--kind", kind,
                  "random | other-type | wrong-joints | nan | inf | out-of-limits | future-seq | "
-                 "stale-seq | stranger (valid-looking, another session)")
+                 "stale-seq | stranger (valid-looking, another session) | seq-ahead (state: the sniffed "
+                 "state with seq + (i + 1) * --seq-step) | other-controller (command: a valid "
+                 "answer to the current state from another controller)")
       ->required()
       ->check(CLI::IsMember({"random", "other-type", "wrong-joints", "nan", "inf",
-                             "out-of-limits", "future-seq", "stale-seq", "stranger"}));
+                             "out-of-limits", "future-seq", "stale-seq", "stranger", "seq-ahead",
+                             "other-controller"}));
   app.add_option("--count", count, "messages to send");
   app.add_option("--rate", rate, "messages per second");
   app.add_option("--joints", joints, "the robot's joint count");
+  int64_t seq_step = 1000;
+  app.add_option("--seq-step", seq_step, "seq-ahead: the i-th forged state claims seq + (i + 1) * this");
   std::string sent_csv;
   app.add_option("--sent-csv", sent_csv,
                  "append the positions of every forged command sent to this CSV (one row each)");
@@ -124,6 +129,7 @@ int main(int argc, char** argv) {
       if (kind == "inf") s.velocity[i % joints] = INFINITY;
       if (kind == "out-of-limits") s.position[i % joints] = 100.0;
       if (kind == "future-seq") s.seq += 1000000;
+      if (kind == "seq-ahead") s.seq += (i + 1) * seq_step;
       if (kind == "stale-seq") s.seq = 0;
       if (kind == "stranger") s.session_id ^= 0x5a5a5a5a5a5aLL;
       size = s.getEncodedSize();
