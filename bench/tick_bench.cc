@@ -58,6 +58,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/message_auth_bench.h"
 #include "common/scenario.h"
 #include "controller/augmented_task_solver.h"
 #include "controller/kinematic_chain.h"
@@ -1525,6 +1526,8 @@ int PrintSummary(const MedianCollector& r, int repetitions, const ExperimentChec
   PrintLine("ChainJntToJacSolver::JntToJac", us("kdl_part/jacobian"), "us", "", "");
   PrintLine("Eigen::JacobiSVD of the 7x7 augmented J", us("kdl_part/svd7x7"), "us", "", "");
   PrintLine("ChainIkSolverVel_wdls::CartToJnt (6 rows)", us("kdl_part/wdls"), "us", "", "");
+  message_auth_bench::PrintSummary(
+      us, [](const char* what, double v) { PrintLine(what, v, "us", "", ""); });
   std::printf(" experiments (candidate optimisations, not the controller's code)\n");
   PrintLine("7 x (sin + cos)", us("experiment/sincos7"), "us", "", "");
   PrintLine("FK + Jacobians, z-axis chain", us("experiment/fk_jacobian_zaxis"), "us", "", "");
@@ -1679,6 +1682,7 @@ int main(int argc, char** argv) {
     benchmark::RegisterBenchmark("kdl_part/jacobian", BM_KdlJacobian, kdl_far.get());
     benchmark::RegisterBenchmark("kdl_part/svd7x7", BM_KdlAugmentedSvd, kdl_far.get());
     benchmark::RegisterBenchmark("kdl_part/wdls", BM_KdlWdls, kdl_far.get());
+    message_auth_bench::Register();  // the tag on the 1 kHz messages
 
     // Experiments (candidate optimisations; see the section "Experiments").
     checks = CheckExperiments(trajectory, *puma_far->solver);

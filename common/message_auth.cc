@@ -91,6 +91,7 @@ MessageAuth MessageAuth::FromKeyFile(const std::string& path) {
 void MessageAuth::Sign(uint8_t* encoded, int size) const noexcept {
   if (!enabled_ || size < kAuthTagBytes) return;
   uint8_t tag[kAuthTagBytes];
+  std::memset(encoded + size - kAuthTagBytes, 0, kAuthTagBytes);  // whatever the field held
   crypto_auth(tag, encoded, static_cast<unsigned long long>(size), key_);
   std::memcpy(encoded + size - kAuthTagBytes, tag, sizeof tag);
 }

@@ -33,9 +33,9 @@ class MessageAuth {
 
   bool enabled() const noexcept { return enabled_; }
 
-  /// Writes the tag of `encoded[0, size)` into its last kAuthTagBytes bytes, which must hold
-  /// the zeroed tag field. No-op without a key or if size < kAuthTagBytes. noexcept, no
-  /// allocation.
+  /// Writes the tag of `encoded[0, size)` (computed with its last kAuthTagBytes bytes, the
+  /// tag field, zeroed) into those bytes. No-op without a key or if size < kAuthTagBytes.
+  /// noexcept, no allocation.
   void Sign(uint8_t* encoded, int size) const noexcept;
 
   /// True if `data[0, size)` carries the right tag in its last kAuthTagBytes bytes (always true
@@ -48,7 +48,7 @@ class MessageAuth {
   uint8_t key_[kAuthKeyBytes] = {};
 };
 
-/// Encodes `msg` (whose auth_tag must be zero) into `buffer`, signs it with `auth` and
+/// Encodes `msg` into `buffer`, signs it with `auth` and
 /// publishes it on `channel`. False if it does not fit or LCM refuses. No allocation.
 template <typename Msg>
 bool PublishAuthenticated(const LcmBus& bus, const std::string& channel, const Msg& msg,

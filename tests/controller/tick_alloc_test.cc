@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include "common/loop_log.h"
+#include "common/message_auth.h"
+#include "common/messages.h"
 #include "common/scenario.h"
 #include "tests/common/malloc_counter.h"
 
@@ -70,6 +72,41 @@ TEST(LoopLogAlloc, PrintfAllocatesNothing) {
     EXPECT_EQ(allocations, 0);
   }
   std::fclose(sink);
+}
+
+// The loops' message path with a key: encode + sign a state and a command, verify + decode
+// them back (and a forged one), 1000 times each, allocates nothing.
+TEST(MessageAuthAlloc, SignAndVerifyAllocateNothing) {
+  uint8_t key[kAuthKeyBytes];
+  for (int i = 0; i < kAuthKeyBytes; ++i) key[i] = static_cast<uint8_t>(3 * i + 1);
+  const MessageAuth auth = MessageAuth::FromKey(key);  // set-up: sodium_init may allocate
+  augtask_msgs::joint_state_t state{};
+  augtask_msgs::joint_command_t command{};
+  state.num_joints = command.num_joints = 7;
+  uint8_t buffer[kMaxMessageBytes], scratch[kMaxMessageBytes];
+  int verified = 0, forged_passed = 0;
+  int64_t allocations = 0;
+  {
+    testing::MallocCounter counter;
+    for (int i = 0; i < 1000; ++i) {
+      state.seq = command.seq_answered = i;
+      int size = state.getEncodedSize();
+      state.encode(buffer, 0, kMaxMessageBytes);
+      auth.Sign(buffer, size);
+      verified += auth.Verify(buffer, static_cast<uint32_t>(size), scratch, kMaxMessageBytes);
+      verified += Decode(buffer, static_cast<uint32_t>(size), &state) == Reject::kNone;
+      size = command.getEncodedSize();
+      command.encode(buffer, 0, kMaxMessageBytes);
+      auth.Sign(buffer, size);
+      verified += auth.Verify(buffer, static_cast<uint32_t>(size), scratch, kMaxMessageBytes);
+      buffer[20] ^= 1;
+      forged_passed += auth.Verify(buffer, static_cast<uint32_t>(size), scratch, kMaxMessageBytes);
+    }
+    allocations = counter.count();
+  }
+  EXPECT_EQ(allocations, 0);
+  EXPECT_EQ(verified, 3000);
+  EXPECT_EQ(forged_passed, 0);
 }
 
 TEST(TickFailure, NonFiniteInputStopsTheArm) {

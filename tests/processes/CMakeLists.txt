@@ -14,8 +14,11 @@ augtask_process_test(realtime_puma7_pd realtime_test.sh 7715)
 augtask_process_test(watchdog_controller_killed watchdog_test.sh 7716)
 augtask_process_test(two_runs_isolated isolation_test.sh 7717 7718)
 augtask_process_test(bad_scenario_files bad_scenario_test.sh)
+augtask_process_test(progress_line_says_the_last_second progress_line_test.sh 7945)
 set_tests_properties(realtime_puma7_pd watchdog_controller_killed PROPERTIES RUN_SERIAL TRUE)
 if(NOT AUGTASK_SANITIZE)  # ASan replaces malloc itself
   augtask_process_test(rt_loops_allocate_nothing rt_alloc_test.sh 7719)
-  set_tests_properties(rt_loops_allocate_nothing PROPERTIES RUN_SERIAL TRUE)
+  augtask_process_test(rt_loops_allocate_nothing_with_auth rt_alloc_test.sh 7946 auth)
+  set_tests_properties(rt_loops_allocate_nothing rt_loops_allocate_nothing_with_auth
+                       PROPERTIES RUN_SERIAL TRUE)
 endif()

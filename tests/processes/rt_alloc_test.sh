@@ -6,18 +6,25 @@
 # plant's watchdog holds and resumes and both print through their loop logs. Between 1.5 s
 # (set-up, about 0.3 s here, long done) and 3.5 s (before the end of the 4 s run) the loop threads
 # must allocate nothing; that the trace saw the set-up's allocations shows it was counting.
+# usage: rt_alloc_test.sh PORT [auth]: with "auth", both run with a shared key, so that every
+# state and command is signed and verified on the loops (libsodium's crypto_auth).
 source "$(dirname "$0")/lib.sh"
+auth=()
+if [ "${2:-}" = auth ]; then
+  head -c 32 /dev/urandom > "$work/key"; chmod 600 "$work/key"
+  auth=(--auth-key "$work/key")
+fi
 scenario=$SRC/scenarios/puma7_kinematic.yaml
 url=$(url_for "$1")
 trace=$BUILD/tests/libaugtask_alloc_trace.so
 [ -f "$trace" ] || fail "$trace not built"
 LD_PRELOAD=$trace AUGTASK_ALLOC_TRACE=$work/plant_alloc.csv "$BUILD/plant/augtask-plant" \
   --scenario "$scenario" --lcm-url "$url" --mode realtime --duration 4 \
-  --summary-json "$work/plant.json" > "$work/plant.log" 2>&1 &
+  --summary-json "$work/plant.json" "${auth[@]}" > "$work/plant.log" 2>&1 &
 plant=$!
 LD_PRELOAD=$trace AUGTASK_ALLOC_TRACE=$work/controller_alloc.csv \
   "$BUILD/controller/augtask-controller" --scenario "$scenario" --lcm-url "$url" --forever \
-  > "$work/controller.log" 2>&1 &
+  "${auth[@]}" > "$work/controller.log" 2>&1 &
 controller=$!
 sleep 2
 kill -STOP $controller; sleep 0.12; kill -CONT $controller
@@ -32,6 +39,7 @@ import csv, json, sys
 w = sys.argv[1]
 p = json.load(open(f"{w}/plant.json"))
 assert p["ticks_on_time"] > 3000, "the loop did not run"
+print(f"plant: auth {p['auth']}, commands with a bad tag {p['rejected_bad_tag']}")
 bad = []
 for name in ("plant", "controller"):
     rows = [{k: int(v) for k, v in r.items()} for r in csv.DictReader(open(f"{w}/{name}_alloc.csv"))]

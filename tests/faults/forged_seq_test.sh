@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# Seq following (issue 12, item 7): seven forged states carrying the session id copied from the
+# traffic and seq + 1000, + 2000, ... (2 ms apart). Before the controller followed the plant's
+# sequence, they made it reject the next ~500 real states as "bad seq" and the plant's watchdog
+# held the arm ~0.47 s. Now: only the forged states are dropped (no real one), the controller
+# keeps its plant run, and the watchdog does not trip.
+source "$(dirname "$0")/lib.sh"
+scenario=$SRC/scenarios/puma7_kinematic.yaml
+url=$(url_for "$1")
+start_logger "$url"
+start_stall_probe
+start_plant "$scenario" "$url" 4
+start_controller "$scenario" "$url"
+sleep 1.5
+"$INJECT" --lcm-url "$url" --target state --kind seq-ahead --seq-step 1000 --count 7 --rate 500 \
+  --joints 7 > /dev/null
+finish_run "$scenario"
+$PY - "$work" "$(dirname "$0")" <<'PY'
+import json, sys
+w = sys.argv[1]
+sys.path.insert(0, sys.argv[2] + "/../processes")
+from stalls import machine_stalls, stalls_on, describe
+stalls = machine_stalls(f"{w}/stalls.hist")
+p = json.load(open(f"{w}/plant.json")); c = json.load(open(f"{w}/controller.json"))
+print(f"controller: bad seq {c['states_bad_seq']} (held jumps {c['states_seq_held']}, 7 forged sent), "
+      f"jumps adopted {c['seq_jumps_adopted']}, initialisations {c['initialisations']}, plant losses "
+      f"{c['plant_losses']}; plant: watchdog trips {p['watchdog_trips']}, ticks holding {p['ticks_holding']}")
+print(describe(stalls))
+# Every state dropped for its seq was a forged one (7 sent; UDP may lose one): no real state.
+assert c["states_bad_seq"] <= 7, f"{c['states_bad_seq']} states dropped as bad seq: real ones among them"
+assert c["states_bad_seq"] == c["states_seq_held"], "states dropped as older than the followed seq"
+assert c["seq_jumps_adopted"] == 0, "a forged jump was adopted"
+assert c["initialisations"] == 1 and c["plant_losses"] == 0, "the controller lost its plant run"
+assert p["watchdog_trips"] <= stalls_on(stalls, 1), "the plant's watchdog tripped"
+PY
