@@ -27,22 +27,22 @@ void InitSodium() {
 
 }  // namespace
 
-MessageAuth::~MessageAuth() { sodium_memzero(key_, sizeof key_); }
+MessageAuth::~MessageAuth() { sodium_memzero(&keyed_, sizeof keyed_); }
 
 MessageAuth::MessageAuth(const MessageAuth& other) : enabled_(other.enabled_) {
-  std::memcpy(key_, other.key_, sizeof key_);
+  std::memcpy(&keyed_, &other.keyed_, sizeof keyed_);
 }
 
 MessageAuth& MessageAuth::operator=(const MessageAuth& other) {
   enabled_ = other.enabled_;
-  std::memcpy(key_, other.key_, sizeof key_);
+  std::memcpy(&keyed_, &other.keyed_, sizeof keyed_);
   return *this;
 }
 
 MessageAuth MessageAuth::FromKey(const uint8_t* key) {
   InitSodium();
   MessageAuth auth;
-  std::memcpy(auth.key_, key, sizeof auth.key_);
+  crypto_auth_hmacsha512256_init(&auth.keyed_, key, kAuthKeyBytes);
   auth.enabled_ = true;
   return auth;
 }
@@ -88,12 +88,21 @@ MessageAuth MessageAuth::FromKeyFile(const std::string& path) {
   return auth;
 }
 
+void MessageAuth::Tag(const uint8_t* data, uint32_t size, uint8_t* tag) const noexcept {
+  crypto_auth_hmacsha512256_state st;
+  std::memcpy(&st, &keyed_, sizeof st);
+  crypto_auth_hmacsha512256_update(&st, data, size);
+  crypto_auth_hmacsha512256_final(&st, tag);
+  sodium_memzero(&st, sizeof st);
+}
+
 void MessageAuth::Sign(uint8_t* encoded, int size) const noexcept {
   if (!enabled_ || size < kAuthTagBytes) return;
+  uint8_t* tag_field = encoded + size - kAuthTagBytes;
+  std::memset(tag_field, 0, kAuthTagBytes);  // whatever the field held
   uint8_t tag[kAuthTagBytes];
-  std::memset(encoded + size - kAuthTagBytes, 0, kAuthTagBytes);  // whatever the field held
-  crypto_auth(tag, encoded, static_cast<unsigned long long>(size), key_);
-  std::memcpy(encoded + size - kAuthTagBytes, tag, sizeof tag);
+  Tag(encoded, static_cast<uint32_t>(size), tag);
+  std::memcpy(tag_field, tag, sizeof tag);
 }
 
 bool MessageAuth::Verify(const void* data, uint32_t size, uint8_t* scratch,
@@ -107,7 +116,9 @@ bool MessageAuth::Verify(const void* data, uint32_t size, uint8_t* scratch,
   uint8_t tag[kAuthTagBytes];
   std::memcpy(tag, tag_field, sizeof tag);
   std::memset(tag_field, 0, kAuthTagBytes);
-  return crypto_auth_verify(tag, scratch, size, key_) == 0;
+  uint8_t expected[kAuthTagBytes];
+  Tag(scratch, size, expected);
+  return crypto_verify_32(tag, expected) == 0;  // constant time
 }
 
 }  // namespace augtask

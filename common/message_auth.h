@@ -5,6 +5,8 @@
 /// with its tag field zeroed. The tag field, `uint8_t auth_tag[32]`, is the last field of both
 /// messages, so in the encoding it is the last kAuthTagBytes bytes.
 
+#include <sodium.h>
+
 #include <cstdint>
 #include <string>
 
@@ -16,7 +18,9 @@ inline constexpr int kAuthKeyBytes = 32;  ///< crypto_auth_KEYBYTES
 inline constexpr int kAuthTagBytes = 32;  ///< crypto_auth_BYTES, the size of auth_tag
 
 /// A shared key, or none. Without a key Sign() does nothing (the tag stays zero) and Verify()
-/// accepts everything: the behaviour of a run without authentication.
+/// accepts everything: the behaviour of a run without authentication. The tag is libsodium's
+/// crypto_auth of the message; the HMAC state after the key's inner and outer pads is kept
+/// (computed once), which saves two of the six SHA-512 compressions of a state's tag.
 class MessageAuth {
  public:
   MessageAuth() = default;  ///< no key
@@ -44,8 +48,11 @@ class MessageAuth {
   bool Verify(const void* data, uint32_t size, uint8_t* scratch, int capacity) const noexcept;
 
  private:
+  /// crypto_auth of `data[0, size)` into `tag`, from the keyed state.
+  void Tag(const uint8_t* data, uint32_t size, uint8_t* tag) const noexcept;
+
   bool enabled_ = false;
-  uint8_t key_[kAuthKeyBytes] = {};
+  crypto_auth_hmacsha512256_state keyed_{};  ///< HMAC state after the key's pads
 };
 
 /// Encodes `msg` into `buffer`, signs it with `auth` and

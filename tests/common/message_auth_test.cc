@@ -94,6 +94,16 @@ void ExpectEveryByteCovered(const Msg& m) {
   EXPECT_FALSE(auth.Verify(buf.data(), static_cast<uint32_t>(buf.size()), scratch, 16));
 }
 
+// The tag is libsodium's crypto_auth (HMAC-SHA-512-256) of the encoding with the tag zeroed:
+// anyone with the key and libsodium can check it.
+TEST(MessageAuth, TheTagIsCryptoAuthOfTheEncodingWithTheTagZeroed) {
+  std::vector<uint8_t> buf = Encode(MakeState());
+  uint8_t want[kAuthTagBytes];
+  crypto_auth(want, buf.data(), buf.size(), kKey);
+  MessageAuth::FromKey(kKey).Sign(buf.data(), static_cast<int>(buf.size()));
+  EXPECT_EQ(std::memcmp(buf.data() + buf.size() - kAuthTagBytes, want, kAuthTagBytes), 0);
+}
+
 TEST(MessageAuth, EveryByteOfAStateIsCovered) { ExpectEveryByteCovered(MakeState()); }
 TEST(MessageAuth, EveryByteOfACommandIsCovered) { ExpectEveryByteCovered(MakeCommand()); }
 
