@@ -35,7 +35,7 @@ augtask_test(loop_log_test common/loop_log_test.cc)
 target_link_libraries(loop_log_test PRIVATE augtask_comm)
 
 augtask_test(message_auth_test common/message_auth_test.cc)
-target_link_libraries(message_auth_test PRIVATE augtask_comm)
+target_link_libraries(message_auth_test PRIVATE augtask_comm augtask_common)
 
 augtask_test(seq_follower_test controller/seq_follower_test.cc)
 target_link_libraries(seq_follower_test PRIVATE augtask_controller_node)

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "common/messages.h"
+#include "common/scenario.h"
 
 namespace augtask {
 namespace {
@@ -159,6 +160,25 @@ TEST(MessageAuth, BadKeyFilesAreClearErrors) {
   ExpectKeyError(WriteKeyFile("world_writable", std::string(32, 'k'), 0602), "permissions 0602");
   ExpectKeyError(WriteKeyFile("zero", std::string(32, '\0'), 0600), "zero");
   ExpectKeyError(::testing::TempDir(), "not a regular file");
+}
+
+// The scenario names the key file as lcm.auth_key_file, relative to the scenario's folder.
+TEST(MessageAuth, TheScenarioNamesTheKeyFileRelativeToItsFolder) {
+  std::ifstream in(std::string(AUGTASK_SOURCE_DIR) + "/scenarios/puma7_artificial.yaml");
+  std::string text((std::istreambuf_iterator<char>(in)), {});
+  const std::string from = "  channel_prefix: \"augtask/\"\n";
+  const std::size_t at = text.find(from);
+  ASSERT_NE(at, std::string::npos);
+  text.insert(at + from.size(), "  auth_key_file: keys/augtask.key\n");
+  const std::string models = "../models/";
+  text.replace(text.find(models), models.size(), std::string(AUGTASK_SOURCE_DIR) + "/models/");
+  const std::string path = ::testing::TempDir() + "message_auth_test_scenario.yaml";
+  std::ofstream(path) << text;
+  const Scenario s = LoadScenario(path);
+  EXPECT_EQ(s.auth_key_file, path.substr(0, path.rfind('/')) + "/keys/augtask.key");
+  const Scenario plain =
+      LoadScenario(std::string(AUGTASK_SOURCE_DIR) + "/scenarios/puma7_artificial.yaml");
+  EXPECT_EQ(plain.auth_key_file, "");
 }
 
 }  // namespace
