@@ -67,12 +67,12 @@ class ControllerNode {
     rt_ = rt;
     if (!o_.quiet) std::printf("augtask-controller: real-time set-up: %s\n", rt.Summary().c_str());
     if (!o_.quiet) {
-      std::printf("augtask-controller: %s, %d joints, %d task rows, LCM %s, channels %s*, "
-                  "controller id %" PRId64 ", %s; waiting for the plant\n",
-                  s_.name.c_str(), n_, rows_, o_.lcm_url.c_str(), o_.channel_prefix.c_str(),
-                  controller_id_,
-                  auth_.enabled() ? "states and commands authenticated (key file)"
-                                  : "no authentication key");
+      std::printf(
+          "augtask-controller: %s, %d joints, %d task rows, LCM %s, channels %s*, "
+          "controller id %" PRId64 ", %s; waiting for the plant\n",
+          s_.name.c_str(), n_, rows_, o_.lcm_url.c_str(), o_.channel_prefix.c_str(), controller_id_,
+          auth_.enabled() ? "states and commands authenticated (key file)"
+                          : "no authentication key");
       std::fflush(stdout);
     }
     const long ticks_to_run = o_.duration > 0 ? std::lround(o_.duration / s_.solver.period) : -1;
@@ -360,11 +360,11 @@ class ControllerNode {
         s_.name.c_str(), done_ ? "true" : "false", ticks_, max_e_pos_, max_e_rot_, max_e_c_,
         failed_ticks_, states_rejected_, states_wrong_session_, states_bad_seq_,
         states_out_of_limits_, states_seq_held_, seq_jumps_adopted_, states_bad_tag_,
-        auth_.enabled() ? "true" : "false", controller_id_, other_controller_id_,
-        states_skipped_, seq_gaps_, initialisations_,
-        plant_losses_, compute_.PercentileNs(0.5), compute_.PercentileNs(0.99),
-        compute_.PercentileNs(0.999), compute_.max_ns(), rt_.mlock.ok ? 1 : 0,
-        rt_.fifo.ok ? 1 : 0, rt_.affinity.ok ? 1 : 0, rt_.Summary().c_str(), log_.dropped());
+        auth_.enabled() ? "true" : "false", controller_id_, other_controller_id_, states_skipped_,
+        seq_gaps_, initialisations_, plant_losses_, compute_.PercentileNs(0.5),
+        compute_.PercentileNs(0.99), compute_.PercentileNs(0.999), compute_.max_ns(),
+        rt_.mlock.ok ? 1 : 0, rt_.fifo.ok ? 1 : 0, rt_.affinity.ok ? 1 : 0, rt_.Summary().c_str(),
+        log_.dropped());
     if (!o_.quiet) {
       std::printf(
           "augtask-controller: %s %s\n"
@@ -398,17 +398,17 @@ class ControllerNode {
   VectorX x0_;
   ReferenceSample sample_;
   RunRecord record_;
-  MessageAuth auth_;              ///< the shared key, or none
-  const int64_t controller_id_;   ///< drawn at start, carried in every command
-  SeqFollower seq_;               ///< the bound plant's sequence as it produces it
-  ProgressWindow progress_;       ///< the ticks of the current second (progress line)
+  MessageAuth auth_;             ///< the shared key, or none
+  const int64_t controller_id_;  ///< drawn at start, carried in every command
+  SeqFollower seq_;              ///< the bound plant's sequence as it produces it
+  ProgressWindow progress_;      ///< the ticks of the current second (progress line)
   uint8_t verify_buffer_[kMaxMessageBytes] = {};  ///< a state copied to check its tag
-  int other_controller_states_ = 0;  ///< states in a row naming another controller
+  int other_controller_states_ = 0;               ///< states in a row naming another controller
   int64_t other_controller_id_ = 0;  ///< the controller in control when this one gave up
   static constexpr int kOtherControllerStates = 3;
-  int64_t states_seq_held_ = 0;      ///< jumps ahead held and not acted on (in states_bad_seq)
-  int64_t seq_jumps_adopted_ = 0;    ///< jumps the plant's next states confirmed
-  int64_t states_bad_tag_ = 0;       ///< states with a missing or wrong tag (key set)
+  int64_t states_seq_held_ = 0;    ///< jumps ahead held and not acted on (in states_bad_seq)
+  int64_t seq_jumps_adopted_ = 0;  ///< jumps the plant's next states confirmed
+  int64_t states_bad_tag_ = 0;     ///< states with a missing or wrong tag (key set)
 
   augtask_msgs::joint_state_t incoming_{};
   augtask_msgs::joint_state_t newest_{};

@@ -377,12 +377,11 @@ class PlantNode {
         rejected_by_[static_cast<int>(Reject::kStale)],
         rejected_by_[static_cast<int>(Reject::kOutOfLimits)], status_.rejected_other_controller,
         status_.rejected_bad_tag, auth_.enabled() ? "true" : "false", granted_id_, grants_,
-        status_.watchdog_trips,
-        watchdog_trips_late_, soft_starts_, status_.holding, status_.mlock_ok, status_.fifo_ok,
-        status_.affinity_ok, misses_in_stall_, holding_ticks_, rt_.Summary().c_str(),
-        status_.period_p50_ns, status_.period_p99_ns, status_.period_max_ns, status_.wakeup_p50_ns,
-        status_.wakeup_p99_ns, status_.wakeup_max_ns, rtt_.count(), status_.rtt_p50_us,
-        status_.rtt_p99_us, status_.rtt_max_us, log_.dropped());
+        status_.watchdog_trips, watchdog_trips_late_, soft_starts_, status_.holding,
+        status_.mlock_ok, status_.fifo_ok, status_.affinity_ok, misses_in_stall_, holding_ticks_,
+        rt_.Summary().c_str(), status_.period_p50_ns, status_.period_p99_ns, status_.period_max_ns,
+        status_.wakeup_p50_ns, status_.wakeup_p99_ns, status_.wakeup_max_ns, rtt_.count(),
+        status_.rtt_p50_us, status_.rtt_p99_us, status_.rtt_max_us, log_.dropped());
     if (!o_.quiet) std::printf("augtask-plant: summary %s\n", text);
     if (!o_.summary_json.empty()) {
       std::ofstream out(o_.summary_json);

@@ -61,17 +61,18 @@ int main(int argc, char** argv) {
   app.add_option("--channel-prefix", prefix, "channel prefix");
   app.add_option("--target", target, "channel: command or state")
       ->check(CLI::IsMember({"command", "state"}));
-  app.add_option("--kind", kind,
-                 "random | other-type | wrong-joints | nan | inf | out-of-limits | future-seq | "
-                 "stale-seq | stranger (valid-looking, another session) | seq-ahead (state: the sniffed "
-                 "state with seq + (i + 1) * --seq-step) | other-controller (command: a valid "
-                 "answer to the current state from another controller id) | bad-tag (valid "
-                 "but for a random auth tag) | replay (the first real message seen, verbatim, "
-                 "after --replay-delay)")
+  app.add_option(
+         "--kind", kind,
+         "random | other-type | wrong-joints | nan | inf | out-of-limits | future-seq | "
+         "stale-seq | stranger (valid-looking, another session) | seq-ahead (state: the sniffed "
+         "state with seq + (i + 1) * --seq-step) | other-controller (command: a valid "
+         "answer to the current state from another controller id) | bad-tag (valid "
+         "but for a random auth tag) | replay (the first real message seen, verbatim, "
+         "after --replay-delay)")
       ->required()
-      ->check(CLI::IsMember({"random", "other-type", "wrong-joints", "nan", "inf",
-                             "out-of-limits", "future-seq", "stale-seq", "stranger", "seq-ahead",
-                             "other-controller", "bad-tag", "replay"}));
+      ->check(CLI::IsMember({"random", "other-type", "wrong-joints", "nan", "inf", "out-of-limits",
+                             "future-seq", "stale-seq", "stranger", "seq-ahead", "other-controller",
+                             "bad-tag", "replay"}));
   app.add_option("--count", count, "messages to send");
   app.add_option("--rate", rate, "messages per second");
   app.add_option("--joints", joints, "the robot's joint count");

@@ -1,9 +1,9 @@
 // The real-time tick allocates nothing: 10,000 ticks of each case study under a malloc
 // interposer, with Eigen's EIGEN_RUNTIME_NO_MALLOC guard armed (this binary compiles the core
 // with it, so any Eigen heap allocation inside the tick would assert).
-#include <string>
-
 #include <gtest/gtest.h>
+
+#include <string>
 
 #include "common/loop_log.h"
 #include "common/message_auth.h"
