@@ -52,6 +52,8 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(GTest REQUIRED)
 find_package(mujoco REQUIRED)
 find_package(PkgConfig REQUIRED)
+# Optional authentication of states and commands (common/message_auth.h): Debian's libsodium.
+pkg_check_modules(SODIUM REQUIRED IMPORTED_TARGET libsodium)
 # LCM 1.5.3 from the project-local prefix that scripts/setup unpacks (the PyPI wheel), never
 # Debian's liblcm 1.3.1 (its fragment reassembly writes out of bounds on hostile datagrams:
 # docs/hostile-input-transport.md). Binaries find liblcm.so by their build RPATH.

@@ -12,9 +12,10 @@ add_library(augtask_scenario_json scenario_json.cc)
 target_link_libraries(augtask_scenario_json PUBLIC augtask_common PRIVATE nlohmann_json::nlohmann_json)
 
 # LCM transport, message checks and timing statistics shared by plant, controller and render.
-add_library(augtask_comm lcm_bus.cc messages.cc timing_stats.cc rt_setup.cc loop_log.cc)
+add_library(augtask_comm lcm_bus.cc messages.cc timing_stats.cc rt_setup.cc loop_log.cc
+            message_auth.cc)
 find_package(Threads REQUIRED)
-target_link_libraries(augtask_comm PUBLIC augtask_lcmtypes lcm Threads::Threads)
+target_link_libraries(augtask_comm PUBLIC augtask_lcmtypes lcm Threads::Threads PkgConfig::SODIUM)
 
 # MuJoCo model loading shared by the plant and the renderer.
 find_package(tinyxml2 REQUIRED)

@@ -46,6 +46,12 @@ target_link_libraries(loop_log_test PRIVATE augtask_comm)
 augtask_test(lcm_bus_test common/lcm_bus_test.cc)  # LCM ports 7906, 7907
 target_link_libraries(lcm_bus_test PRIVATE augtask_comm)
 
+augtask_test(message_auth_test common/message_auth_test.cc)
+target_link_libraries(message_auth_test PRIVATE augtask_comm augtask_common)
+
+augtask_test(seq_follower_test controller/seq_follower_test.cc)
+target_link_libraries(seq_follower_test PRIVATE augtask_controller_node)
+
 augtask_test(joint_servo_test plant/joint_servo_test.cc)
 target_link_libraries(joint_servo_test PRIVATE augtask_plant)
 
