@@ -158,6 +158,84 @@ TrajectorySpec ReadReference(MapReader map) {
   return spec;
 }
 
+// Servo and driver-limit keys of the plant block (docs/plant.md): servo, bandwidth, substeps,
+// velocity_limit, acceleration_limit, jerk_limit.
+std::vector<double> NumberOrList(MapReader& map, const std::string& key) {
+  const YAML::Node value = map.Get(key);
+  if (value.IsSequence()) return map.Numbers(key);
+  return {map.ParseNumber(value, map.Key(key))};
+}
+
+void ReadServoKeys(MapReader& plant, Scenario* s) {
+  const std::string servo = plant.String("servo", "ideal");
+  if (servo == "pd") {
+    s->servo = ServoMode::kPd;
+  } else if (servo == "computed_torque") {
+    s->servo = ServoMode::kComputedTorque;
+  } else if (servo != "ideal") {
+    plant.Fail(plant.Key("servo"),
+               "must be ideal, pd or computed_torque (value '" + servo + "')");
+  }
+  s->servo_bandwidth = plant.Number("bandwidth", s->servo_bandwidth);
+  Require(s->servo_bandwidth > 0.0 && s->servo_bandwidth <= 1000.0, plant, "bandwidth",
+          "must be in (0, 1000] Hz", s->servo_bandwidth);
+  const double substeps = plant.Number("substeps", s->servo_substeps);
+  Require(substeps >= 1 && substeps <= 100 && substeps == std::floor(substeps), plant,
+          "substeps", "must be a whole number in 1..100", substeps);
+  s->servo_substeps = static_cast<int>(substeps);
+  const std::string keys[3] = {"velocity_limit", "acceleration_limit", "jerk_limit"};
+  std::vector<double>* lists[3] = {&s->velocity_limit, &s->acceleration_limit, &s->jerk_limit};
+  for (int k = 0; k < 3; ++k) {
+    if (!plant.Has(keys[k])) continue;
+    *lists[k] = NumberOrList(plant, keys[k]);
+    for (std::size_t i = 0; i < lists[k]->size(); ++i) {
+      Require((*lists[k])[i] > 0.0, plant, keys[k] + "[" + std::to_string(i) + "]",
+              "must be > 0", (*lists[k])[i]);
+    }
+  }
+}
+
+// Expands the limit lists to one entry per joint; the velocity limit falls back to the URDF's,
+// which a moving joint must then have.
+void CheckServoLimits(MapReader& top, const KinematicChain& chain, Scenario* s) {
+  const int n = chain.num_joints();
+  const std::vector<double> defaults[3] = {
+      {}, {Scenario::kDefaultAccelerationLimit}, {Scenario::kDefaultJerkLimit}};
+  const char* keys[3] = {"plant.velocity_limit", "plant.acceleration_limit", "plant.jerk_limit"};
+  std::vector<double>* lists[3] = {&s->velocity_limit, &s->acceleration_limit, &s->jerk_limit};
+  for (int k = 0; k < 3; ++k) {
+    std::vector<double>& list = *lists[k];
+    if (list.empty()) list = defaults[k];
+    if (list.size() == 1) list = std::vector<double>(n, list[0]);
+    if (!list.empty() && static_cast<int>(list.size()) != n) {
+      top.Fail(keys[k], "has " + std::to_string(list.size()) + " entries but " + s->urdf_path +
+                            " has " + std::to_string(n) + " joints (give one number or " +
+                            std::to_string(n) + ")");
+    }
+  }
+  if (s->velocity_limit.empty()) {
+    for (int i = 0; i < n; ++i) {
+      if (!std::isfinite(chain.limits(i).velocity)) {
+        top.Fail("plant.velocity_limit",
+                 "missing, and joint " + chain.joint_names()[i] + " of " + s->urdf_path +
+                     " has no velocity limit (velocity missing or <= 0): a moving joint needs "
+                     "one, in the URDF or here");
+      }
+      s->velocity_limit.push_back(chain.limits(i).velocity);
+    }
+  }
+  for (int i = 0; i < n; ++i) {
+    const double urdf = chain.limits(i).velocity;
+    if (std::isfinite(urdf) && s->velocity_limit[i] > urdf) {
+      std::ostringstream v;
+      v << s->velocity_limit[i];
+      top.Fail("plant.velocity_limit[" + std::to_string(i) + "]",
+               "above the URDF's velocity limit of " + chain.joint_names()[i] +
+                   " (a scenario may only lower it; value '" + v.str() + "')");
+    }
+  }
+}
+
 }  // namespace
 
 long Scenario::num_ticks() const { return std::lround(duration / solver.period); }
@@ -177,7 +255,17 @@ std::vector<TrajectorySpec> Scenario::TrajectorySpecs() const {
 const char* ToString(TimingMode mode) {
   return mode == TimingMode::kRealtime ? "realtime" : "lockstep";
 }
-const char* ToString(ServoMode mode) { return mode == ServoMode::kIdeal ? "ideal" : "pd"; }
+const char* ToString(ServoMode mode) {
+  switch (mode) {
+    case ServoMode::kIdeal:
+      return "ideal";
+    case ServoMode::kPd:
+      return "pd";
+    case ServoMode::kComputedTorque:
+      return "computed_torque";
+  }
+  return "?";
+}
 
 Scenario LoadScenario(const std::string& path) {
   struct stat info {};
@@ -288,12 +376,7 @@ Scenario LoadScenario(const std::string& path) {
   // Plant.
   if (top.Has("plant")) {
     MapReader plant = top.Map("plant");
-    const std::string servo = plant.String("servo", "ideal");
-    if (servo == "pd") {
-      s.servo = ServoMode::kPd;
-    } else if (servo != "ideal") {
-      plant.Fail(plant.Key("servo"), "must be ideal or pd (value '" + servo + "')");
-    }
+    ReadServoKeys(plant, &s);
     if (plant.Has("kp")) s.kp = plant.Numbers("kp");
     if (plant.Has("kd")) s.kd = plant.Numbers("kd");
     s.armature = plant.Number("armature", s.armature);
@@ -349,6 +432,7 @@ Scenario LoadScenario(const std::string& path) {
                    " (value '" + v.str() + "')");
     }
   }
+  CheckServoLimits(top, solver_check.chain(), &s);
   if (s.kp.empty()) s.kp.assign(n, 0.0);
   if (s.kd.empty()) s.kd.assign(n, 0.0);
   if (static_cast<int>(s.kp.size()) != n) top.Fail("plant.kp", "must have one entry per joint");

@@ -19,6 +19,7 @@ enum class TimingMode {
 enum class ServoMode {
   kIdeal,  ///< joints follow the commanded position exactly (the paper's kinematic simulation)
   kPd,     ///< joint PD + gravity compensation through qfrc_applied, MuJoCo dynamics
+  kComputedTorque,  ///< the arm's inverse dynamics (M(q), bias) + PD set as a bandwidth
 };
 
 /// One row of the augmented task with its reference.
@@ -54,6 +55,17 @@ struct Scenario {
   ServoMode servo = ServoMode::kIdeal;
   std::vector<double> kp;      ///< N·m/rad (pd servo), size n
   std::vector<double> kd;      ///< N·m·s/rad (pd servo), size n
+  /// Physics servo settings (scenario keys plant.bandwidth, plant.substeps; docs/plant.md).
+  double servo_bandwidth = 40.0;  ///< Hz, computed-torque servo: Kp = ω², Kd = 2ω, ω = 2π·f
+  int servo_substeps = 4;         ///< MuJoCo steps per period for the physics servos
+  /// Per-joint command limits beyond the URDF's (plant.velocity_limit, plant.acceleration_limit,
+  /// plant.jerk_limit: a number for every joint or a list, one per joint). Empty: the URDF's
+  /// velocity and the defaults below.
+  std::vector<double> velocity_limit;      ///< rad/s (or m/s); overrides the URDF's
+  std::vector<double> acceleration_limit;  ///< rad/s², default kDefaultAccelerationLimit
+  std::vector<double> jerk_limit;          ///< rad/s³, default kDefaultJerkLimit
+  static constexpr double kDefaultAccelerationLimit = 5e4;
+  static constexpr double kDefaultJerkLimit = 1e8;
   double armature = 0.1;       ///< kg·m² (or kg) rotor inertia added to every joint (pd servo)
   double watchdog = 0.05;      ///< s without a valid command before the plant holds
   double lockstep_timeout = 2.0;  ///< s the lockstep plant waits for a command before failing

@@ -1,4 +1,4 @@
-add_library(augtask_plant joint_servo.cc plant_node.cc)
+add_library(augtask_plant command_limiter.cc joint_servo.cc plant_node.cc servo_gains.cc)
 target_link_libraries(augtask_plant PUBLIC augtask_common augtask_comm augtask_mujoco)
 
 add_executable(augtask-plant plant_main.cc)

@@ -15,15 +15,20 @@ int main(int argc, char** argv) {
   double watchdog = -1.0, timeout = -1.0;
   app.add_option("--mode", mode, "timing mode: realtime or lockstep (default: the scenario's)")
       ->check(CLI::IsMember({"realtime", "lockstep"}));
-  app.add_option("--servo", servo, "joint servo: ideal or pd (default: the scenario's)")
-      ->check(CLI::IsMember({"ideal", "pd"}));
+  app.add_option("--servo", servo,
+                 "joint servo: ideal, pd or computed_torque (default: the scenario's)")
+      ->check(CLI::IsMember({"ideal", "pd", "computed_torque"}));
   app.add_option("--watchdog", watchdog, "seconds of plant time (periods) without a valid command before holding");
   app.add_option("--lockstep-timeout", timeout, "seconds to wait for each command (lockstep)");
   CLI11_PARSE(app, argc, argv);
 
   augtask::Scenario s;
   if (!f.Load("augtask-plant", &s)) return 1;
-  if (!servo.empty()) s.servo = servo == "pd" ? augtask::ServoMode::kPd : augtask::ServoMode::kIdeal;
+  if (!servo.empty()) {
+    s.servo = servo == "pd"                ? augtask::ServoMode::kPd
+              : servo == "computed_torque" ? augtask::ServoMode::kComputedTorque
+                                           : augtask::ServoMode::kIdeal;
+  }
   augtask::PlantOptions o;
   o.timing = mode.empty() ? s.timing
                           : (mode == "realtime" ? augtask::TimingMode::kRealtime

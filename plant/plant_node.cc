@@ -19,6 +19,7 @@
 #include "common/mujoco_model.h"
 #include "common/timing_stats.h"
 #include "plant/joint_servo.h"
+#include "plant/servo_gains.h"
 
 namespace augtask {
 namespace {
@@ -58,24 +59,35 @@ class PlantNode {
     const std::vector<int> qpos =
         JointQposAddresses(model_.get(), chain_.joint_names(), s.urdf_path);
     std::vector<int> dof;
-    std::vector<double> lower, upper, vmax;
     for (int i = 0; i < n_; ++i) {
       const int id = mj_name2id(model_.get(), mjOBJ_JOINT, chain_.joint_names()[i].c_str());
       dof.push_back(model_->jnt_dofadr[id]);
-      lower.push_back(chain_.limits(i).lower);
-      upper.push_back(chain_.limits(i).upper);
-      vmax.push_back(chain_.limits(i).velocity);
       model_->dof_armature[dof.back()] = s.armature;
-      lower_[i] = lower.back();
-      upper_[i] = upper.back();
+      lower_[i] = chain_.limits(i).lower;
+      upper_[i] = chain_.limits(i).upper;
     }
-    servo_ = std::make_unique<JointServo>(model_.get(), data_.get(), s.servo, qpos, dof, s.kp,
-                                          s.kd, lower, upper, vmax, s.solver.period);
+    servo_ = std::make_unique<JointServo>(model_.get(), data_.get(), MakeServoConfig(qpos, dof));
     servo_->SetPositions(s.initial_q.data());
     std::random_device rd;
     session_id_ = (static_cast<int64_t>(rd()) << 31) ^ static_cast<int64_t>(rd());
     if (session_id_ == 0) session_id_ = 1;
     bus_.Subscribe(channels_.command, &PlantNode::OnCommandThunk, this);
+  }
+
+  ServoConfig MakeServoConfig(const std::vector<int>& qpos, const std::vector<int>& dof) {
+    return augtask::MakeServoConfig(s_, chain_, model_.get(), data_.get(), qpos, dof);
+  }
+
+  // After each step: a MuJoCo warning braked the servo for good; the plant holds and says so.
+  void CheckSimulation() noexcept {
+    if (!servo_->faulted()) return;
+    holding_ = true;
+    if (!fault_reported_) {
+      fault_reported_ = true;
+      log_.Printf("augtask-plant: MuJoCo warning %d (info %d) at t = %.3f s: the simulation is "
+                  "unstable or overflowed (see docs/plant.md); holding for good at seq %" PRId64,
+                  servo_->fault_warning(), servo_->fault_info(), servo_->fault_time(), seq_);
+    }
   }
 
   int Run(const RtReport& rt) {
@@ -130,6 +142,7 @@ class PlantNode {
       }
       ApplyNewestCommand();
       servo_->Step();
+      CheckSimulation();
       if (o_.timing == TimingMode::kRealtime && MonotonicNs() - last_status_ns >= 1000000000) {
         last_status_ns += 1000000000;
         PublishStatus();
@@ -223,7 +236,7 @@ class PlantNode {
       have_newest_ = false;
       last_valid_cmd_seq_ = newest_.seq_answered;  // == seq_ when it arrived (CheckCommand)
       engaged_ = true;
-      if (holding_) {
+      if (holding_ && !servo_->faulted()) {
         holding_ = false;
         if (was_engaged && !o_.quiet)
           log_.Printf("augtask-plant: command received, resuming at seq %" PRId64, seq_);
@@ -310,9 +323,38 @@ class PlantNode {
     bus_.Publish(channels_.plant_status, status_, buffer_, kMaxMessageBytes);
   }
 
+  // The servo's counters for the summary JSON: command limits by reason, torque saturation,
+  // MuJoCo warnings.
+  std::string ServoSummary() const {
+    std::string out;
+    char item[160];
+    const CommandLimiter& l = servo_->limiter();
+    std::snprintf(item, sizeof item,
+                  ", \"servo_bandwidth_hz\": %g, \"servo_substeps\": %d", s_.servo_bandwidth,
+                  s_.servo == ServoMode::kIdeal ? 1 : s_.servo_substeps);
+    out += item;
+    for (int r = 0; r < static_cast<int>(LimitReason::kCount); ++r) {
+      std::snprintf(item, sizeof item, ", \"limited_%s\": %" PRId64,
+                    ToString(static_cast<LimitReason>(r)), l.count(static_cast<LimitReason>(r)));
+      out += item;
+    }
+    std::snprintf(item, sizeof item, ", \"torque_saturated_ticks\": %" PRId64
+                  ", \"torque_saturated_ticks_per_joint\": [", servo_->saturated_steps_any());
+    out += item;
+    for (int i = 0; i < n_; ++i) {
+      std::snprintf(item, sizeof item, "%s%" PRId64, i ? ", " : "", servo_->saturated_steps(i));
+      out += item;
+    }
+    std::snprintf(item, sizeof item,
+                  "], \"mujoco_warnings\": %" PRId64 ", \"simulation_faulted\": %d",
+                  servo_->warnings(), servo_->faulted() ? 1 : 0);
+    out += item;
+    return out;
+  }
+
   void PrintSummary(int code) {
     FillStatus();
-    char text[3072];
+    char text[4096];
     std::snprintf(
         text, sizeof text,
         "{\"scenario\": \"%s\", \"timing\": \"%s\", \"servo\": \"%s\", \"exit_code\": %d, "
@@ -332,7 +374,7 @@ class PlantNode {
         ", \"wakeup_p50_ns\": %d, \"wakeup_p99_ns\": %d, \"wakeup_max_ns\": %d"
         ", \"rtt_samples\": %" PRId64
         ", \"rtt_p50_us\": %d, \"rtt_p99_us\": %d, \"rtt_max_us\": %d"
-        ", \"loop_log_dropped\": %" PRId64 "}",
+        ", \"loop_log_dropped\": %" PRId64 "%s}",
         s_.name.c_str(), ToString(o_.timing), ToString(s_.servo), code, session_id_, status_.ticks,
         status_.ticks_on_time, status_.deadline_misses, status_.skipped_cycles,
         status_.late_commands, status_.rejected_commands,
@@ -347,7 +389,7 @@ class PlantNode {
         status_.affinity_ok, misses_in_stall_, holding_ticks_, rt_.Summary().c_str(),
         status_.period_p50_ns, status_.period_p99_ns, status_.period_max_ns, status_.wakeup_p50_ns,
         status_.wakeup_p99_ns, status_.wakeup_max_ns, rtt_.count(), status_.rtt_p50_us,
-        status_.rtt_p99_us, status_.rtt_max_us, log_.dropped());
+        status_.rtt_p99_us, status_.rtt_max_us, log_.dropped(), ServoSummary().c_str());
     if (!o_.quiet) std::printf("augtask-plant: summary %s\n", text);
     if (!o_.summary_json.empty()) {
       std::ofstream out(o_.summary_json);
@@ -376,6 +418,7 @@ class PlantNode {
   double lower_[kWireCapacity] = {};
   double upper_[kWireCapacity] = {};
   int64_t session_id_ = 1;
+  bool fault_reported_ = false;
 
   int64_t seq_ = 0;
   int64_t newest_applied_seq_ = -1;

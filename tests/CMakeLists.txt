@@ -34,8 +34,12 @@ target_link_libraries(scenario_test PRIVATE augtask_common)
 augtask_test(loop_log_test common/loop_log_test.cc)
 target_link_libraries(loop_log_test PRIVATE augtask_comm)
 
-augtask_test(joint_servo_test plant/joint_servo_test.cc)
+augtask_test(joint_servo_test plant/joint_servo_test.cc plant/computed_torque_test.cc
+             plant/servo_gains_test.cc)
 target_link_libraries(joint_servo_test PRIVATE augtask_plant)
+
+augtask_test(command_limiter_test plant/command_limiter_test.cc)
+target_link_libraries(command_limiter_test PRIVATE augtask_plant)
 
 # The allocation test compiles the core with Eigen's EIGEN_RUNTIME_NO_MALLOC guard (every TU
 # that uses Eigen in this binary must agree on it), and links the malloc interposer.

@@ -17,5 +17,9 @@ augtask_process_test(bad_scenario_files bad_scenario_test.sh)
 set_tests_properties(realtime_puma7_pd watchdog_controller_killed PROPERTIES RUN_SERIAL TRUE)
 if(NOT AUGTASK_SANITIZE)  # ASan replaces malloc itself
   augtask_process_test(rt_loops_allocate_nothing rt_alloc_test.sh 7719)
-  set_tests_properties(rt_loops_allocate_nothing PROPERTIES RUN_SERIAL TRUE)
+  # The same with the computed-torque servo (its limiter, substeps, warnings check).
+  augtask_process_test(rt_loops_allocate_nothing_computed_torque rt_alloc_test.sh 7960
+                       computed_torque)
+  set_tests_properties(rt_loops_allocate_nothing rt_loops_allocate_nothing_computed_torque
+                       PROPERTIES RUN_SERIAL TRUE)
 endif()

@@ -6,13 +6,16 @@
 # plant's watchdog holds and resumes and both print through their loop logs. Between 1.5 s
 # (set-up, about 0.3 s here, long done) and 3.5 s (before the end of the 4 s run) the loop threads
 # must allocate nothing; that the trace saw the set-up's allocations shows it was counting.
+# usage: rt_alloc_test.sh PORT [SERVO]  (SERVO: the plant's --servo, default the scenario's)
 source "$(dirname "$0")/lib.sh"
 scenario=$SRC/scenarios/puma7_kinematic.yaml
 url=$(url_for "$1")
+servo_args=()
+[ -n "${2:-}" ] && servo_args=(--servo "$2")
 trace=$BUILD/tests/libaugtask_alloc_trace.so
 [ -f "$trace" ] || fail "$trace not built"
 LD_PRELOAD=$trace AUGTASK_ALLOC_TRACE=$work/plant_alloc.csv "$BUILD/plant/augtask-plant" \
-  --scenario "$scenario" --lcm-url "$url" --mode realtime --duration 4 \
+  --scenario "$scenario" --lcm-url "$url" --mode realtime --duration 4 "${servo_args[@]}" \
   --summary-json "$work/plant.json" > "$work/plant.log" 2>&1 &
 plant=$!
 LD_PRELOAD=$trace AUGTASK_ALLOC_TRACE=$work/controller_alloc.csv \
