@@ -3,15 +3,18 @@
 // scenario exactly as augtask-plant sets it up (MakeServoConfig), with commands that arrive every
 // period as the controller's do (target q_{k+1}, feed-forward (q_{k+1} − q_k)/δt), for
 //   - chirp:  every joint q_i(t) = q0_i + A sin(φ(t)), A = 0.02 rad, frequency rising linearly
-//             from 0.1 Hz to 5 Hz over 5 s (peak acceleration 20 rad/s², within the efforts);
+//             from 0.1 Hz to 2 Hz over 5 s (peak acceleration 3.2 rad/s², within the efforts);
 //   - the case studies' commands: the q sequence of the ideal run of puma7_artificial and
 //     puma7_kinematic (RunIdeal, which the lockstep ideal plant reproduces bit for bit).
 // For each servo (pd with the scenario's kp/kd, computed_torque with its bandwidth) it prints per
 // joint the largest and RMS tracking error |q_cmd − q| at the end of each period, the lag τ that
 // best explains the error as q(t) ≈ q_cmd(t − τ) (least squares, τ = Σ e·v / Σ v²), ticks with
-// the torque clipped to the URDF effort, and the mean cost of one Step().
+// the torque clipped to the URDF effort, and the mean cost of one Step(); and per joint the peak
+// torque that the commanded motion itself needs (MuJoCo's inverse dynamics along it), beside the
+// URDF's effort: where it is above, no servo can follow the commands.
 //
-// Usage: servo_bench [--bandwidth HZ] [--substeps N]   (defaults: the scenario's)
+// Usage: servo_bench [--bandwidth HZ] [--substeps N] [--armature KGM2]  (defaults: the
+// scenario's)
 #include <time.h>
 
 #include <cmath>
@@ -40,7 +43,7 @@ double NowS() {
 }
 
 Trajectory Chirp(const std::vector<double>& q0, double period) {
-  const double duration = 5.0, f0 = 0.1, f1 = 5.0, amplitude = 0.02;
+  const double duration = 5.0, f0 = 0.1, f1 = 2.0, amplitude = 0.02;
   Trajectory out;
   for (int k = 0; k * period <= duration; ++k) {
     const double t = k * period;
@@ -53,8 +56,9 @@ Trajectory Chirp(const std::vector<double>& q0, double period) {
 }
 
 void Track(const Scenario& base, ServoMode mode, const Trajectory& cmd, const char* name,
-           double bandwidth, int substeps) {
+           double bandwidth, int substeps, double armature) {
   Scenario s = base;
+  if (armature >= 0) s.armature = armature;
   s.servo = mode;
   if (bandwidth > 0) s.servo_bandwidth = bandwidth;
   if (substeps > 0) s.servo_substeps = substeps;
@@ -71,8 +75,23 @@ void Track(const Scenario& base, ServoMode mode, const Trajectory& cmd, const ch
   }
   JointServo servo(model.get(), data.get(),
                    MakeServoConfig(s, chain, model.get(), data.get(), qpos, dof));
-  servo.SetPositions(cmd[0].data());
   const double dt = s.solver.period;
+  // The torque the commanded motion needs: inverse dynamics along it (central differences).
+  std::vector<double> needed(n, 0.0);
+  MjDataPtr inverse = MakeMujocoData(model.get());
+  for (std::size_t k = 1; k + 1 < cmd.size(); ++k) {
+    for (int i = 0; i < n; ++i) {
+      inverse->qpos[qpos[i]] = cmd[k][i];
+      inverse->qvel[dof[i]] = (cmd[k + 1][i] - cmd[k - 1][i]) / (2 * dt);
+      inverse->qacc[dof[i]] = (cmd[k + 1][i] - 2 * cmd[k][i] + cmd[k - 1][i]) / (dt * dt);
+    }
+    mj_inverse(model.get(), inverse.get());
+    for (int i = 0; i < n; ++i) {
+      needed[i] = std::max(needed[i], std::abs(inverse->qfrc_inverse[dof[i]]));
+    }
+  }
+  const std::vector<double> effort = UrdfEfforts(s.urdf_path, chain.joint_names());
+  servo.SetPositions(cmd[0].data());
   std::vector<double> max_e(n, 0.0), sum_e2(n, 0.0), sum_ev(n, 0.0), sum_v2(n, 0.0);
   std::vector<double> v(n), q(n), qd(n);
   double step_time = 0.0;
@@ -115,6 +134,11 @@ void Track(const Scenario& base, ServoMode mode, const Trajectory& cmd, const ch
       std::printf("%10s", "-");
     }
   }
+  std::printf("\n  needed |tau|  ");
+  for (int i = 0; i < n; ++i) std::printf("%10.0f", needed[i]);
+  std::printf("   N*m: peak of the commands' inverse dynamics (armature %g)\n  URDF effort   ",
+              s.armature);
+  for (int i = 0; i < n; ++i) std::printf("%10.0f", effort[i]);
   std::printf("\n");
 }
 
@@ -123,15 +147,17 @@ void Track(const Scenario& base, ServoMode mode, const Trajectory& cmd, const ch
 
 int main(int argc, char** argv) {
   using namespace augtask;
-  double bandwidth = 0;
+  double bandwidth = 0, armature = -1;
   int substeps = 0;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--bandwidth") && i + 1 < argc) {
       bandwidth = std::atof(argv[++i]);
     } else if (!std::strcmp(argv[i], "--substeps") && i + 1 < argc) {
       substeps = std::atoi(argv[++i]);
+    } else if (!std::strcmp(argv[i], "--armature") && i + 1 < argc) {
+      armature = std::atof(argv[++i]);
     } else {
-      std::fprintf(stderr, "usage: servo_bench [--bandwidth HZ] [--substeps N]\n");
+      std::fprintf(stderr, "usage: servo_bench [--bandwidth HZ] [--substeps N] [--armature KGM2]\n");
       return 2;
     }
   }
@@ -145,7 +171,7 @@ int main(int argc, char** argv) {
       Trajectory cmd;
     };
     std::vector<Case> cases;
-    cases.push_back({"chirp 0.1-5 Hz", &artificial, Chirp(artificial.initial_q, 0.001)});
+    cases.push_back({"chirp 0.1-2 Hz", &artificial, Chirp(artificial.initial_q, 0.001)});
     for (const Scenario* s : {&artificial, &kinematic}) {
       Trajectory cmd;
       for (const RunRecord& r : RunIdeal(*s)) {
@@ -155,7 +181,7 @@ int main(int argc, char** argv) {
     }
     for (const Case& c : cases) {
       for (ServoMode mode : {ServoMode::kPd, ServoMode::kComputedTorque}) {
-        Track(*c.s, mode, c.cmd, c.name, bandwidth, substeps);
+        Track(*c.s, mode, c.cmd, c.name, bandwidth, substeps, armature);
       }
     }
   } catch (const std::exception& e) {

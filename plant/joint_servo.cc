@@ -132,26 +132,13 @@ void JointServo::ComputeTorque(double s) noexcept {
                 c_.kp[i] * (q_d - d_->qpos[c_.qpos_adr[i]]);
     }
     mj_mulM(m_, d_, force_.data(), acc_.data());
-    // Saturation keeps the direction of q̈_cmd: τ = α·M q̈_cmd + c − passive with the largest
-    // α in [0, 1] that keeps every joint within its effort (clipping joints one by one would
-    // turn the arm's acceleration through M's coupling, and can make it diverge). Joints whose
-    // bias alone exceeds the effort are clipped below.
-    double alpha = 1.0;
     for (int i = 0; i < n; ++i) {
       const int a = c_.dof_adr[i];
-      const double bias = d_->qfrc_bias[a] - d_->qfrc_passive[a];
-      const double f = force_[a];
-      const double room = (f > 0.0 ? c_.effort[i] - bias : -c_.effort[i] - bias);
-      if (f != 0.0 && alpha * f * (f > 0.0 ? 1.0 : -1.0) > room * (f > 0.0 ? 1.0 : -1.0)) {
-        alpha = std::max(0.0, room / f);
-        saturated_now_[i] = 1;
-      }
-    }
-    for (int i = 0; i < n; ++i) {
-      const int a = c_.dof_adr[i];
-      force_[a] = alpha * force_[a] + d_->qfrc_bias[a] - d_->qfrc_passive[a];
+      force_[a] += d_->qfrc_bias[a] - d_->qfrc_passive[a];
     }
   }
+  // Each joint's torque is clipped to its effort, as each joint's amplifier would (docs/plant.md
+  // on why not a common scaling of the acceleration).
   for (int i = 0; i < n; ++i) {
     const int a = c_.dof_adr[i];
     const double tau = std::clamp(force_[a], -c_.effort[i], c_.effort[i]);

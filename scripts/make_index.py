@@ -88,6 +88,10 @@ def main():
         figs = [(f, cap) for f, cap in FIGURES.get(keys["claims"], [])] + [("errors.png", "errors, weight w, and sigma-hat - sigma")]
         picks = frames_for(run_dir, singular_moment(os.path.join(run_dir, "run.csv"), keys["epsilon"]))
         md += [f"## {name}", "", keys["description"], "", report, ""]
+        physics = os.path.join(run_dir, "computed_torque", "report.md")
+        if os.path.exists(physics):
+            md += ["With the physics servo (`--servo computed_torque`, lockstep; docs/plant.md says which "
+                   "targets the URDF's efforts put out of reach):", "", open(physics).read().strip(), ""]
         for f, cap in figs:
             if os.path.exists(os.path.join(run_dir, "figures", f)):
                 md += [f"![{cap}]({name}/figures/{f})", ""]
@@ -114,6 +118,10 @@ def main():
             tag = "th" if cells and cells[0] == "claim" else "td"
             h.append("<tr>" + "".join(f"<{tag} class='{html.escape(c)}'>{html.escape(c)}</{tag}>" for c in cells) + "</tr>")
         h.append("</table>")
+        physics = os.path.join(a.out, name, "computed_torque", "report.md")
+        if os.path.exists(physics):
+            h.append("<p>With the physics servo (computed torque, lockstep; see docs/plant.md):</p>"
+                     f"<pre>{html.escape(open(physics).read())}</pre>")
         for f, cap in figs:
             if os.path.exists(os.path.join(a.out, name, "figures", f)):
                 h.append(f"<p>{html.escape(cap)}</p><img src='{name}/figures/{f}'>")
