@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# The computed-torque servo in the loop (docs/plant.md): plant + controller in lockstep, with the
+# URDF's efforts raised 1000x (with the shipped 300 N*m the case studies' commands need up to 41x
+# more, see servo_bench). Then the paper's claims hold with the physics servo as with the ideal
+# one, and (puma7_artificial: its first passage through the singularity) the peak position error
+# before t = 0.2 s is at most 1.5x the ideal run's; the summary
+# counts no torque saturation, no limit and no MuJoCo warning.
+# usage: lockstep_servo_test.sh SCENARIO PORT
+source "$(dirname "$0")/lib.sh"
+name=$1
+mkdir -p "$work/models" "$work/scenarios"
+sed 's/effort="\([0-9.]*\)"/effort="\1000"/g' "$SRC/models/puma7.urdf" > "$work/models/puma7.urdf"
+grep -q 'effort="300000"' "$work/models/puma7.urdf" || fail "efforts not raised"
+cp "$SRC/scenarios/$name.yaml" "$work/scenarios/"
+scenario=$work/scenarios/$name.yaml
+"$SRC/scripts/run" "$scenario" --mode lockstep --servo computed_torque --lcm-url "$(url_for "$2")" \
+  --out "$work/run" --no-render --quiet
+"$BUILD/controller/augtask-offline" --scenario "$SRC/scenarios/$name.yaml" --csv "$work/ideal.csv" --quiet
+"$BUILD/common/augtask-report" --scenario "$scenario" --csv "$work/run/run.csv" ||
+  fail "a claim fails with the computed-torque servo"
+$PY - "$work/ideal.csv" "$work/run/run.csv" "$work/run/plant_summary.json" "$name" <<'PY'
+import csv, json, sys
+peak = lambda p: max(float(r["e_pos"]) for r in csv.DictReader(open(p)) if float(r["t"]) < 0.2)
+ideal, physics = peak(sys.argv[1]), peak(sys.argv[2])
+p = json.load(open(sys.argv[3]))
+print(f"first passage: computed torque {physics:.4g} m, ideal {ideal:.4g} m ({physics / ideal:.3f}x); "
+      f"saturated ticks {p['torque_saturated_ticks']}, warnings {p['mujoco_warnings']}")
+assert p["servo"] == "computed_torque", p["servo"]
+if sys.argv[4] == "puma7_artificial":
+    assert physics <= 1.5 * ideal, f"first-passage peak {physics} > 1.5 x {ideal}"
+assert p["torque_saturated_ticks"] == 0, p["torque_saturated_ticks"]
+assert p["mujoco_warnings"] == 0 and p["simulation_faulted"] == 0
+for r in ("position", "velocity", "acceleration", "jerk"):
+    assert p[f"limited_{r}"] == 0, (r, p[f"limited_{r}"])
+PY
