@@ -69,8 +69,8 @@ void Track(const Scenario& base, ServoMode mode, const Trajectory& cmd, const ch
   const std::vector<int> qpos = JointQposAddresses(model.get(), chain.joint_names(), s.urdf_path);
   std::vector<int> dof;
   for (int i = 0; i < n; ++i) {
-    dof.push_back(model->jnt_dofadr[mj_name2id(model.get(), mjOBJ_JOINT,
-                                               chain.joint_names()[i].c_str())]);
+    dof.push_back(
+        model->jnt_dofadr[mj_name2id(model.get(), mjOBJ_JOINT, chain.joint_names()[i].c_str())]);
     model->dof_armature[dof.back()] = s.armature;
   }
   JointServo servo(model.get(), data.get(),
@@ -157,7 +157,8 @@ int main(int argc, char** argv) {
     } else if (!std::strcmp(argv[i], "--armature") && i + 1 < argc) {
       armature = std::atof(argv[++i]);
     } else {
-      std::fprintf(stderr, "usage: servo_bench [--bandwidth HZ] [--substeps N] [--armature KGM2]\n");
+      std::fprintf(stderr,
+                   "usage: servo_bench [--bandwidth HZ] [--substeps N] [--armature KGM2]\n");
       return 2;
     }
   }

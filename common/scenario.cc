@@ -173,15 +173,14 @@ void ReadServoKeys(MapReader& plant, Scenario* s) {
   } else if (servo == "computed_torque") {
     s->servo = ServoMode::kComputedTorque;
   } else if (servo != "ideal") {
-    plant.Fail(plant.Key("servo"),
-               "must be ideal, pd or computed_torque (value '" + servo + "')");
+    plant.Fail(plant.Key("servo"), "must be ideal, pd or computed_torque (value '" + servo + "')");
   }
   s->servo_bandwidth = plant.Number("bandwidth", s->servo_bandwidth);
   Require(s->servo_bandwidth > 0.0 && s->servo_bandwidth <= 1000.0, plant, "bandwidth",
           "must be in (0, 1000] Hz", s->servo_bandwidth);
   const double substeps = plant.Number("substeps", s->servo_substeps);
-  Require(substeps >= 1 && substeps <= 100 && substeps == std::floor(substeps), plant,
-          "substeps", "must be a whole number in 1..100", substeps);
+  Require(substeps >= 1 && substeps <= 100 && substeps == std::floor(substeps), plant, "substeps",
+          "must be a whole number in 1..100", substeps);
   s->servo_substeps = static_cast<int>(substeps);
   const std::string keys[3] = {"velocity_limit", "acceleration_limit", "jerk_limit"};
   std::vector<double>* lists[3] = {&s->velocity_limit, &s->acceleration_limit, &s->jerk_limit};
@@ -189,8 +188,8 @@ void ReadServoKeys(MapReader& plant, Scenario* s) {
     if (!plant.Has(keys[k])) continue;
     *lists[k] = NumberOrList(plant, keys[k]);
     for (std::size_t i = 0; i < lists[k]->size(); ++i) {
-      Require((*lists[k])[i] > 0.0, plant, keys[k] + "[" + std::to_string(i) + "]",
-              "must be > 0", (*lists[k])[i]);
+      Require((*lists[k])[i] > 0.0, plant, keys[k] + "[" + std::to_string(i) + "]", "must be > 0",
+              (*lists[k])[i]);
     }
   }
 }

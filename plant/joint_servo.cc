@@ -55,8 +55,8 @@ JointServo::JointServo(mjModel* m, mjData* d, ServoConfig config)
       saturated_steps_(c_.qpos_adr.size(), 0),
       saturated_now_(c_.qpos_adr.size(), 0) {
   const std::size_t n = c_.qpos_adr.size();
-  if (c_.dof_adr.size() != n || c_.kp.size() != n || c_.kd.size() != n ||
-      c_.limits.size() != n || c_.effort.size() != n) {
+  if (c_.dof_adr.size() != n || c_.kp.size() != n || c_.kd.size() != n || c_.limits.size() != n ||
+      c_.effort.size() != n) {
     throw std::invalid_argument("JointServo: one address, gain, limit and effort per joint");
   }
   if (c_.substeps < 1) throw std::invalid_argument("JointServo: substeps must be >= 1");

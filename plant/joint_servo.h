@@ -1,9 +1,9 @@
 #pragma once
 
+#include <mujoco/mujoco.h>
+
 #include <cstdint>
 #include <vector>
-
-#include <mujoco/mujoco.h>
 
 #include "common/scenario.h"
 #include "plant/command_limiter.h"
@@ -120,7 +120,7 @@ class JointServo {
   CommandLimiter limiter_;
   double substep_;
   std::vector<double> target_q_, target_v_, target_a_, torque_, previous_v_;
-  std::vector<double> acc_, force_;        // size nv: desired acceleration, M·acc
+  std::vector<double> acc_, force_;              // size nv: desired acceleration, M·acc
   std::vector<double> saved_qpos_, saved_qvel_;  // the state at the start of the period
   std::vector<int64_t> saturated_steps_;
   std::vector<char> saturated_now_;

@@ -84,9 +84,10 @@ class PlantNode {
     holding_ = true;
     if (!fault_reported_) {
       fault_reported_ = true;
-      log_.Printf("augtask-plant: MuJoCo warning %d (info %d) at t = %.3f s: the simulation is "
-                  "unstable or overflowed (see docs/plant.md); holding for good at seq %" PRId64,
-                  servo_->fault_warning(), servo_->fault_info(), servo_->fault_time(), seq_);
+      log_.Printf(
+          "augtask-plant: MuJoCo warning %d (info %d) at t = %.3f s: the simulation is "
+          "unstable or overflowed (see docs/plant.md); holding for good at seq %" PRId64,
+          servo_->fault_warning(), servo_->fault_info(), servo_->fault_time(), seq_);
     }
   }
 
@@ -329,17 +330,18 @@ class PlantNode {
     std::string out;
     char item[160];
     const CommandLimiter& l = servo_->limiter();
-    std::snprintf(item, sizeof item,
-                  ", \"servo_bandwidth_hz\": %g, \"servo_substeps\": %d", s_.servo_bandwidth,
-                  s_.servo == ServoMode::kIdeal ? 1 : s_.servo_substeps);
+    std::snprintf(item, sizeof item, ", \"servo_bandwidth_hz\": %g, \"servo_substeps\": %d",
+                  s_.servo_bandwidth, s_.servo == ServoMode::kIdeal ? 1 : s_.servo_substeps);
     out += item;
     for (int r = 0; r < static_cast<int>(LimitReason::kCount); ++r) {
       std::snprintf(item, sizeof item, ", \"limited_%s\": %" PRId64,
                     ToString(static_cast<LimitReason>(r)), l.count(static_cast<LimitReason>(r)));
       out += item;
     }
-    std::snprintf(item, sizeof item, ", \"torque_saturated_ticks\": %" PRId64
-                  ", \"torque_saturated_ticks_per_joint\": [", servo_->saturated_steps_any());
+    std::snprintf(item, sizeof item,
+                  ", \"torque_saturated_ticks\": %" PRId64
+                  ", \"torque_saturated_ticks_per_joint\": [",
+                  servo_->saturated_steps_any());
     out += item;
     for (int i = 0; i < n_; ++i) {
       std::snprintf(item, sizeof item, "%s%" PRId64, i ? ", " : "", servo_->saturated_steps(i));

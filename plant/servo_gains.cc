@@ -1,13 +1,13 @@
 #include "plant/servo_gains.h"
 
+#include <urdf_parser/urdf_parser.h>
+
 #include <algorithm>
 #include <cmath>
 #include <random>
 #include <sstream>
 #include <stdexcept>
 #include <string>
-
-#include <urdf_parser/urdf_parser.h>
 
 namespace augtask {
 namespace {

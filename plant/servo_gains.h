@@ -1,9 +1,9 @@
 #pragma once
 
+#include <mujoco/mujoco.h>
+
 #include <string>
 #include <vector>
-
-#include <mujoco/mujoco.h>
 
 #include "common/scenario.h"
 #include "controller/kinematic_chain.h"

@@ -156,7 +156,8 @@ TEST(DriverLimitsLoadTest, LimitListsAreCheckedAgainstTheJoints) {
         << e.what();
   }
   try {
-    LoadScenario(ScenarioWithoutVelocity("zero", "  velocity_limit: 50\n  acceleration_limit: 0\n"));
+    LoadScenario(
+        ScenarioWithoutVelocity("zero", "  velocity_limit: 50\n  acceleration_limit: 0\n"));
     FAIL() << "no error";
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("key 'plant.acceleration_limit[0]': must be > 0"),
