@@ -52,8 +52,12 @@ target_link_libraries(message_auth_test PRIVATE augtask_comm augtask_common)
 augtask_test(seq_follower_test controller/seq_follower_test.cc)
 target_link_libraries(seq_follower_test PRIVATE augtask_controller_node)
 
-augtask_test(joint_servo_test plant/joint_servo_test.cc)
+augtask_test(joint_servo_test plant/joint_servo_test.cc plant/computed_torque_test.cc
+             plant/servo_gains_test.cc)
 target_link_libraries(joint_servo_test PRIVATE augtask_plant)
+
+augtask_test(command_limiter_test plant/command_limiter_test.cc)
+target_link_libraries(command_limiter_test PRIVATE augtask_plant)
 
 # The allocation test compiles the core with Eigen's EIGEN_RUNTIME_NO_MALLOC guard (every TU
 # that uses Eigen in this binary must agree on it), and links the malloc interposer.

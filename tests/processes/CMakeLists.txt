@@ -16,10 +16,17 @@ augtask_process_test(two_runs_isolated isolation_test.sh 7717 7718)
 augtask_process_test(bad_scenario_files bad_scenario_test.sh)
 augtask_process_test(own_robot_published_urdf own_robot_test.sh 7796)
 augtask_process_test(progress_line_says_the_last_second progress_line_test.sh 7945)
+# The computed-torque servo in the loop, efforts raised (tests/processes/lockstep_servo_test.sh).
+augtask_process_test(lockstep_servo_puma7_artificial lockstep_servo_test.sh puma7_artificial 7961)
+augtask_process_test(lockstep_servo_puma7_kinematic lockstep_servo_test.sh puma7_kinematic 7962)
 set_tests_properties(realtime_puma7_pd watchdog_controller_killed PROPERTIES RUN_SERIAL TRUE)
 if(NOT AUGTASK_SANITIZE)  # ASan replaces malloc itself
   augtask_process_test(rt_loops_allocate_nothing rt_alloc_test.sh 7719)
   augtask_process_test(rt_loops_allocate_nothing_with_auth rt_alloc_test.sh 7946 auth)
+  # The same with the computed-torque servo (its limiter, substeps, warnings check).
+  augtask_process_test(rt_loops_allocate_nothing_computed_torque rt_alloc_test.sh 7960
+                       computed_torque)
   set_tests_properties(rt_loops_allocate_nothing rt_loops_allocate_nothing_with_auth
+                       rt_loops_allocate_nothing_computed_torque
                        PROPERTIES RUN_SERIAL TRUE)
 endif()

@@ -6,20 +6,25 @@
 # plant's watchdog holds and resumes and both print through their loop logs. Between 1.5 s
 # (set-up, about 0.3 s here, long done) and 3.5 s (before the end of the 4 s run) the loop threads
 # must allocate nothing; that the trace saw the set-up's allocations shows it was counting.
-# usage: rt_alloc_test.sh PORT [auth]: with "auth", both run with a shared key, so that every
-# state and command is signed and verified on the loops (libsodium's crypto_auth).
+# usage: rt_alloc_test.sh PORT [auth] [SERVO]: with "auth", both run with a shared key, so that
+# every state and command is signed and verified on the loops (libsodium's crypto_auth); SERVO is
+# the plant's --servo (default: the scenario's).
 source "$(dirname "$0")/lib.sh"
-auth=()
-if [ "${2:-}" = auth ]; then
-  head -c 32 /dev/urandom > "$work/key"; chmod 600 "$work/key"
-  auth=(--auth-key "$work/key")
-fi
+auth=() servo_args=()
+for arg in "${@:2}"; do
+  if [ "$arg" = auth ]; then
+    head -c 32 /dev/urandom > "$work/key"; chmod 600 "$work/key"
+    auth=(--auth-key "$work/key")
+  else
+    servo_args=(--servo "$arg")
+  fi
+done
 scenario=$SRC/scenarios/puma7_kinematic.yaml
 url=$(url_for "$1")
 trace=$BUILD/tests/libaugtask_alloc_trace.so
 [ -f "$trace" ] || fail "$trace not built"
 LD_PRELOAD=$trace AUGTASK_ALLOC_TRACE=$work/plant_alloc.csv "$BUILD/plant/augtask-plant" \
-  --scenario "$scenario" --lcm-url "$url" --mode realtime --duration 4 \
+  --scenario "$scenario" --lcm-url "$url" --mode realtime --duration 4 "${servo_args[@]}" \
   --summary-json "$work/plant.json" "${auth[@]}" > "$work/plant.log" 2>&1 &
 plant=$!
 LD_PRELOAD=$trace AUGTASK_ALLOC_TRACE=$work/controller_alloc.csv \
