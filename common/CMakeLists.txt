@@ -2,13 +2,15 @@ set(AUGTASK_COMMON_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/scenario.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/run_record.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/paper_claims.cc
+  ${CMAKE_CURRENT_SOURCE_DIR}/output_file.cc
   CACHE INTERNAL "common sources")
 
 add_library(augtask_common ${AUGTASK_COMMON_SOURCES})
 target_link_libraries(augtask_common PUBLIC augtask_core yaml-cpp)
 
 # LCM transport, message checks and timing statistics shared by plant, controller and render.
-add_library(augtask_comm lcm_bus.cc messages.cc timing_stats.cc rt_setup.cc loop_log.cc)
+add_library(augtask_comm lcm_bus.cc messages.cc timing_stats.cc rt_setup.cc loop_log.cc
+  event_log.cc)
 find_package(Threads REQUIRED)
 target_link_libraries(augtask_comm PUBLIC augtask_lcmtypes PkgConfig::LCM Threads::Threads)
 

@@ -1,7 +1,5 @@
 #include "common/log_to_csv.h"
 
-#include <lcm/eventlog.h>
-
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -9,39 +7,27 @@
 #include <memory>
 #include <stdexcept>
 
+#include "common/event_log.h"
 #include "common/lcm_bus.h"
 #include "common/messages.h"
+#include "common/output_file.h"
 
 namespace augtask {
 
 LogContents ReadRunLog(const Scenario& s, const std::string& prefix, const std::string& log_path,
                        const std::string& states_csv, const std::string& commands_csv,
                        const std::string& plant_status_csv) {
-  std::unique_ptr<lcm_eventlog_t, void (*)(lcm_eventlog_t*)> log(
-      lcm_eventlog_create(log_path.c_str(), "r"), &lcm_eventlog_destroy);
-  if (!log) {
-    throw std::runtime_error(log_path + ": cannot open the LCM log: " + std::strerror(errno));
-  }
-  std::unique_ptr<FILE, int (*)(FILE*)> states_out(nullptr, &std::fclose);
-  if (!states_csv.empty()) {
-    states_out.reset(std::fopen(states_csv.c_str(), "w"));
-    if (!states_out) throw std::runtime_error(states_csv + ": cannot write: " + std::strerror(errno));
-  }
-
-  std::unique_ptr<FILE, int (*)(FILE*)> commands_out(nullptr, &std::fclose);
-  if (!commands_csv.empty()) {
-    commands_out.reset(std::fopen(commands_csv.c_str(), "w"));
-    if (!commands_out) {
-      throw std::runtime_error(commands_csv + ": cannot write: " + std::strerror(errno));
-    }
-  }
-  std::unique_ptr<FILE, int (*)(FILE*)> plant_out(nullptr, &std::fclose);
-  if (!plant_status_csv.empty()) {
-    plant_out.reset(std::fopen(plant_status_csv.c_str(), "w"));
-    if (!plant_out) {
-      throw std::runtime_error(plant_status_csv + ": cannot write: " + std::strerror(errno));
-    }
-    std::fprintf(plant_out.get(),
+  EventLogReader log(log_path);
+  // Outputs under temporary names, renamed only once the whole log has been read.
+  std::unique_ptr<OutputFile> states_file, commands_file, plant_file;
+  if (!states_csv.empty()) states_file = std::make_unique<OutputFile>(states_csv);
+  if (!commands_csv.empty()) commands_file = std::make_unique<OutputFile>(commands_csv);
+  if (!plant_status_csv.empty()) plant_file = std::make_unique<OutputFile>(plant_status_csv);
+  FILE* const states_out = states_file ? states_file->get() : nullptr;
+  FILE* const commands_out = commands_file ? commands_file->get() : nullptr;
+  FILE* const plant_out = plant_file ? plant_file->get() : nullptr;
+  if (plant_out) {
+    std::fprintf(plant_out,
                  "utime_wall,ticks,ticks_on_time,deadline_misses,skipped_cycles,"
                  "rejected_commands,holding\n");
   }
@@ -50,15 +36,15 @@ LogContents ReadRunLog(const Scenario& s, const std::string& prefix, const std::
   const int n = solver.num_joints();
   const int rows = solver.num_rows();
   if (states_out) {
-    std::fprintf(states_out.get(), "t,seq,holding");
-    for (int i = 0; i < n; ++i) std::fprintf(states_out.get(), ",q%d", i + 1);
-    for (int i = 0; i < n; ++i) std::fprintf(states_out.get(), ",v%d", i + 1);
-    std::fprintf(states_out.get(), ",utime_wall,session\n");
+    std::fprintf(states_out, "t,seq,holding");
+    for (int i = 0; i < n; ++i) std::fprintf(states_out, ",q%d", i + 1);
+    for (int i = 0; i < n; ++i) std::fprintf(states_out, ",v%d", i + 1);
+    std::fprintf(states_out, ",utime_wall,session\n");
   }
   if (commands_out) {
-    std::fprintf(commands_out.get(), "seq_answered,utime_wall,hold");
-    for (int i = 0; i < n; ++i) std::fprintf(commands_out.get(), ",q%d", i + 1);
-    std::fprintf(commands_out.get(), "\n");
+    std::fprintf(commands_out, "seq_answered,utime_wall,hold");
+    for (int i = 0; i < n; ++i) std::fprintf(commands_out, ",q%d", i + 1);
+    std::fprintf(commands_out, "\n");
   }
 
   LogContents out;
@@ -71,12 +57,13 @@ LogContents ReadRunLog(const Scenario& s, const std::string& prefix, const std::
   augtask_msgs::joint_command_t command{};
   augtask_msgs::plant_status_t plant{};
   int64_t last_session = 0;
-  while (lcm_eventlog_event_t* ev = lcm_eventlog_read_next_event(log.get())) {
-    std::unique_ptr<lcm_eventlog_event_t, void (*)(lcm_eventlog_event_t*)> guard(
-        ev, &lcm_eventlog_free_event);
-    const std::string channel(ev->channel, ev->channellen);
+  LogEvent event;
+  while (log.Next(&event)) {
+    const std::string& channel = event.channel;
+    const uint8_t* data = event.data.data();
+    const auto size = static_cast<uint32_t>(event.data.size());
     if (channel == ch.state) {
-      if (Decode(ev->data, ev->datalen, &state) != Reject::kNone || CheckState(state, n) != Reject::kNone) {
+      if (Decode(data, size, &state) != Reject::kNone || CheckState(state, n) != Reject::kNone) {
         ++out.undecodable;
         continue;
       }
@@ -86,15 +73,17 @@ LogContents ReadRunLog(const Scenario& s, const std::string& prefix, const std::
       for (int i = 0; i < n; ++i) q[i] = state.position[i];
       q_by_seq[{state.session_id, state.seq}] = q;
       if (states_out) {
-        std::fprintf(states_out.get(), "%.15g,%lld,%d", state.utime_sim * 1e-6,
+        std::fprintf(states_out, "%.15g,%lld,%d", state.utime_sim * 1e-6,
                      static_cast<long long>(state.seq), state.holding);
-        for (int i = 0; i < n; ++i) std::fprintf(states_out.get(), ",%.15g", state.position[i]);
-        for (int i = 0; i < n; ++i) std::fprintf(states_out.get(), ",%.15g", state.velocity[i]);
-        std::fprintf(states_out.get(), ",%lld,%lld\n", static_cast<long long>(state.utime_wall),
+        for (int i = 0; i < n; ++i) std::fprintf(states_out, ",%.15g", state.position[i]);
+        for (int i = 0; i < n; ++i) std::fprintf(states_out, ",%.15g", state.velocity[i]);
+        std::fprintf(states_out, ",%lld,%lld\n", static_cast<long long>(state.utime_wall),
                      static_cast<long long>(state.session_id));
       }
     } else if (channel == ch.controller_status) {
-      if (Decode(ev->data, ev->datalen, &status) != Reject::kNone || status.num_rows != rows) {
+      // (A negative seq would let the seq differences below overflow.)
+      if (Decode(data, size, &status) != Reject::kNone || status.num_rows != rows ||
+          status.seq_answered < 0) {
         ++out.undecodable;
         continue;
       }
@@ -102,27 +91,27 @@ LogContents ReadRunLog(const Scenario& s, const std::string& prefix, const std::
       statuses.push_back(status);
       session_of_seq[status.seq_answered] = last_session;
     } else if (channel == ch.command) {
-      if (Decode(ev->data, ev->datalen, &command) != Reject::kNone) {
+      if (Decode(data, size, &command) != Reject::kNone) {
         ++out.undecodable;
         continue;
       }
       ++out.commands;
       if (commands_out) {
-        std::fprintf(commands_out.get(), "%lld,%lld,%d", static_cast<long long>(command.seq_answered),
+        std::fprintf(commands_out, "%lld,%lld,%d", static_cast<long long>(command.seq_answered),
                      static_cast<long long>(command.utime_wall), command.hold);
         for (int i = 0; i < n && i < command.num_joints; ++i) {
-          std::fprintf(commands_out.get(), ",%.15g", command.position[i]);
+          std::fprintf(commands_out, ",%.15g", command.position[i]);
         }
-        std::fprintf(commands_out.get(), "\n");
+        std::fprintf(commands_out, "\n");
       }
     } else if (channel == ch.plant_status) {
-      if (Decode(ev->data, ev->datalen, &plant) != Reject::kNone) {
+      if (Decode(data, size, &plant) != Reject::kNone) {
         ++out.undecodable;
         continue;
       }
       ++out.plant_statuses;
       if (plant_out) {
-        std::fprintf(plant_out.get(), "%lld,%lld,%lld,%lld,%lld,%lld,%d\n",
+        std::fprintf(plant_out, "%lld,%lld,%lld,%lld,%lld,%lld,%d\n",
                      static_cast<long long>(plant.utime_wall), static_cast<long long>(plant.ticks),
                      static_cast<long long>(plant.ticks_on_time),
                      static_cast<long long>(plant.deadline_misses),
@@ -164,6 +153,10 @@ LogContents ReadRunLog(const Scenario& s, const std::string& prefix, const std::
     r.w = st.w;
     r.status = st.status;
     out.records.push_back(r);
+  }
+  // The whole log was read: the CSVs appear.
+  for (OutputFile* f : {states_file.get(), commands_file.get(), plant_file.get()}) {
+    if (f != nullptr) f->Commit();
   }
   return out;
 }

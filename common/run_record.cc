@@ -6,6 +6,8 @@
 #include <memory>
 #include <stdexcept>
 
+#include "common/output_file.h"
+
 namespace augtask {
 
 std::vector<std::string> RunCsvColumns(const Scenario& scenario) {
@@ -47,8 +49,8 @@ ErrorNorms CalcErrorNorms(const Scenario& scenario, const RunRecord& record) {
 
 void WriteRunCsv(const Scenario& scenario, const std::vector<RunRecord>& records,
                  const std::string& path) {
-  std::unique_ptr<FILE, int (*)(FILE*)> file(std::fopen(path.c_str(), "w"), &std::fclose);
-  if (!file) throw std::runtime_error(path + ": cannot write the CSV: " + std::strerror(errno));
+  // Written under a temporary name and renamed when complete: never a partial CSV.
+  OutputFile file(path);
   FILE* f = file.get();
   const std::vector<std::string> cols = RunCsvColumns(scenario);
   for (std::size_t i = 0; i < cols.size(); ++i) {
@@ -65,9 +67,7 @@ void WriteRunCsv(const Scenario& scenario, const std::vector<RunRecord>& records
     std::fprintf(f, ",%.15g,%.15g,%.15g,%.15g,%.15g,%.15g,%.15g,%d\n", n.position, n.orientation,
                  n.constraint, r.sigma_hat, r.sigma_exact, r.lambda, r.w, r.status);
   }
-  if (std::fflush(f) != 0 || std::ferror(f)) {
-    throw std::runtime_error(path + ": error while writing the CSV: " + std::strerror(errno));
-  }
+  file.Commit();
 }
 
 }  // namespace augtask

@@ -9,9 +9,10 @@ add_library(augtask_render
   video_writer.cc
   frame_output.cc
   render_messages.cc
+  log_scan.cc
   render_run.cc)
 target_link_libraries(augtask_render PUBLIC
-  augtask_common augtask_mujoco augtask_lcmtypes PkgConfig::OSMESA PkgConfig::LIBPNG)
+  augtask_common augtask_comm augtask_mujoco augtask_lcmtypes PkgConfig::OSMESA PkgConfig::LIBPNG)
 
 add_executable(augtask-render render_main.cc)
 target_link_libraries(augtask-render PRIVATE augtask_render CLI11::CLI11)

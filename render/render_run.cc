@@ -8,15 +8,16 @@
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
-#include <lcm/lcm-cpp.hpp>
 #include <stdexcept>
 #include <thread>
 #include <utility>
 #include <vector>
 
+#include "common/event_log.h"
 #include "common/scenario.h"
 #include "render/frame_clock.h"
 #include "render/frame_output.h"
+#include "render/log_scan.h"
 #include "render/render_messages.h"
 #include "render/scene_renderer.h"
 
@@ -96,78 +97,27 @@ struct RenderJob {
 
 // --- offline --------------------------------------------------------------------------------
 
-// Span of the valid states in a log, after checking it reads to the end.
-struct LogScan {
-  long states = 0;
-  int64_t first_utime = 0;
-  int64_t last_utime = 0;
-};
-
-LogScan ScanLog(const std::string& path, const std::string& state_channel, int num_joints) {
-  std::error_code ec;
-  if (!fs::is_regular_file(path, ec)) {
-    throw std::runtime_error("log '" + path + "' does not exist or is not a file");
-  }
-  const auto file_size = static_cast<long>(fs::file_size(path, ec));
-  lcm::LogFile log(path, "r");
-  if (!log.good()) throw std::runtime_error("log '" + path + "' cannot be opened");
-  LogScan scan;
-  long good_end = 0;
-  long events = 0;
-  std::vector<std::string> channels;
-  StateSample sample;
-  int64_t last = -1;
-  while (const lcm::LogEvent* event = log.readNextEvent()) {
-    ++events;
-    good_end = std::ftell(log.getFilePtr());
-    if (event->channel == state_channel) {
-      if (DecodeState(event->data, event->datalen, num_joints, &sample) &&
-          sample.utime_sim > last) {
-        if (scan.states == 0) scan.first_utime = sample.utime_sim;
-        scan.last_utime = last = sample.utime_sim;
-        ++scan.states;
-      }
-    } else if (channels.size() < 8 &&
-               std::find(channels.begin(), channels.end(), event->channel) == channels.end()) {
-      channels.push_back(event->channel);
-    }
-  }
-  // A clean log ends exactly after its last event; anything else is a cut-off or corrupt tail.
-  if (good_end != file_size) {
-    throw std::runtime_error(
-        "log '" + path + "' is truncated or corrupt: " + std::to_string(events) +
-        " events read up to byte " + std::to_string(good_end) + " of " + std::to_string(file_size));
-  }
-  if (scan.states == 0) {
-    std::string seen;
-    for (const std::string& c : channels) seen += (seen.empty() ? "" : ", ") + c;
-    throw std::runtime_error("log '" + path + "' has no valid joint_state_t (" +
-                             std::to_string(num_joints) + " joints) on channel '" + state_channel +
-                             "' (" + std::to_string(events) +
-                             " events; other channels: " + (seen.empty() ? "none" : seen) + ")");
-  }
-  return scan;
-}
-
 void RenderOffline(const std::string& path, const std::string& state_channel,
                    const std::string& status_channel, const LogScan& scan, RenderJob* job) {
   const int n = job->renderer.num_joints();
-  const long total = job->clock.CountSlots(scan.first_utime, scan.last_utime);
+  const long total = static_cast<long>(scan.slots);
   job->summary.frame_slots = total;
 
-  lcm::LogFile log(path, "r");
-  if (!log.good()) throw std::runtime_error("log '" + path + "' cannot be opened");
+  // ScanLog read and checked the whole log; read it again the same way.
+  EventLogReader log(path);
+  LogEvent event;
   StateSample previous;
   StateSample current;
   bool have_previous = false;
-  while (const lcm::LogEvent* event = log.readNextEvent()) {
-    if (event->channel == status_channel) {
-      job->OnStatus(event->data, event->datalen);
+  while (log.Next(&event)) {
+    const int size = static_cast<int>(event.data.size());
+    if (event.channel == status_channel) {
+      job->OnStatus(event.data.data(), size);
       continue;
     }
-    if (event->channel != state_channel) continue;
+    if (event.channel != state_channel) continue;
     // Every valid, newer state goes into the trail and advances the frame clock.
-    if (!DecodeState(event->data, event->datalen, n, &current) ||
+    if (!DecodeState(event.data.data(), size, n, &current) ||
         (have_previous && current.utime_sim <= previous.utime_sim)) {
       ++job->summary.states_rejected;
       continue;
@@ -332,7 +282,8 @@ RenderSummary RunRender(const RenderOptions& options) {
   // Check the whole log before creating any output.
   LogScan scan;
   if (!options.log_path.empty()) {
-    scan = ScanLog(options.log_path, state_channel, static_cast<int>(scenario.initial_q.size()));
+    scan = ScanLog(options.log_path, state_channel, static_cast<int>(scenario.initial_q.size()),
+                   options.fps);
   }
   RenderJob job(options, scenario);
   try {

@@ -41,8 +41,9 @@ struct RenderSummary {
 };
 
 /// Renders a run at a fixed frame rate of sim time, one code path for both sources:
-///  - offline (options.log_path set): reads every event of the LCM log with lcm::LogFile; slot
-///    k (sim time k/fps) is rendered from the latest state at or before k/fps, so the result
+///  - offline (options.log_path set): reads every event of the LCM log with EventLogReader (an
+///    untrusted file: ScanLog checks all of it before any frame is written); slot k (sim time
+///    k/fps) is rendered from the latest state at or before k/fps, so the result
 ///    depends on the log only, never on machine speed; nothing is dropped.
 ///  - live: subscribes to `<prefix>state` and `<prefix>controller_status` on the LCM URL,
 ///    drains the queue (handleTimeout(0)) and keeps the newest; when rendering falls behind,
@@ -51,9 +52,10 @@ struct RenderSummary {
 /// Frames go to `<out>/frames/frame_NNNNNN.png`, the video to `<out>/video.mp4` (FrameOutput:
 /// temporary names until the run succeeds).
 /// @throws std::runtime_error with a message naming the scenario, URDF, log, folder or URL at
-///   fault: unreadable or truncated log, a log without valid states, an unwritable output
-///   folder, a model MuJoCo rejects, no state within wait_timeout, ffmpeg failure. Partial
-///   output is deleted first.
+///   fault: unreadable, truncated or malformed log ("LOG: event N at byte B: PROBLEM"), a log
+///   without valid states, a span of states beyond 1 hour of sim time (the frame cap), an
+///   unwritable output folder, a model MuJoCo rejects, no state within wait_timeout, ffmpeg
+///   failure. Partial output is deleted first.
 RenderSummary RunRender(const RenderOptions& options);
 
 /// One-line summary: frames written, dropped, slots, states, video path.
