@@ -77,8 +77,9 @@ bool EventLogReader::Next(LogEvent* event) {
            std::to_string(last_number_) + ")");
   }
   if (utime < 0) FailAt("timestamp " + std::to_string(utime) + " us is negative");
-  if (utime < last_utime_) {
-    FailAt("timestamp " + std::to_string(utime) + " us goes backwards (previous " +
+  if (utime < last_utime_ - kMaxLogTimestampStepBack) {
+    FailAt("timestamp " + std::to_string(utime) + " us goes back more than " +
+           std::to_string(kMaxLogTimestampStepBack) + " us (previous " +
            std::to_string(last_utime_) + " us)");
   }
 

@@ -34,6 +34,10 @@ constexpr int kLogHeaderSize = 4 + 8 + 8 + 4 + 4;
 constexpr int kMaxLogChannelLength = 255;
 /// Largest message accepted: our messages are below 2 KiB.
 constexpr int kMaxLogDataLength = 1 << 20;
+/// Largest step back of the timestamp from one event to the next (µs). The timestamps are
+/// lcm-logger's receive times and step back by tens of µs in genuine logs (22 µs measured in
+/// the two_runs_isolated test); a forged jump back of more than a second is an error.
+constexpr int64_t kMaxLogTimestampStepBack = 1000000;
 
 /// Reads an LCM log file (lcm-logger's format: per event, all big-endian, the sync word
 /// 0xEDA1DA01, int64 event number, int64 timestamp µs, int32 channel length, int32 data
@@ -43,7 +47,7 @@ constexpr int kMaxLogDataLength = 1 << 20;
 /// is wrong; its channel length is not 1..kMaxLogChannelLength or its data length is not
 /// 0..kMaxLogDataLength; its channel holds a NUL or a byte that is not printable ASCII; the
 /// file ends inside it; its event number is negative or not greater than the previous one's;
-/// or its timestamp is negative or smaller than the previous one's.
+/// or its timestamp is negative or more than kMaxLogTimestampStepBack before the previous one's.
 /// Does not use liblcm (its eventlog reader computes calloc(datalen + 1), which overflows).
 class EventLogReader {
  public:

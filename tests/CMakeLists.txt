@@ -31,6 +31,9 @@ target_link_libraries(case_studies_test PRIVATE augtask_ideal_run)
 augtask_test(scenario_test common/scenario_test.cc)
 target_link_libraries(scenario_test PRIVATE augtask_common)
 
+augtask_test(event_log_test common/event_log_test.cc)
+target_link_libraries(event_log_test PRIVATE augtask_comm)
+
 augtask_test(loop_log_test common/loop_log_test.cc)
 target_link_libraries(loop_log_test PRIVATE augtask_comm)
 

@@ -14,3 +14,8 @@ augtask_fault_test(fault_bad_files bad_files_test.sh 7745)
 augtask_fault_test(fault_disk_full_or_read_only resources_test.sh 7746)
 augtask_fault_test(fault_process_stopped stall_test.sh 7747)
 augtask_fault_test(fault_late_answers late_link_test.sh 7748 7749)
+# Forged log files against every reader of a log: no LCM, no timing, so not serial.
+add_test(NAME fault_forged_logs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/forged_logs_test.sh)
+set_tests_properties(fault_forged_logs PROPERTIES
+  ENVIRONMENT "AUGTASK_SOURCE_DIR=${CMAKE_SOURCE_DIR};AUGTASK_BUILD=${CMAKE_BINARY_DIR}"
+  LABELS faults TIMEOUT 120)

@@ -40,6 +40,9 @@ def main():
     ev = events(blob)
     assert len(ev) >= 10, "the good log needs at least 10 events"
     k = 5  # the event that gets broken
+    if kind == "time_backwards":  # timestamps like lcm-logger's (wall time), not from 0
+        blob = b"".join(pack(n, u + 1797317885418293, c, d) for _, n, u, c, d in ev)
+        ev = events(blob)
     off, num, ut, ch, data = ev[k]
     end = ev[k + 1][0]
     head, tail = blob[:off], blob[end:]
@@ -67,10 +70,10 @@ def main():
                 (t,) = struct.unpack_from(">q", d, 8)
                 d = d[:8] + struct.pack(">q", t + 10**12) + d[16:]
                 if first_late is None:
-                    first_late = (i, o)
+                    first_late = (i, o, t + 10**12)
             parts.append(pack(n, u, c, d))
         open(out, "wb").write(b"".join(parts))
-        print(f"{first_late[0]} {first_late[1]} state sim time")
+        print(f"{first_late[0]} {first_late[1]} state sim time {first_late[2]} us is")
         return
     forged, problem = {
         "bad_sync": (pack(num, ut, ch, data, sync=0xDEADBEEF),
@@ -85,8 +88,8 @@ def main():
                                  "channel name has the non-printable byte 0x0A at position 2"),
         "number_backwards": (pack(ev[k - 2][1], ut, ch, data),
                              f"event number {ev[k - 2][1]} does not increase"),
-        "time_backwards": (pack(num, ev[k - 1][2] - 1, ch, data),
-                           f"timestamp {ev[k - 1][2] - 1} us goes backwards"),
+        "time_backwards": (pack(num, ev[k - 1][2] - 1000001, ch, data),
+                           f"timestamp {ev[k - 1][2] - 1000001} us goes back more than"),
     }[kind]
     open(out, "wb").write(head + forged + tail)
     print(f"{k} {off} {problem}")
