@@ -1,9 +1,9 @@
 // augtask-log2csv: converts a run's LCM log into the run CSV (and a states CSV).
+#include <CLI/CLI.hpp>
+#include <csignal>
 #include <cstdio>
 #include <exception>
 #include <string>
-
-#include <CLI/CLI.hpp>
 
 #include "common/log_to_csv.h"
 
@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   app.add_option("--plant-status-csv", plant_csv, "plant status CSV to write (optional)");
   app.add_option("--channel-prefix", prefix, "channel prefix of the run (default: the scenario's)");
   CLI11_PARSE(app, argc, argv);
+  std::signal(SIGPIPE, SIG_IGN);  // a closed stdout (| head) must not kill us
   try {
     const augtask::Scenario s = augtask::LoadScenario(scenario_path);
     const augtask::LogContents log = augtask::ReadRunLog(

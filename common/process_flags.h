@@ -1,15 +1,26 @@
 #pragma once
 
+#include <CLI/CLI.hpp>
+#include <csignal>
 #include <cstdio>
 #include <exception>
+#include <sstream>
 #include <string>
-
-#include <CLI/CLI.hpp>
 
 #include "common/rt_setup.h"
 #include "common/scenario.h"
 
 namespace augtask {
+
+/// Checks one flag's value; if !ok prints "NAME: error: FLAG VALUE: PROBLEM" and returns false.
+inline bool CheckFlag(const char* name, const char* flag, double value, bool ok,
+                      const std::string& problem) {
+  if (ok) return true;
+  std::ostringstream text;
+  text << value;
+  std::fprintf(stderr, "%s: error: %s %s: %s\n", name, flag, text.str().c_str(), problem.c_str());
+  return false;
+}
 
 /// Flags every loop process takes (plant, controller): scenario, LCM, duration, outputs and the
 /// real-time set-up. Register with Add(), then Load() the scenario after parsing.
@@ -19,6 +30,7 @@ struct ProcessFlags {
   bool forever = false, quiet = false, no_mlock = false, pm_qos = false;
   int rt_priority = 80;
   int cpu = -1;
+  CLI::Option* duration_option = nullptr;
 
   /// Registers the flags; `default_cpu` is this process's core (plant 0, controller 1).
   void Add(CLI::App& app, int default_cpu) {
@@ -26,28 +38,36 @@ struct ProcessFlags {
     app.add_option("--scenario", scenario_path, "scenario YAML file")->required();
     app.add_option("--lcm-url", url, "LCM URL (default: the scenario's)");
     app.add_option("--channel-prefix", prefix, "LCM channel prefix (default: the scenario's)");
-    app.add_option("--duration", duration, "seconds to run (default: the scenario's)");
+    duration_option = app.add_option("--duration", duration,
+                                     "seconds to run, (0, 86400] (default: the scenario's)");
     app.add_flag("--forever", forever, "run until Ctrl-C");
     app.add_option("--summary-json", summary_json, "write the final summary to this JSON file");
     app.add_option("--histograms", histograms_csv, "write the timing histograms (CSV) here");
-    app.add_option("--rt-priority", rt_priority, "SCHED_FIFO priority, 0 for none (default 80)");
-    app.add_option("--cpu", cpu,
-                   "CPU to pin to, -1 for none (default " + std::to_string(default_cpu) + ")");
+    app.add_option("--rt-priority", rt_priority,
+                   "SCHED_FIFO priority 1..99, 0 for none (default 80)")
+        ->check(CLI::Range(0, 99));
+    app.add_option(
+           "--cpu", cpu,
+           "CPU to pin to 0..1023, -1 for none (default " + std::to_string(default_cpu) + ")")
+        ->check(CLI::Range(-1, 1023));
     app.add_flag("--no-mlock", no_mlock, "do not lock memory");
     app.add_flag("--pm-qos", pm_qos,
                  "hold /dev/cpu_dma_latency at 0 (no deep idle states: faster wake-ups)");
     app.add_flag("--quiet", quiet, "print errors only");
   }
 
-  /// Loads the scenario; on error prints "NAME: error: ..." and returns false.
+  /// Loads the scenario and checks the flags against it; on error prints "NAME: error: ..."
+  /// and returns false.
   bool Load(const char* name, Scenario* s) const {
     try {
       *s = LoadScenario(scenario_path);
-      return true;
     } catch (const std::exception& e) {
       std::fprintf(stderr, "%s: error: %s\n", name, e.what());
       return false;
     }
+    return duration_option == nullptr || duration_option->count() == 0 ||
+           CheckFlag(name, "--duration", duration, duration > 0.0 && duration <= 86400.0,
+                     "must be in (0, 86400] s (one day)");
   }
 
   std::string Url(const Scenario& s) const { return url.empty() ? s.lcm_url : url; }
@@ -58,5 +78,20 @@ struct ProcessFlags {
   }
   RtSettings Rt() const { return {!no_mlock, rt_priority, cpu, pm_qos}; }
 };
+
+/// Parses the command line like CLI11_PARSE, but every bad flag exits 1 (CLI11's own codes
+/// differ per error); --help exits 0. Returns -1 to go on, else the exit code.
+inline int ParseFlags(CLI::App& app, int argc, char** argv) {
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 1;
+  }
+  return -1;
+}
+
+/// A closed pipe on stdout (`augtask-controller | head -1`) must not kill the process: writes
+/// then fail with EPIPE instead of raising SIGPIPE.
+inline void IgnoreSigpipe() { std::signal(SIGPIPE, SIG_IGN); }
 
 }  // namespace augtask

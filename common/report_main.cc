@@ -1,9 +1,9 @@
 // augtask-report: checks the paper's claims (§4) on a run CSV and prints them as a table.
+#include <CLI/CLI.hpp>
+#include <csignal>
 #include <cstdio>
 #include <exception>
 #include <string>
-
-#include <CLI/CLI.hpp>
 
 #include "common/paper_claims.h"
 
@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   app.add_option("--scenario", scenario_path, "scenario YAML file of the run")->required();
   app.add_option("--csv", csv, "run CSV")->required();
   CLI11_PARSE(app, argc, argv);
+  std::signal(SIGPIPE, SIG_IGN);  // a closed stdout (| head) must not kill us
   try {
     const augtask::Scenario s = augtask::LoadScenario(scenario_path);
     const auto claims = augtask::CheckPaperClaims(s, augtask::ReadRunCsv(s, csv));

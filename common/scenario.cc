@@ -1,15 +1,16 @@
 #include "common/scenario.h"
 
 #include <sys/stat.h>
+#include <yaml-cpp/yaml.h>
 
+#include <cerrno>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <regex>
 #include <set>
 #include <sstream>
 #include <stdexcept>
-
-#include <yaml-cpp/yaml.h>
 
 namespace augtask {
 namespace {
@@ -79,28 +80,42 @@ class MapReader {
     if (!value.IsScalar()) Fail(key, "must be a number", value);
     const std::string text = value.as<std::string>();
     double number = 0.0;
-    std::size_t used = 0;
-    try {
-      number = std::stod(text, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used != text.size() || used == 0) {
-      static const std::regex kPi(R"(^\s*(-)?\s*(?:([0-9.]+)\s*\*\s*)?pi\s*(?:/\s*([0-9.]+))?\s*$)");
+    if (!ParseDecimal(text, &number)) {
+      static const std::regex kPi(
+          R"(^\s*(-)?\s*(?:([^*/\s]+)\s*\*\s*)?pi\s*(?:/\s*([^*/\s]+))?\s*$)");
       std::smatch m;
-      if (!std::regex_match(text, m, kPi)) Fail(key, "must be a number (or like -3*pi/8)", value);
-      number = M_PI;
-      if (m[2].matched) number *= std::stod(m[2].str());
-      if (m[3].matched) number /= std::stod(m[3].str());
-      if (m[1].matched) number = -number;
+      double a = 1.0, b = 1.0;
+      if (!std::regex_match(text, m, kPi) || (m[2].matched && !ParseDecimal(m[2].str(), &a)) ||
+          (m[3].matched && !ParseDecimal(m[3].str(), &b)) || b == 0.0) {
+        Fail(key, "'" + text + "' is not a number or a multiple of pi (must be a number such as " +
+                      "0.25 or -3*pi/8)");
+      }
+      number = (m[1].matched ? -M_PI : M_PI) * a / b;
     }
     if (!std::isfinite(number)) Fail(key, "must be finite", value);
     return number;
   }
 
+  // A whole decimal number ("1e-3", " 2.5"); false for anything else ("", ".", "1x", "nan").
+  static bool ParseDecimal(const std::string& text, double* number) {
+    const char* begin = text.c_str();
+    char* end = nullptr;
+    errno = 0;
+    const double v = std::strtod(begin, &end);
+    if (end == begin || errno == ERANGE) return false;
+    while (*end == ' ' || *end == '\t') ++end;
+    if (*end != '\0' || !std::isfinite(v)) return false;
+    *number = v;
+    return true;
+  }
+
   // Every key present must have been read.
   void CheckNoUnknownKeys() const {
     for (const auto& entry : node_) {
+      if (!entry.first.IsScalar()) {
+        Fail(path_.empty() ? "(top level)" : path_,
+             "has a key that is not a plain name (a complex YAML key)", entry.first);
+      }
       const std::string key = entry.first.as<std::string>();
       if (!used_.count(key)) Fail(Key(key), "unknown key", entry.second);
     }
@@ -114,6 +129,22 @@ class MapReader {
   std::string path_;
   std::set<std::string> used_;
 };
+
+// Bounds of the scenario's numbers (docs/hostile-input-files.md has the table).
+constexpr double kMinPeriod = 1e-4;            // s (10 kHz)
+constexpr double kMaxPeriod = 0.1;             // s (10 Hz)
+constexpr double kMaxDuration = 86400.0;       // s (one day)
+constexpr double kMaxWatchdog = 1.0;           // s
+constexpr double kMaxLockstepTimeout = 600.0;  // s
+constexpr double kMinLockstepTimeout = 0.01;   // s
+constexpr double kMaxThreshold = 1.0;          // epsilon, lambda_max
+constexpr double kMaxKp = 1e5;                 // N·m/rad (N/m)
+constexpr double kMaxKd = 1e4;                 // N·m·s/rad (N·s/m)
+constexpr double kMaxArmature = 100.0;         // kg·m² (kg)
+constexpr double kMaxReferenceSpeed = 10.0;    // m/s or rad/s
+constexpr double kMaxReferenceOffset = 10.0;   // m or rad
+constexpr double kMaxCameraDistance = 1000.0;  // m
+constexpr std::size_t kMaxChannelPrefix = 46;  // LCM's 63-byte channel limit − "controller_status"
 
 std::string DirName(const std::string& path) {
   const std::size_t slash = path.find_last_of('/');
@@ -137,11 +168,16 @@ TrajectorySpec ReadReference(MapReader map) {
   } else if (type == "line") {
     spec.type = TrajectoryType::kLine;
     spec.velocity = map.Number("velocity");
+    Require(std::abs(spec.velocity) <= kMaxReferenceSpeed, map, "velocity",
+            "must be in [-10, 10] m/s or rad/s", spec.velocity);
   } else if (type == "triangle") {
     spec.type = TrajectoryType::kTriangle;
     spec.amplitude = map.Number("amplitude");
+    Require(std::abs(spec.amplitude) <= kMaxReferenceOffset, map, "amplitude",
+            "must be in [-10, 10] m or rad", spec.amplitude);
     spec.period = map.Number("period");
-    Require(spec.period > 0.0, map, "period", "must be > 0", spec.period);
+    Require(spec.period > 0.0 && spec.period <= kMaxDuration, map, "period",
+            "must be in (0, 86400] s", spec.period);
   } else {
     map.Fail(map.Key("type"), "must be one of constant, line, triangle (value '" + type + "')");
   }
@@ -152,6 +188,8 @@ TrajectorySpec ReadReference(MapReader map) {
     } else {
       spec.start_at_initial = false;
       spec.start = map.ParseNumber(start, map.Key("start"));
+      Require(std::abs(spec.start) <= kMaxReferenceOffset, map, "start",
+              "must be in [-10, 10] m or rad, or 'initial'", spec.start);
     }
   }
   map.CheckNoUnknownKeys();
@@ -159,6 +197,8 @@ TrajectorySpec ReadReference(MapReader map) {
 }
 
 }  // namespace
+
+Scenario ReadScenarioFile(const std::string& path);
 
 long Scenario::num_ticks() const { return std::lround(duration / solver.period); }
 
@@ -180,6 +220,15 @@ const char* ToString(TimingMode mode) {
 const char* ToString(ServoMode mode) { return mode == ServoMode::kIdeal ? "ideal" : "pd"; }
 
 Scenario LoadScenario(const std::string& path) {
+  // Every check above names its key; a yaml-cpp exception that escapes them still names the file.
+  try {
+    return ReadScenarioFile(path);
+  } catch (const YAML::Exception& e) {
+    throw std::runtime_error(path + ": cannot read the scenario: " + e.what());
+  }
+}
+
+Scenario ReadScenarioFile(const std::string& path) {
   struct stat info {};
   if (stat(path.c_str(), &info) != 0) throw std::runtime_error(path + ": no such scenario file");
   if (S_ISDIR(info.st_mode)) throw std::runtime_error(path + ": is a directory, not a scenario file");
@@ -249,15 +298,19 @@ Scenario LoadScenario(const std::string& path) {
   s.solver.schedule.epsilon = solver.Number("epsilon");
   Require(s.solver.schedule.epsilon > 0.0, solver, "epsilon", "must be > 0",
           s.solver.schedule.epsilon);
+  Require(s.solver.schedule.epsilon <= kMaxThreshold, solver, "epsilon", "must be <= 1",
+          s.solver.schedule.epsilon);
   s.solver.schedule.lambda_max = solver.Number("lambda_max");
   Require(s.solver.schedule.lambda_max >= 0.0, solver, "lambda_max", "must be >= 0",
+          s.solver.schedule.lambda_max);
+  Require(s.solver.schedule.lambda_max <= kMaxThreshold, solver, "lambda_max", "must be <= 1",
           s.solver.schedule.lambda_max);
   s.solver.schedule.w_min = solver.Number("w_min");
   Require(s.solver.schedule.w_min > 0.0 && s.solver.schedule.w_min <= 1.0, solver, "w_min",
           "must be in (0, 1]", s.solver.schedule.w_min);
   s.solver.period = solver.Number("period", 0.001);
-  Require(s.solver.period > 0.0 && s.solver.period <= 0.1, solver, "period",
-          "must be in (0, 0.1] s", s.solver.period);
+  Require(s.solver.period >= kMinPeriod && s.solver.period <= kMaxPeriod, solver, "period",
+          "must be in [0.0001, 0.1] s (0.1 to 100 ms)", s.solver.period);
   const double gain = solver.Number("gain");
   Require(gain >= 0.0 && gain * s.solver.period < 1.0, solver, "gain",
           "must satisfy 0 <= gain * period < 1", gain);
@@ -275,8 +328,8 @@ Scenario LoadScenario(const std::string& path) {
   solver.CheckNoUnknownKeys();
 
   s.duration = top.Number("duration");
-  Require(s.duration > 0.0 && s.duration <= 3600.0, top, "duration", "must be in (0, 3600] s",
-          s.duration);
+  Require(s.duration > 0.0 && s.duration <= kMaxDuration, top, "duration",
+          "must be in (0, 86400] s (one day)", s.duration);
 
   const std::string timing = top.String("timing", "lockstep");
   if (timing == "realtime") {
@@ -296,14 +349,23 @@ Scenario LoadScenario(const std::string& path) {
     }
     if (plant.Has("kp")) s.kp = plant.Numbers("kp");
     if (plant.Has("kd")) s.kd = plant.Numbers("kd");
+    for (std::size_t i = 0; i < s.kp.size(); ++i) {
+      Require(s.kp[i] >= 0.0 && s.kp[i] <= kMaxKp, plant, "kp[" + std::to_string(i) + "]",
+              "must be in [0, 1e5] N·m/rad", s.kp[i]);
+    }
+    for (std::size_t i = 0; i < s.kd.size(); ++i) {
+      Require(s.kd[i] >= 0.0 && s.kd[i] <= kMaxKd, plant, "kd[" + std::to_string(i) + "]",
+              "must be in [0, 1e4] N·m·s/rad", s.kd[i]);
+    }
     s.armature = plant.Number("armature", s.armature);
-    Require(s.armature >= 0.0, plant, "armature", "must be >= 0", s.armature);
+    Require(s.armature >= 0.0 && s.armature <= kMaxArmature, plant, "armature",
+            "must be in [0, 100] kg·m²", s.armature);
     s.watchdog = plant.Number("watchdog", s.watchdog);
-    Require(s.watchdog >= 2 * s.solver.period && s.watchdog <= 10.0, plant, "watchdog",
-            "must be in [2 periods, 10] s", s.watchdog);
+    Require(s.watchdog >= 2 * s.solver.period && s.watchdog <= kMaxWatchdog, plant, "watchdog",
+            "must be in [2 periods, 1] s", s.watchdog);
     s.lockstep_timeout = plant.Number("lockstep_timeout", s.lockstep_timeout);
-    Require(s.lockstep_timeout > 0.0 && s.lockstep_timeout <= 600.0, plant, "lockstep_timeout",
-            "must be in (0, 600] s", s.lockstep_timeout);
+    Require(s.lockstep_timeout >= kMinLockstepTimeout && s.lockstep_timeout <= kMaxLockstepTimeout,
+            plant, "lockstep_timeout", "must be in [0.01, 600] s", s.lockstep_timeout);
     plant.CheckNoUnknownKeys();
   }
 
@@ -311,6 +373,14 @@ Scenario LoadScenario(const std::string& path) {
     MapReader lcm = top.Map("lcm");
     s.lcm_url = lcm.String("url", s.lcm_url);
     s.channel_prefix = lcm.String("channel_prefix", s.channel_prefix);
+    if (s.lcm_url.empty()) lcm.Fail(lcm.Key("url"), "must not be empty");
+    bool printable = s.channel_prefix.size() <= kMaxChannelPrefix;
+    for (const char c : s.channel_prefix) printable = printable && c > ' ' && c < 0x7F;
+    if (!printable) {
+      lcm.Fail(lcm.Key("channel_prefix"),
+               "must be at most 46 printable characters without spaces (value '" +
+                   s.channel_prefix + "')");
+    }
     lcm.CheckNoUnknownKeys();
   }
 
@@ -320,11 +390,20 @@ Scenario LoadScenario(const std::string& path) {
       MapReader camera = render.Map("camera");
       const std::vector<double> lookat = camera.Numbers("lookat");
       if (lookat.size() != 3) camera.Fail(camera.Key("lookat"), "must have 3 entries");
-      for (int i = 0; i < 3; ++i) s.camera.lookat[i] = lookat[i];
+      for (int i = 0; i < 3; ++i) {
+        Require(std::abs(lookat[i]) <= kMaxCameraDistance, camera,
+                "lookat[" + std::to_string(i) + "]", "must be in [-1000, 1000] m", lookat[i]);
+        s.camera.lookat[i] = lookat[i];
+      }
       s.camera.distance = camera.Number("distance");
-      Require(s.camera.distance > 0.0, camera, "distance", "must be > 0", s.camera.distance);
+      Require(s.camera.distance > 0.0 && s.camera.distance <= kMaxCameraDistance, camera,
+              "distance", "must be in (0, 1000] m", s.camera.distance);
       s.camera.azimuth = camera.Number("azimuth");
+      Require(std::abs(s.camera.azimuth) <= 360.0, camera, "azimuth", "must be in [-360, 360] deg",
+              s.camera.azimuth);
       s.camera.elevation = camera.Number("elevation");
+      Require(std::abs(s.camera.elevation) <= 90.0, camera, "elevation", "must be in [-90, 90] deg",
+              s.camera.elevation);
       s.camera.set = true;
       camera.CheckNoUnknownKeys();
     }

@@ -13,7 +13,8 @@ int main(int argc, char** argv) {
   f.Add(app, /*default_cpu=*/1);
   std::string csv;
   app.add_option("--csv", csv, "write the run CSV of this controller's ticks here at exit");
-  CLI11_PARSE(app, argc, argv);
+  augtask::IgnoreSigpipe();
+  if (const int code = augtask::ParseFlags(app, argc, argv); code >= 0) return code;
 
   augtask::Scenario s;
   if (!f.Load("augtask-controller", &s)) return 1;

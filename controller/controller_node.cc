@@ -19,7 +19,11 @@ namespace augtask {
 namespace {
 
 std::atomic<bool> g_stop{false};
-void OnSignal(int) { g_stop = true; }
+std::atomic<int> g_signal{0};  // the signal that stopped the run (exit 128 + it)
+void OnSignal(int signal_number) {
+  g_signal = signal_number;
+  g_stop = true;
+}
 
 class ControllerNode {
  public:
@@ -99,7 +103,9 @@ class ControllerNode {
     }
     log_.Flush();
     PrintSummary();
-    return 0;
+    // Interrupted before the end of a finite run: 130 (SIGINT) or 143 (SIGTERM), as a shell;
+    // with --forever a signal is the normal end.
+    return g_stop && !done_ && o_.duration > 0 ? 128 + g_signal : 0;
   }
 
  private:

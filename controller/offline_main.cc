@@ -1,9 +1,9 @@
 // augtask-offline: the ideal kinematic run of a scenario (no plant, no network) to CSV.
+#include <CLI/CLI.hpp>
+#include <csignal>
 #include <cstdio>
 #include <exception>
 #include <string>
-
-#include <CLI/CLI.hpp>
 
 #include "controller/ideal_run.h"
 
@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   app.add_option("--csv", csv_path, "output CSV file (default: <scenario name>_ideal.csv)");
   app.add_flag("--quiet", quiet, "no progress lines");
   CLI11_PARSE(app, argc, argv);
+  std::signal(SIGPIPE, SIG_IGN);  // a closed stdout (| head) must not kill us
 
   try {
     const augtask::Scenario scenario = augtask::LoadScenario(scenario_path);

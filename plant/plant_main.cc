@@ -1,8 +1,18 @@
 // augtask-plant: the MuJoCo 2.2 simulation of the arm, clock master of the 1 kHz loop.
 #include <CLI/CLI.hpp>
+#include <cstdio>
+#include <string>
 
 #include "common/process_flags.h"
 #include "plant/plant_node.h"
+
+namespace {
+std::string FormatSeconds(double seconds) {
+  char text[32];
+  std::snprintf(text, sizeof(text), "%g s", seconds);
+  return text;
+}
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -17,12 +27,26 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"realtime", "lockstep"}));
   app.add_option("--servo", servo, "joint servo: ideal or pd (default: the scenario's)")
       ->check(CLI::IsMember({"ideal", "pd"}));
-  app.add_option("--watchdog", watchdog, "seconds of plant time (periods) without a valid command before holding");
-  app.add_option("--lockstep-timeout", timeout, "seconds to wait for each command (lockstep)");
-  CLI11_PARSE(app, argc, argv);
+  auto* watchdog_flag = app.add_option(
+      "--watchdog", watchdog,
+      "seconds of plant time (periods) without a valid command before holding, 2 periods..1 s");
+  auto* timeout_flag = app.add_option("--lockstep-timeout", timeout,
+                                      "seconds to wait for each command (lockstep), 0.01..600");
+  augtask::IgnoreSigpipe();
+  if (const int code = augtask::ParseFlags(app, argc, argv); code >= 0) return code;
 
   augtask::Scenario s;
   if (!f.Load("augtask-plant", &s)) return 1;
+  const double period = s.solver.period;
+  if ((watchdog_flag->count() > 0 &&
+       !augtask::CheckFlag("augtask-plant", "--watchdog", watchdog,
+                           watchdog >= 2 * period && watchdog <= 1.0,
+                           "must be in [2 periods (" + FormatSeconds(2 * period) + "), 1] s")) ||
+      (timeout_flag->count() > 0 &&
+       !augtask::CheckFlag("augtask-plant", "--lockstep-timeout", timeout,
+                           timeout >= 0.01 && timeout <= 600.0, "must be in [0.01, 600] s"))) {
+    return 1;
+  }
   if (!servo.empty()) s.servo = servo == "pd" ? augtask::ServoMode::kPd : augtask::ServoMode::kIdeal;
   augtask::PlantOptions o;
   o.timing = mode.empty() ? s.timing

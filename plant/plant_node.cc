@@ -24,7 +24,11 @@ namespace augtask {
 namespace {
 
 std::atomic<bool> g_stop{false};
-void OnSignal(int) { g_stop = true; }
+std::atomic<int> g_signal{0};  // the signal that stopped the run (exit 128 + it)
+void OnSignal(int signal_number) {
+  g_signal = signal_number;
+  g_stop = true;
+}
 
 // Commands further than this beyond a joint limit are garbage and rejected; closer ones are
 // clamped to the limit.
@@ -103,6 +107,7 @@ class PlantNode {
       if (seq_ >= last_seq && o_.timing == TimingMode::kRealtime) break;
       if (o_.timing == TimingMode::kLockstep) {
         if (!WaitForAnswer(seq_ == 0 ? 10 * o_.lockstep_timeout : o_.lockstep_timeout)) {
+          if (g_stop) break;  // interrupted, not a timeout
           std::fprintf(stderr,
                        "augtask-plant: lockstep timeout: no command answering state %" PRId64
                        " within %.1f s (is augtask-controller running on %s, prefix %s?)\n",
@@ -135,6 +140,8 @@ class PlantNode {
         PublishStatus();
       }
     }
+    // Interrupted before the end of a finite run: 130 (SIGINT) or 143 (SIGTERM), as a shell.
+    if (g_stop && code == 0 && o_.duration > 0 && seq_ < last_seq) code = 128 + g_signal;
     PublishStatus();
     log_.Flush();
     PrintSummary(code);

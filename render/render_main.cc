@@ -5,6 +5,7 @@
 #include <exception>
 #include <string>
 
+#include "common/process_flags.h"
 #include "render/render_run.h"
 
 int main(int argc, char** argv) {
@@ -28,16 +29,21 @@ int main(int argc, char** argv) {
                                "would cost ~2.4x in llvmpipe and drop frames)")
                     ->check(CLI::Range(0, 16));
   app.add_flag("--video", o.video, "also encode <out>/video.mp4 with ffmpeg (H.264 or MPEG-4)");
-  app.add_option("--until", o.until, "live: stop at this sim time (s; default: scenario duration)");
+  app.add_option("--until", o.until,
+                 "live: stop at this sim time (s, 0..86400; default: scenario duration)")
+      ->check(CLI::Range(0.0, 86400.0));
   app.add_option("--idle-timeout", o.idle_timeout,
-                 "live: stop after this many wall seconds without a state");
+                 "live: stop after this many wall seconds without a state (0.01..3600)")
+      ->check(CLI::Range(0.01, 3600.0));
   app.add_option("--wait-timeout", o.wait_timeout,
-                 "live: fail if no state arrives within this many wall seconds");
+                 "live: fail if no state arrives within this many wall seconds (0.01..3600)")
+      ->check(CLI::Range(0.01, 3600.0));
   app.add_option("--render-delay-ms", o.render_delay_ms,
                  "debug: sleep this long after each frame (makes live mode drop frames)")
       ->check(CLI::Range(0, 10000));
   app.add_flag("--quiet", o.quiet, "no progress lines");
-  CLI11_PARSE(app, argc, argv);
+  augtask::IgnoreSigpipe();
+  if (const int code = augtask::ParseFlags(app, argc, argv); code >= 0) return code;
   o.channel_prefix_set = prefix->count() > 0;
   if (msaa->count() == 0) o.msaa = o.log_path.empty() ? 0 : 4;  // live: speed over smooth edges
 

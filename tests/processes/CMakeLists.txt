@@ -14,6 +14,7 @@ augtask_process_test(realtime_puma7_pd realtime_test.sh 7715)
 augtask_process_test(watchdog_controller_killed watchdog_test.sh 7716)
 augtask_process_test(two_runs_isolated isolation_test.sh 7717 7718)
 augtask_process_test(bad_scenario_files bad_scenario_test.sh)
+augtask_process_test(signals_sigpipe_sigint signals_test.sh 7920)
 set_tests_properties(realtime_puma7_pd watchdog_controller_killed PROPERTIES RUN_SERIAL TRUE)
 if(NOT AUGTASK_SANITIZE)  # ASan replaces malloc itself
   augtask_process_test(rt_loops_allocate_nothing rt_alloc_test.sh 7719)
