@@ -1,9 +1,10 @@
 // augtask-log2csv: converts a run's LCM log into the run CSV (and a states CSV).
-#include <CLI/CLI.hpp>
 #include <csignal>
 #include <cstdio>
 #include <exception>
 #include <string>
+
+#include <CLI/CLI.hpp>
 
 #include "common/log_to_csv.h"
 

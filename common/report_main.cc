@@ -1,9 +1,10 @@
 // augtask-report: checks the paper's claims (§4) on a run CSV and prints them as a table.
-#include <CLI/CLI.hpp>
 #include <csignal>
 #include <cstdio>
 #include <exception>
 #include <string>
+
+#include <CLI/CLI.hpp>
 
 #include "common/paper_claims.h"
 

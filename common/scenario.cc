@@ -1,7 +1,6 @@
 #include "common/scenario.h"
 
 #include <sys/stat.h>
-#include <yaml-cpp/yaml.h>
 
 #include <cerrno>
 #include <cmath>
@@ -11,6 +10,8 @@
 #include <set>
 #include <sstream>
 #include <stdexcept>
+
+#include <yaml-cpp/yaml.h>
 
 namespace augtask {
 namespace {

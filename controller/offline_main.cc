@@ -1,9 +1,10 @@
 // augtask-offline: the ideal kinematic run of a scenario (no plant, no network) to CSV.
-#include <CLI/CLI.hpp>
 #include <csignal>
 #include <cstdio>
 #include <exception>
 #include <string>
+
+#include <CLI/CLI.hpp>
 
 #include "controller/ideal_run.h"
 
