@@ -413,7 +413,15 @@ Scenario ReadScenarioFile(const std::string& path) {
   top.CheckNoUnknownKeys();
 
   // Cross-checks against the robot.
-  const AugmentedTaskSolver solver_check = MakeSolver(s);
+  const AugmentedTaskSolver solver_check = [&] {
+    try {
+      return MakeSolver(s);
+    } catch (const std::runtime_error& e) {
+      // The URDF's own errors name the URDF: say which scenario and key led there.
+      if (std::string(e.what()).rfind(path + ":", 0) == 0) throw;
+      throw std::runtime_error(path + ": key 'robot': " + e.what());
+    }
+  }();
   const int n = solver_check.num_joints();
   if (static_cast<int>(s.initial_q.size()) != n) {
     top.Fail("initial_q", "has " + std::to_string(s.initial_q.size()) + " entries but " +
