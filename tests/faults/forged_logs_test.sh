@@ -53,3 +53,15 @@ grep -qF "beyond the cap of 3600 s of sim time (108000 frames)" <<< "$last_err" 
 mkdir "$work/gap_csv"
 log2csv "$work/gap.lcm" "$work/gap_csv" > /dev/null || fail "log2csv rejected the gap log"
 echo "ok: the 10^12 us gap refused by render in $elapsed_ms ms, converted by log2csv"
+# A log that is missing or a directory: exit 1, the message names it, no output.
+mkdir "$work/a_directory.lcm"
+for bad in "$work/none.lcm" "$work/a_directory.lcm"; do
+  for reader in log2csv render; do
+    out=$work/out_${reader}_$(basename "$bad"); mkdir "$out"; status=0
+    err=$("$reader" "$bad" "$out" 2>&1 > /dev/null) || status=$?
+    [ "$status" -eq 1 ] || fail "$reader $bad: exit $status, not 1: $err"
+    grep -qF -- "$bad" <<< "$err" || fail "$reader $bad: message does not name it: $err"
+    [ -z "$(ls -A "$out")" ] || fail "$reader $bad: partial output: $(ls -A "$out")"
+    echo "ok ($reader, $(basename "$bad")): $err"
+  done
+done
