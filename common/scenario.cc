@@ -31,7 +31,7 @@ class MapReader {
     if (value.IsDefined() && !value.IsNull()) {
       YAML::Emitter out;
       out << YAML::Flow << value;
-      text = std::string(" (value '") + out.c_str() + "')";
+      text = std::string(" (value '") + Shorten(out.c_str()) + "')";
     }
     throw std::runtime_error(file_ + ": key '" + key + "': " + problem + text);
   }
@@ -86,15 +86,26 @@ class MapReader {
           R"(^\s*(-)?\s*(?:([^*/\s]+)\s*\*\s*)?pi\s*(?:/\s*([^*/\s]+))?\s*$)");
       std::smatch m;
       double a = 1.0, b = 1.0;
-      if (!std::regex_match(text, m, kPi) || (m[2].matched && !ParseDecimal(m[2].str(), &a)) ||
+      // (The length bound keeps std::regex's recursion shallow: a 100000-character scalar
+      // overflowed the stack.)
+      if (text.size() > 64 || !std::regex_match(text, m, kPi) ||
+          (m[2].matched && !ParseDecimal(m[2].str(), &a)) ||
           (m[3].matched && !ParseDecimal(m[3].str(), &b)) || b == 0.0) {
-        Fail(key, "'" + text + "' is not a number or a multiple of pi (must be a number such as " +
+        Fail(key, "'" + Shorten(text) +
+                      "' is not a number or a multiple of pi (must be a number such as " +
                       "0.25 or -3*pi/8)");
       }
       number = (m[1].matched ? -M_PI : M_PI) * a / b;
     }
     if (!std::isfinite(number)) Fail(key, "must be finite", value);
     return number;
+  }
+
+  // A value for a message: a long one is cut to 50 characters and its length.
+  static std::string Shorten(const std::string& text) {
+    return text.size() <= 60
+               ? text
+               : text.substr(0, 50) + "... (" + std::to_string(text.size()) + " characters)";
   }
 
   // A whole decimal number ("1e-3", " 2.5"); false for anything else ("", ".", "1x", "nan").
@@ -380,7 +391,7 @@ Scenario ReadScenarioFile(const std::string& path) {
     if (!printable) {
       lcm.Fail(lcm.Key("channel_prefix"),
                "must be at most 46 printable characters without spaces (value '" +
-                   s.channel_prefix + "')");
+                   MapReader::Shorten(s.channel_prefix) + "')");
     }
     lcm.CheckNoUnknownKeys();
   }

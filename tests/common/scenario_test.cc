@@ -105,10 +105,25 @@ TEST(ScenarioErrors, MissingUrdfNamesIt) {
 TEST(ScenarioErrors, BadPiExpressionNamesKeyAndValue) {
   const std::string path = Edited("pi", "initial_q: [0,", "initial_q: [\".*pi\",");
   ExpectError(path, {path, "key 'initial_q[0]': '.*pi' is not a number or a multiple of pi"});
-  for (const char* bad : {"\"2*pi/0\"", "\"1x\"", "\".\"", "\"pi*2\"", ".nan", "1e999"}) {
+  const std::string long_text = "\"" + std::string(100000, '1') + "*pi\"";
+  for (const char* bad :
+       {long_text.c_str(), "\"2*pi/0\"", "\"1x\"", "\".\"", "\"pi*2\"", ".nan", "1e999"}) {
     const std::string p =
         Edited("pi_bad", "initial_q: [0,", std::string("initial_q: [") + bad + ",");
     ExpectError(p, {p, "key 'initial_q[0]'", "is not a number or a multiple of pi"});
+  }
+}
+
+TEST(ScenarioErrors, HugeScalarGivesAShortMessage) {
+  const std::string path =
+      Edited("huge", "initial_q: [0,", "initial_q: [\"" + std::string(100000, '1') + "*pi\",");
+  try {
+    LoadScenario(path);
+    FAIL() << "no error";
+  } catch (const std::runtime_error& e) {
+    const std::string msg = e.what();
+    EXPECT_LT(msg.size(), 400u) << msg.substr(0, 400);
+    EXPECT_NE(msg.find("(100003 characters)"), std::string::npos) << msg.substr(0, 400);
   }
 }
 
