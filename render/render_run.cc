@@ -122,6 +122,10 @@ void RenderOffline(const std::string& path, const std::string& state_channel,
       ++job->summary.states_rejected;
       continue;
     }
+    // The frame cap was checked on the scan: a log that grew since must not bypass it.
+    if (current.utime_sim > scan.last_utime) {
+      log.Fail(event, "the log changed after it was checked (a state past the last one scanned)");
+    }
     job->NoteState(current);
     const FrameClock::Slots slots = job->clock.Advance(current.utime_sim);
     // Each due slot shows the latest state at or before its time.
