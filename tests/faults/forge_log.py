@@ -6,7 +6,7 @@ usage: forge_log.py KIND GOOD_LOG OUT
 Prints "N B PROBLEM": the event (counting from 0) and byte where the reader must stop and the
 start of what it must say (for the gap case: the state event that exceeds the frame cap).
 KIND: int32max, truncated, bad_sync, negative_data_length, negative_channel_length,
-channel_nul, channel_nonprintable, number_backwards, time_backwards, gap.
+channel_nul, channel_nonprintable, number_backwards, time_backwards, gap, huge_time.
 """
 import struct
 import sys
@@ -60,20 +60,23 @@ def main():
         open(out, "wb").write(blob[: last + HEADER.size + 3])
         print(f"{len(ev) - 1} {last} truncated: the file ends inside the channel name")
         return
-    if kind == "gap":
-        # Two valid states 10^12 µs apart: patch utime_sim (after the 8-byte fingerprint) of
+    if kind in ("gap", "huge_time"):
+        # gap: two valid states 10^12 µs apart; huge_time: a state at 2^62 µs (its frame slot
+        # arithmetic would overflow int64). Patch utime_sim (after the 8-byte fingerprint) of
         # every state from event k on.
+        shift = 10**12 if kind == "gap" else 2**62
         state_channel = next(c for _, _, _, c, _ in ev if c.endswith(b"state"))
         parts, first_late = [], None
         for i, (o, n, u, c, d) in enumerate(ev):
             if c == state_channel and i >= k:
                 (t,) = struct.unpack_from(">q", d, 8)
-                d = d[:8] + struct.pack(">q", t + 10**12) + d[16:]
+                d = d[:8] + struct.pack(">q", t + shift) + d[16:]
                 if first_late is None:
-                    first_late = (i, o, t + 10**12)
+                    first_late = (i, o, t + shift)
             parts.append(pack(n, u, c, d))
         open(out, "wb").write(b"".join(parts))
-        print(f"{first_late[0]} {first_late[1]} state sim time {first_late[2]} us is")
+        print(f"{first_late[0]} {first_late[1]} state sim time {first_late[2]} us is" +
+              (" beyond the renderer's range (0..10000000000000 us)" if kind == "huge_time" else ""))
         return
     forged, problem = {
         "bad_sync": (pack(num, ut, ch, data, sync=0xDEADBEEF),

@@ -50,6 +50,9 @@ elapsed_ms=$(( ($(date +%s%N) - start) / 1000000 ))
 grep -qF "beyond the cap of 3600 s of sim time (108000 frames)" <<< "$last_err" ||
   fail "render's gap message does not give the cap: $last_err"
 [ "$elapsed_ms" -lt 20000 ] || fail "render took $elapsed_ms ms to refuse the gap"
+# A state at 2^62 us: its frame slots would overflow int64; an error, not a wrapped count.
+read -r n b problem <<< "$($PY "$SRC/tests/faults/forge_log.py" huge_time "$good" "$work/huge.lcm")"
+check render huge_time "$work/huge.lcm" "$n" "$b" "$problem"
 mkdir "$work/gap_csv"
 log2csv "$work/gap.lcm" "$work/gap_csv" > /dev/null || fail "log2csv rejected the gap log"
 echo "ok: the 10^12 us gap refused by render in $elapsed_ms ms, converted by log2csv"
