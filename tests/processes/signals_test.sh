@@ -17,7 +17,7 @@ set +o pipefail
 controller --duration 1.5 | head -1 > /dev/null &
 sleep 0.5
 plant --duration 1.5 | head -1 > /dev/null; plant_rc=${PIPESTATUS[0]}
-wait %1; controller_rc=$?  # (the status of a background pipeline is its last command's: head)
+wait %1  # (a background pipeline's status is head's: the controller is checked below)
 set -o pipefail
 [ "$plant_rc" -eq 0 ] || fail "plant | head -1 exited $plant_rc (141: killed by SIGPIPE)"
 "$BUILD/controller/augtask-offline" --scenario "$scenario" --csv "$work/ideal.csv" | head -c1 > /dev/null ||
