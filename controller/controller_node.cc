@@ -23,7 +23,11 @@ namespace augtask {
 namespace {
 
 std::atomic<bool> g_stop{false};
-void OnSignal(int) { g_stop = true; }
+std::atomic<int> g_signal{0};  // the signal that stopped the run (exit 128 + it)
+void OnSignal(int signal_number) {
+  g_signal = signal_number;
+  g_stop = true;
+}
 
 // A random controller id, drawn once at start: positive, non-zero (0 means "none" on the wire).
 int64_t DrawControllerId() {
@@ -139,7 +143,10 @@ class ControllerNode {
                    other_controller_id_);
     }
     PrintSummary();
-    return other_controller_id_ != 0 ? 3 : 0;
+    if (other_controller_id_ != 0) return 3;
+    // Interrupted before the end of a finite run: 130 (SIGINT) or 143 (SIGTERM), as a shell;
+    // with --forever a signal is the normal end.
+    return g_stop && !done_ && o_.duration > 0 ? 128 + g_signal : 0;
   }
 
  private:

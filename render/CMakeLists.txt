@@ -11,9 +11,10 @@ add_library(augtask_render
   render_messages.cc
   offline_plan.cc
   parallel_render.cc
+  log_scan.cc
   render_run.cc)
 target_link_libraries(augtask_render PUBLIC
-  augtask_common augtask_mujoco augtask_lcmtypes PkgConfig::OSMESA PkgConfig::LIBPNG)
+  augtask_common augtask_comm augtask_mujoco augtask_lcmtypes PkgConfig::OSMESA PkgConfig::LIBPNG)
 
 add_executable(augtask-render render_main.cc)
 target_link_libraries(augtask-render PRIVATE augtask_render CLI11::CLI11)

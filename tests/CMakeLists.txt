@@ -40,6 +40,9 @@ target_link_libraries(scenario_reference_test PRIVATE augtask_common)
 augtask_test(urdf_for_mujoco_test common/urdf_for_mujoco_test.cc)
 target_link_libraries(urdf_for_mujoco_test PRIVATE augtask_mujoco augtask_core)
 
+augtask_test(event_log_test common/event_log_test.cc)
+target_link_libraries(event_log_test PRIVATE augtask_comm)
+
 augtask_test(loop_log_test common/loop_log_test.cc)
 target_link_libraries(loop_log_test PRIVATE augtask_comm)
 

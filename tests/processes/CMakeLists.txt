@@ -19,6 +19,7 @@ augtask_process_test(progress_line_says_the_last_second progress_line_test.sh 79
 # The computed-torque servo in the loop, efforts raised (tests/processes/lockstep_servo_test.sh).
 augtask_process_test(lockstep_servo_puma7_artificial lockstep_servo_test.sh puma7_artificial 7961)
 augtask_process_test(lockstep_servo_puma7_kinematic lockstep_servo_test.sh puma7_kinematic 7962)
+augtask_process_test(signals_sigpipe_sigint signals_test.sh 7920)
 set_tests_properties(realtime_puma7_pd watchdog_controller_killed PROPERTIES RUN_SERIAL TRUE)
 if(NOT AUGTASK_SANITIZE)  # ASan replaces malloc itself
   augtask_process_test(rt_loops_allocate_nothing rt_alloc_test.sh 7719)
