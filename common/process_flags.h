@@ -59,4 +59,20 @@ struct ProcessFlags {
   RtSettings Rt() const { return {!no_mlock, rt_priority, cpu, pm_qos}; }
 };
 
+/// Applies --solver-variant / --sigma-of (empty: keep the scenario's) to a loaded scenario; on
+/// a bad value prints "NAME: error: --flag: ..." and returns false.
+inline bool OverrideSolverVariant(const char* name, const std::string& variant,
+                                  const std::string& sigma_of, Scenario* s) {
+  try {
+    SetSolverVariant(variant.empty() ? ToString(s->solver.variant) : variant,
+                     sigma_of.empty() ? ToString(s->solver.sigma_of) : sigma_of, s);
+    MakeSolver(*s);  // a variant the task does not fit (task_priority without x_C) fails here
+    return true;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s: error: --solver-variant %s --sigma-of %s: %s\n", name,
+                 variant.c_str(), sigma_of.c_str(), e.what());
+    return false;
+  }
+}
+
 }  // namespace augtask

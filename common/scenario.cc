@@ -158,7 +158,46 @@ TrajectorySpec ReadReference(MapReader map) {
   return spec;
 }
 
+// solver.variant, solver.sigma_of (ablations, docs/claims.md) and the paper's rule w > λ.
+void ReadSolverVariant(MapReader& solver, Scenario* s) {
+  const std::string variant = solver.String("variant", "wdls");
+  const std::string sigma_of = solver.String("sigma_of", "J");
+  try {
+    SetSolverVariant(variant, sigma_of, s);
+  } catch (const std::invalid_argument& e) {
+    solver.Fail(
+        solver.Key(ParseSolverVariant(variant, &s->solver.variant) ? "sigma_of" : "variant"),
+        e.what());
+  }
+  // §3: "the region inside which the manipulator is treated as singular is established by λ;
+  // choosing a much too low value of w would unnecessarily enlarge the region where damping is
+  // active. Therefore, it is convenient to choose w > λ." w ≥ w_min and λ ≤ λ_max.
+  const ScheduleParams& p = s->solver.schedule;
+  if (!(p.w_min > p.lambda_max)) {
+    std::ostringstream text;
+    text << "w_min " << p.w_min << " <= lambda_max " << p.lambda_max
+         << ": the paper (§3) says \"it is convenient to choose w > lambda\" (a much too low w "
+            "would unnecessarily enlarge the region where damping is active); choose "
+            "w_min > lambda_max";
+    solver.Fail(solver.Key("w_min"), text.str());
+  }
+}
+
 }  // namespace
+
+void SetSolverVariant(const std::string& variant, const std::string& sigma_of, Scenario* s) {
+  SolverVariant v;
+  SigmaOf o;
+  if (!ParseSolverVariant(variant, &v)) {
+    throw std::invalid_argument("must be wdls, dls, task_priority or pinv (value '" + variant +
+                                "')");
+  }
+  if (!ParseSigmaOf(sigma_of, &o)) {
+    throw std::invalid_argument("must be J or WJ (value '" + sigma_of + "')");
+  }
+  s->solver.variant = v;
+  s->solver.sigma_of = o;
+}
 
 long Scenario::num_ticks() const { return std::lround(duration / solver.period); }
 
@@ -272,6 +311,7 @@ Scenario LoadScenario(const std::string& path) {
   Require(sweeps >= 1 && sweeps <= 10 && sweeps == std::floor(sweeps), solver, "estimator_sweeps",
           "must be a whole number in 1..10", sweeps);
   s.solver.estimator_sweeps = static_cast<int>(sweeps);
+  ReadSolverVariant(solver, &s);
   solver.CheckNoUnknownKeys();
 
   s.duration = top.Number("duration");

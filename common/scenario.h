@@ -76,6 +76,12 @@ struct Scenario {
 ///   URDF chain cannot be loaded or does not fit the task.
 Scenario LoadScenario(const std::string& path);
 
+/// Sets the solver variant and the matrix σ̂ estimates (scenario keys solver.variant and
+/// solver.sigma_of; the --solver-variant / --sigma-of flags of augtask-controller and
+/// augtask-offline override them), spelled as ToString(SolverVariant) and ToString(SigmaOf).
+/// @throws std::invalid_argument "must be ... (value 'V')" naming the accepted values.
+void SetSolverVariant(const std::string& variant, const std::string& sigma_of, Scenario* s);
+
 /// Builds the kinematic chain, task and solver the scenario describes.
 /// @throws std::runtime_error as LoadScenario.
 AugmentedTaskSolver MakeSolver(const Scenario& scenario);

@@ -4,6 +4,7 @@ set(AUGTASK_CORE_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/task.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/sigma_estimator.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/wdls.cc
+  ${CMAKE_CURRENT_SOURCE_DIR}/task_priority.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/reference.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/augmented_task_solver.cc
   CACHE INTERNAL "controller core sources")

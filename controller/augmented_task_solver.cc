@@ -1,8 +1,48 @@
 #include "controller/augmented_task_solver.h"
 
+#include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace augtask {
+
+const char* ToString(SolverVariant variant) {
+  switch (variant) {
+    case SolverVariant::kWdls:
+      return "wdls";
+    case SolverVariant::kDls:
+      return "dls";
+    case SolverVariant::kTaskPriority:
+      return "task_priority";
+    case SolverVariant::kPinv:
+      return "pinv";
+  }
+  return "?";
+}
+
+const char* ToString(SigmaOf sigma_of) { return sigma_of == SigmaOf::kJ ? "J" : "WJ"; }
+
+bool ParseSolverVariant(const std::string& text, SolverVariant* out) {
+  for (SolverVariant v : {SolverVariant::kWdls, SolverVariant::kDls, SolverVariant::kTaskPriority,
+                          SolverVariant::kPinv}) {
+    if (text == ToString(v)) {
+      *out = v;
+      return true;
+    }
+  }
+  return false;
+}
+
+bool ParseSigmaOf(const std::string& text, SigmaOf* out) {
+  if (text == "J") {
+    *out = SigmaOf::kJ;
+  } else if (text == "WJ") {
+    *out = SigmaOf::kWeightedJ;
+  } else {
+    return false;
+  }
+  return true;
+}
 
 AugmentedTaskSolver::AugmentedTaskSolver(KinematicChain chain, AugmentedTask task,
                                          SolverParams params)
@@ -35,7 +75,23 @@ AugmentedTaskSolver::AugmentedTaskSolver(KinematicChain chain, AugmentedTask tas
   }
   J_WE_.setZero(6, chain_.num_joints());
   J_.setZero(task_.num_rows(), chain_.num_joints());
+  J_weighted_.setZero(task_.num_rows(), chain_.num_joints());
   dx_.setZero(task_.num_rows());
+  if (params_.variant == SolverVariant::kTaskPriority) {
+    task_priority_.emplace(task_.constraint_mask(), chain_.num_joints());
+  }
+  // The step guard: 10 v_max δt, and the position limits widened by 0.05.
+  const int n = chain_.num_joints();
+  step_limit_.setZero(n);
+  lower_.setZero(n);
+  upper_.setZero(n);
+  for (int i = 0; i < n; ++i) {
+    const JointLimits& lim = chain_.limits(i);
+    step_limit_[i] = std::isfinite(lim.velocity) ? 10.0 * lim.velocity * params_.period
+                                                 : std::numeric_limits<double>::infinity();
+    lower_[i] = lim.lower - 0.05;
+    upper_[i] = lim.upper + 0.05;
+  }
 }
 
 TickResult AugmentedTaskSolver::MakeResult() const {
@@ -55,6 +111,7 @@ void AugmentedTaskSolver::Reset(const Eigen::Ref<const VectorQ>& q, bool set_ori
   if (set_orientation_origin) q_W0_ = q_WE;
   task_.CalcJacobian(J_WE_, &J_);
   estimator_.Reset(J_);
+  w_previous_ = 1.0;
   x0->resize(num_rows());
   task_.CalcValues(X_WE, q_WE, q_W0_, q, x0);
 }
@@ -82,15 +139,46 @@ TickStatus AugmentedTaskSolver::Tick(const Eigen::Ref<const VectorQ>& q,
 
   // Closed-loop task increment δx = ẋ_d δt + K e δt.
   dx_ = params_.period * (ref.rate + gain_.cwiseProduct(out->error));
+  if (params_.fault == SolverFault::kNoFeedback) dx_ = params_.period * ref.rate;
 
-  // σ̂ (warm-started, fixed work) and the schedules, eqs. (19)–(20).
-  out->sigma_hat = estimator_.Update(J_);
-  const Schedule schedule = CalcSchedule(out->sigma_hat, params_.schedule);
+  // σ̂ (warm-started, fixed work) of J, or of J̃ = W J with the last tick's w.
+  if (params_.fault == SolverFault::kFrozenSigma) {
+    out->sigma_hat = estimator_.sigma_min();
+  } else if (params_.sigma_of == SigmaOf::kWeightedJ) {
+    const VectorX& mask = task_.constraint_mask();
+    for (int r = 0; r < J_.rows(); ++r) {
+      J_weighted_.row(r) = (1.0 + mask[r] * (w_previous_ - 1.0)) * J_.row(r);
+    }
+    out->sigma_hat = estimator_.Update(J_weighted_);
+  } else {
+    out->sigma_hat = estimator_.Update(J_);
+  }
+
+  // The schedules, eqs. (19)–(20), as the variant (or a test's fault) uses them.
+  Schedule schedule = CalcSchedule(out->sigma_hat, params_.schedule);
+  const SolverVariant variant = params_.variant;
+  if (variant != SolverVariant::kWdls || params_.fault == SolverFault::kNoWeighting) {
+    schedule.w = 1.0;
+  }
+  if (variant == SolverVariant::kPinv || params_.fault == SolverFault::kNoDamping) {
+    schedule.lambda = 0.0;
+  }
+  if (params_.fault == SolverFault::kEq20WrongSign) schedule.w = 2.0 - schedule.w;
   out->lambda = schedule.lambda;
   out->w = schedule.w;
+  w_previous_ = schedule.w;
 
-  // Weighted damped least-squares step, eq. (12).
-  if (!wdls_.Solve(J_, task_.constraint_mask(), dx_, schedule.lambda, schedule.w, &out->dq)) {
+  // The step: eq. (12) (WDLS, DLS, and the pseudo-inverse at λ = 0, w = 1) or eq. (6).
+  const bool solved =
+      variant == SolverVariant::kTaskPriority
+          ? task_priority_->Solve(J_, dx_, schedule.lambda, &out->dq)
+          : wdls_.Solve(J_, task_.constraint_mask(), dx_, schedule.lambda, schedule.w, &out->dq);
+  // The guard: no blow-up and nothing far beyond a joint limit goes out.
+  const bool guarded = (out->dq.array().abs() <= step_limit_.array()).all() &&
+                       ((q + out->dq).array() >= lower_.array()).all() &&
+                       ((q + out->dq).array() <= upper_.array()).all();
+  if (!solved || !guarded) {
+    out->dq.setZero();
     out->status = TickStatus::kFailed;
     return out->status;
   }

@@ -1,12 +1,15 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "controller/kinematic_chain.h"
 #include "controller/reference.h"
 #include "controller/sigma_estimator.h"
 #include "controller/task.h"
+#include "controller/task_priority.h"
 #include "controller/wdls.h"
 
 namespace augtask {
@@ -30,6 +33,33 @@ struct TickResult {
   TickStatus status = TickStatus::kFailed;
 };
 
+/// Which solution the tick computes. kWdls is the paper's scheme; the others are ablations
+/// (docs/claims.md): each keeps the same σ̂, the same schedules of eqs. (19)–(20) and the same
+/// closed-loop δx, and changes only the step.
+enum class SolverVariant : int8_t {
+  kWdls = 0,          ///< eq. (12): weighted damped least squares, λ and w from eqs. (19)–(20)
+  kDls = 1,           ///< eq. (12) with w = 1: plain damped least squares, same λ schedule
+  kTaskPriority = 2,  ///< eq. (6) with damped pseudo-inverses, same λ (TaskPrioritySolver)
+  kPinv = 3,          ///< eq. (4): the undamped inverse J⁻¹ = J⁺ (λ = 0, w = 1)
+};
+
+/// Which matrix σ̂ estimates.
+enum class SigmaOf : int8_t {
+  kJ = 0,          ///< the unweighted J (the default; see AugmentedTaskSolver)
+  kWeightedJ = 1,  ///< J̃ = W J as §3 of the paper says, W from the previous tick's w
+};
+
+/// Deliberate faults, for the tests that show that each claim can fail (tests/common/
+/// paper_claims_mutation_test.cc). Not settable from a scenario file; kNone everywhere else.
+enum class SolverFault : int8_t {
+  kNone = 0,
+  kNoWeighting = 1,    ///< w = 1 always
+  kNoDamping = 2,      ///< λ = 0 always
+  kEq20WrongSign = 3,  ///< the other root of eq. (20): w = 1 + √(1 − s²)(1 − w_min) > 1
+  kFrozenSigma = 4,    ///< σ̂ never updated after Reset
+  kNoFeedback = 5,     ///< δx = ẋ_d δt (K = 0 on every row: open loop)
+};
+
 /// Parameters of the solver.
 struct SolverParams {
   ScheduleParams schedule;     ///< ε, λ_max, w_min
@@ -40,7 +70,17 @@ struct SolverParams {
   std::vector<double> gain;
   double period = 0.001;       ///< δt (s), the tick period
   int estimator_sweeps = 1;    ///< Jacobi sweeps per tick in the σ̂ estimator (fixed work)
+  SolverVariant variant = SolverVariant::kWdls;  ///< the step: eq. (12) or an ablation
+  SigmaOf sigma_of = SigmaOf::kJ;                ///< σ̂ of J (default) or of J̃ = W J
+  SolverFault fault = SolverFault::kNone;        ///< tests only
 };
+
+/// Scenario spellings: "wdls", "dls", "task_priority", "pinv"; "J", "WJ".
+const char* ToString(SolverVariant variant);
+const char* ToString(SigmaOf sigma_of);
+/// @return false if `text` names no variant (then *out is unchanged).
+bool ParseSolverVariant(const std::string& text, SolverVariant* out);
+bool ParseSigmaOf(const std::string& text, SigmaOf* out);
 
 /// One fixed-time tick of the augmented-task controller: forward kinematics, Jacobian, task
 /// errors, σ̂ (incremental), λ and w (eqs. 19–20), and the weighted damped least-squares step
@@ -53,11 +93,20 @@ struct SolverParams {
 /// With W = I, λ and w are continuous functions of q alone, and σ_n(J) → 0 at exactly the
 /// kinematic and artificial singularities of §2 that the schedules are meant to detect. Where
 /// the schedules are inactive (σ̂ ≥ ε) w = 1 and J̃ = J, so the two definitions coincide there.
+/// SigmaOf::kWeightedJ estimates σ of J̃ = W J with the previous tick's w, as the paper's text
+/// literally says (an ablation: docs/claims.md measures what the feedback does).
+///
+/// Guard (every variant): a step δq_i larger than 10 v_max,i δt (ten times what the joint's URDF
+/// velocity limit allows in one tick: a blow-up, not a motion) or one that would command a
+/// joint more than 0.05 rad (m) beyond its position limit gives kFailed and δq = 0, so that the
+/// controller holds instead of sending it. The undamped pseudo-inverse (kPinv) trips it near a
+/// singularity; the paper's scheme never does (puma7_artificial peaks at 84 rad/s < 100 rad/s).
 class AugmentedTaskSolver {
  public:
   /// @throws std::invalid_argument if the task does not fit the chain or parameters are out of
   ///   range (ε ≤ 0, λ_max < 0, w_min ∉ (0, 1], a gain not one per row, K < 0, K δt ≥ 1,
-  ///   δt ≤ 0, sweeps < 1).
+  ///   δt ≤ 0, sweeps < 1), or the task-priority variant has no end-effector or no
+  ///   constraint row.
   AugmentedTaskSolver(KinematicChain chain, AugmentedTask task, SolverParams params);
 
   int num_joints() const { return chain_.num_joints(); }
@@ -90,11 +139,16 @@ class AugmentedTaskSolver {
   SolverParams params_;
   SigmaEstimator estimator_;
   WdlsSolver wdls_;
+  std::optional<TaskPrioritySolver> task_priority_;  // only for SolverVariant::kTaskPriority
   Eigen::Quaterniond q_W0_ = Eigen::Quaterniond::Identity();  // R_W0, the orientation origin
   Jacobian6 J_WE_;
   MatrixJ J_;
   VectorX gain_;  // K per row
   VectorX dx_;
+  MatrixJ J_weighted_;  // W J for SigmaOf::kWeightedJ
+  double w_previous_ = 1.0;
+  VectorQ step_limit_;     // 10 v_max δt per joint
+  VectorQ lower_, upper_;  // position limits widened by the guard's 0.05
 };
 
 }  // namespace augtask

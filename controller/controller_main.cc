@@ -11,12 +11,19 @@ int main(int argc, char** argv) {
       "incremental sigma estimate, eqs. 19-20) and publishes joint_command_t at once."};
   augtask::ProcessFlags f;
   f.Add(app, /*default_cpu=*/1);
-  std::string csv;
+  std::string csv, variant, sigma_of;
   app.add_option("--csv", csv, "write the run CSV of this controller's ticks here at exit");
+  app.add_option("--solver-variant", variant,
+                 "wdls (eq. 12), dls (w = 1), task_priority (eq. 6, damped) or pinv (eq. 4, "
+                 "undamped); default: the scenario's solver.variant");
+  app.add_option("--sigma-of", sigma_of,
+                 "J (default) or WJ: the matrix whose smallest singular value is estimated; "
+                 "default: the scenario's solver.sigma_of");
   CLI11_PARSE(app, argc, argv);
 
   augtask::Scenario s;
   if (!f.Load("augtask-controller", &s)) return 1;
+  if (!augtask::OverrideSolverVariant("augtask-controller", variant, sigma_of, &s)) return 1;
   augtask::ControllerOptions o;
   o.lcm_url = f.Url(s);
   o.channel_prefix = f.Prefix(s);

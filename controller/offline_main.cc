@@ -13,14 +13,23 @@ int main(int argc, char** argv) {
       "(q += dq at the scenario's period, no plant, no LCM) and write the run CSV."};
   std::string scenario_path;
   std::string csv_path;
+  std::string variant, sigma_of;
   bool quiet = false;
   app.add_option("--scenario", scenario_path, "scenario YAML file")->required();
   app.add_option("--csv", csv_path, "output CSV file (default: <scenario name>_ideal.csv)");
   app.add_flag("--quiet", quiet, "no progress lines");
+  app.add_option("--solver-variant", variant,
+                 "wdls (eq. 12), dls (w = 1), task_priority (eq. 6, damped) or pinv (eq. 4, "
+                 "undamped); default: the scenario's solver.variant");
+  app.add_option("--sigma-of", sigma_of,
+                 "J (default) or WJ: the matrix whose smallest singular value is estimated");
   CLI11_PARSE(app, argc, argv);
 
   try {
-    const augtask::Scenario scenario = augtask::LoadScenario(scenario_path);
+    augtask::Scenario scenario = augtask::LoadScenario(scenario_path);
+    augtask::SetSolverVariant(
+        variant.empty() ? augtask::ToString(scenario.solver.variant) : variant,
+        sigma_of.empty() ? augtask::ToString(scenario.solver.sigma_of) : sigma_of, &scenario);
     if (csv_path.empty()) csv_path = scenario.name + "_ideal.csv";
     const auto records = augtask::RunIdeal(scenario, [&](double t) {
       if (!quiet) std::fprintf(stderr, "augtask-offline: %s t = %.1f / %.1f s\n",

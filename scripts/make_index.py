@@ -15,7 +15,22 @@ FIGURES = {
     "artificial_singularity": [("fig5_q3_q5_q7.png", "Fig. 5: q3 (and q5, q7) through the artificial singularity"),
                                ("fig6_sigma_lambda.png", "Fig. 6: sigma-hat_7 and lambda")],
     "kinematic_singularity": [("fig7_q3.png", "Fig. 7: q3 from the kinematic singularity"),
-                              ("fig8_sigma_first_0.5s.png", "Fig. 8: sigma_7, sigma-hat_7 and lambda, first 0.5 s")],
+                              ("fig8_sigma_first_0.5s.png", "Fig. 8: all singular values of J (top), sigma_7, sigma-hat_7 and lambda, first 0.5 s")],
+}
+# The ablations (scripts/demo's run_ablations, docs/claims.md): one table and two figures per case.
+COMPARISON_FIGURES = [("variants_overlay.png", "solver variants overlaid: ‖e_p‖, ‖e_C‖, joint speed"),
+                      ("accuracy_split.png", "user-defined accuracy: the damping error of eq. (17), "
+                                             "end-effector vs constraint part, WDLS and plain DLS")]
+NOTES = {
+    "kinematic_singularity":
+        "Fig. 8 as the paper describes it: the paper's text has the wrist/shoulder singular value "
+        "rise fast and the one associated with the constraint become the smallest, with sigma-hat "
+        "visibly off sigma. With the paper's start configuration no crossing occurs here: sigma_7 "
+        "(the wrist/shoulder one) rises linearly and stays the smallest, sigma_6 stays ~0.4 above "
+        "it (finding rows of the table, top panel of the figure). Our sigma-hat tracks the minimum "
+        "over all columns of the warm-started Jacobi basis (one sweep per 1 ms tick), so it "
+        "follows sigma_n to rounding and cannot lag behind a crossing as an estimate that follows "
+        "one fixed (last) singular vector would (docs/claims.md).",
 }
 
 
@@ -88,6 +103,16 @@ def main():
         figs = [(f, cap) for f, cap in FIGURES.get(keys["claims"], [])] + [("errors.png", "errors, weight w, and sigma-hat - sigma")]
         picks = frames_for(run_dir, singular_moment(os.path.join(run_dir, "run.csv"), keys["epsilon"]))
         md += [f"## {name}", "", keys["description"], "", report, ""]
+        if keys["claims"] in NOTES:
+            md += [NOTES[keys["claims"]], ""]
+        comparison = os.path.join(run_dir, "comparison.md")
+        if os.path.exists(comparison):
+            md += [f"### {name}: solver variants (lockstep, same processes)", "",
+                   f"[comparison table]({name}/comparison.md)", "",
+                   open(comparison).read().strip(), ""]
+            for f, cap in COMPARISON_FIGURES:
+                if os.path.exists(os.path.join(run_dir, "figures", f)):
+                    md += [f"![{cap}]({name}/figures/{f})", ""]
         for f, cap in figs:
             if os.path.exists(os.path.join(run_dir, "figures", f)):
                 md += [f"![{cap}]({name}/figures/{f})", ""]
@@ -114,6 +139,22 @@ def main():
             tag = "th" if cells and cells[0] == "claim" else "td"
             h.append("<tr>" + "".join(f"<{tag} class='{html.escape(c)}'>{html.escape(c)}</{tag}>" for c in cells) + "</tr>")
         h.append("</table>")
+        if keys["claims"] in NOTES:
+            h.append(f"<p>{html.escape(NOTES[keys['claims']])}</p>")
+        comparison = os.path.join(a.out, name, "comparison.md")
+        if os.path.exists(comparison):
+            h.append(f"<h3>{html.escape(name)}: solver variants</h3>"
+                     f"<p><a href='{name}/comparison.md'>comparison table</a></p><table>")
+            for k, line in enumerate(open(comparison).read().strip().splitlines()):
+                if set(line) <= set("|- "):
+                    continue
+                tag = "th" if k == 0 else "td"
+                cells = [c.strip() for c in line.strip().strip("|").split("|")]
+                h.append("<tr>" + "".join(f"<{tag}>{html.escape(c)}</{tag}>" for c in cells) + "</tr>")
+            h.append("</table>")
+            for f, cap in COMPARISON_FIGURES:
+                if os.path.exists(os.path.join(a.out, name, "figures", f)):
+                    h.append(f"<p>{html.escape(cap)}</p><img src='{name}/figures/{f}'>")
         for f, cap in figs:
             if os.path.exists(os.path.join(a.out, name, "figures", f)):
                 h.append(f"<p>{html.escape(cap)}</p><img src='{name}/figures/{f}'>")

@@ -66,6 +66,9 @@ def main(argv=None):
         out = os.path.join(fig_dir, png)
         fig_args = ["--csv", csv_path, "--out", out, "--scenario", args.scenario,
                     "--name", args.name]
+        analysis = os.path.join(args.run_dir, "analysis.csv")  # augtask-report --analysis-csv
+        if module == "plot_fig8" and os.path.exists(analysis):
+            fig_args += ["--analysis", analysis]
         mod = importlib.import_module(module)
         try:
             rc = mod.main(fig_args)

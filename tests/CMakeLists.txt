@@ -22,11 +22,18 @@ target_link_libraries(kinematic_chain_test PRIVATE augtask_core)
 augtask_test(wdls_test controller/wdls_test.cc)
 target_link_libraries(wdls_test PRIVATE augtask_core)
 
+augtask_test(task_priority_test controller/task_priority_test.cc)
+target_link_libraries(task_priority_test PRIVATE augtask_core)
+
 augtask_test(sigma_estimator_test controller/sigma_estimator_test.cc)
 target_link_libraries(sigma_estimator_test PRIVATE augtask_core)
 
 augtask_test(case_studies_test controller/case_studies_test.cc)
 target_link_libraries(case_studies_test PRIVATE augtask_ideal_run)
+
+augtask_test(paper_claims_mutation_test common/paper_claims_mutation_test.cc)
+target_link_libraries(paper_claims_mutation_test PRIVATE augtask_ideal_run)
+set_tests_properties(${paper_claims_mutation_test_TESTS} PROPERTIES TIMEOUT 600)
 
 augtask_test(scenario_test common/scenario_test.cc)
 target_link_libraries(scenario_test PRIVATE augtask_common)

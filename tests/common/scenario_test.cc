@@ -101,5 +101,44 @@ TEST(ScenarioErrors, MissingUrdfNamesIt) {
   ExpectError(path, {"nothere.urdf", "cannot open"});
 }
 
+// Scenario keys of the solver variants (docs/claims.md) and the paper's rule w > λ.
+TEST(ScenarioSolverVariant, DefaultIsTheWdlsOfTheSigmaOfJ) {
+  const Scenario s = LoadScenario(kScenarios + "puma7_artificial.yaml");
+  EXPECT_EQ(s.solver.variant, SolverVariant::kWdls);
+  EXPECT_EQ(s.solver.sigma_of, SigmaOf::kJ);
+}
+
+TEST(ScenarioSolverVariant, KeysAreRead) {
+  const std::string path =
+      Edited("variant", "  estimator_sweeps: 1\n",
+             "  estimator_sweeps: 1\n  variant: task_priority\n  sigma_of: WJ\n");
+  const Scenario s = LoadScenario(path);
+  EXPECT_EQ(s.solver.variant, SolverVariant::kTaskPriority);
+  EXPECT_EQ(s.solver.sigma_of, SigmaOf::kWeightedJ);
+}
+
+TEST(ScenarioSolverVariant, BadVariantNamesKeyAndValue) {
+  const std::string path =
+      Edited("bad_variant", "  estimator_sweeps: 1\n", "  estimator_sweeps: 1\n  variant: svd\n");
+  ExpectError(path, {path, "solver.variant", "wdls, dls, task_priority or pinv", "'svd'"});
+  const std::string path2 =
+      Edited("bad_sigma_of", "  estimator_sweeps: 1\n", "  estimator_sweeps: 1\n  sigma_of: JW\n");
+  ExpectError(path2, {path2, "solver.sigma_of", "J or WJ", "'JW'"});
+}
+
+TEST(ScenarioSolverVariant, WMinNotAboveLambdaMaxQuotesThePapersRule) {
+  const std::string path = Edited("w_le_lambda", "  w_min: 0.1\n", "  w_min: 0.03\n");
+  ExpectError(path, {path, "solver.w_min", "0.03 <= lambda_max 0.03",
+                     "it is convenient to choose w > lambda"});
+}
+
+TEST(ScenarioSolverVariant, OverrideSetsAndRejects) {
+  Scenario s = LoadScenario(kScenarios + "puma7_artificial.yaml");
+  SetSolverVariant("pinv", "J", &s);
+  EXPECT_EQ(s.solver.variant, SolverVariant::kPinv);
+  EXPECT_THROW(SetSolverVariant("nope", "J", &s), std::invalid_argument);
+  EXPECT_THROW(SetSolverVariant("dls", "W", &s), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace augtask

@@ -17,9 +17,16 @@ TEST_P(CaseStudy, IdealRunMeetsEveryClaimOfThePaper) {
       LoadScenario(std::string(AUGTASK_SOURCE_DIR) + "/scenarios/" + GetParam() + ".yaml");
   const std::vector<RunRecord> records = RunIdeal(s);
   ASSERT_EQ(static_cast<long>(records.size()), s.num_ticks());
-  const std::vector<ClaimResult> claims = CheckPaperClaims(s, records);
+  Scenario plain = s;
+  plain.solver.variant = SolverVariant::kDls;
+  const std::vector<RunRecord> dls = RunIdeal(plain);
+  const std::vector<ClaimResult> claims = CheckPaperClaims(s, records, &dls);
   EXPECT_GE(claims.size(), 5u);
   for (const ClaimResult& c : claims) {
+    if (!c.checked) {
+      std::printf("  [finding] %s: %s\n", c.claim.c_str(), c.measured.c_str());
+      continue;
+    }
     EXPECT_TRUE(c.pass) << c.claim << ": " << c.measured << " (bound " << c.bound << ")";
     std::printf("  [%s] %s: %s (bound %s)\n", c.pass ? "pass" : "FAIL", c.claim.c_str(),
                 c.measured.c_str(), c.bound.c_str());

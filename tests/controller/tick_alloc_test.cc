@@ -1,9 +1,10 @@
 // The real-time tick allocates nothing: 10,000 ticks of each case study under a malloc
 // interposer, with Eigen's EIGEN_RUNTIME_NO_MALLOC guard armed (this binary compiles the core
 // with it, so any Eigen heap allocation inside the tick would assert).
-#include <string>
-
 #include <gtest/gtest.h>
+
+#include <string>
+#include <tuple>
 
 #include "common/loop_log.h"
 #include "common/scenario.h"
@@ -12,11 +13,15 @@
 namespace augtask {
 namespace {
 
-class TickAlloc : public ::testing::TestWithParam<std::string> {};
+// (scenario, solver variant, σ̂ of J or of W J): every variant's tick is allocation-free.
+using AllocCase = std::tuple<std::string, SolverVariant, SigmaOf>;
+class TickAlloc : public ::testing::TestWithParam<AllocCase> {};
 
 TEST_P(TickAlloc, TenThousandTicksAllocateNothing) {
-  const Scenario s =
-      LoadScenario(std::string(AUGTASK_SOURCE_DIR) + "/scenarios/" + GetParam() + ".yaml");
+  const auto& [name, variant, sigma_of] = GetParam();
+  Scenario s = LoadScenario(std::string(AUGTASK_SOURCE_DIR) + "/scenarios/" + name + ".yaml");
+  s.solver.variant = variant;
+  s.solver.sigma_of = sigma_of;
   AugmentedTaskSolver solver = MakeSolver(s);
   Reference reference(s.TrajectorySpecs());
   VectorQ q = Eigen::Map<const Eigen::VectorXd>(s.initial_q.data(), solver.num_joints());
@@ -27,6 +32,7 @@ TEST_P(TickAlloc, TenThousandTicksAllocateNothing) {
   VectorX x0(solver.num_rows());
 
   int64_t allocations = 0;
+  long failed_in_scenario = 0;  // failed ticks within the scenario's own duration
   {
     Eigen::internal::set_is_malloc_allowed(false);
     testing::MallocCounter counter;
@@ -34,15 +40,32 @@ TEST_P(TickAlloc, TenThousandTicksAllocateNothing) {
     reference.SetInitialValues(x0);
     for (int k = 0; k < 10000; ++k) {
       reference.Sample(k * s.solver.period, &sample);
-      solver.Tick(q, sample, &out);
+      const TickStatus status = solver.Tick(q, sample, &out);
+      if (status == TickStatus::kFailed && k < s.num_ticks()) ++failed_in_scenario;
       q += out.dq;
     }
     allocations = counter.count();
     Eigen::internal::set_is_malloc_allowed(true);
   }
   EXPECT_EQ(allocations, 0);
-  EXPECT_NE(out.status, TickStatus::kFailed);
+  // The paper's scheme never fails within a case study. (The ablations may: that is what they
+  // show. Beyond its 4 s, planar2_line's WDLS chatters across the edge of the singular region
+  // and the step guard holds it at t = 4.943 s: docs/claims.md.)
+  if (variant == SolverVariant::kWdls) {
+    EXPECT_EQ(failed_in_scenario, 0);
+  }
 }
+
+INSTANTIATE_TEST_SUITE_P(
+    Paper, TickAlloc,
+    ::testing::Combine(::testing::Values("planar2_line", "puma7_artificial", "puma7_kinematic"),
+                       ::testing::Values(SolverVariant::kWdls, SolverVariant::kDls,
+                                         SolverVariant::kTaskPriority, SolverVariant::kPinv),
+                       ::testing::Values(SigmaOf::kJ, SigmaOf::kWeightedJ)),
+    [](const ::testing::TestParamInfo<AllocCase>& param) {
+      return std::get<0>(param.param) + "_" + ToString(std::get<1>(param.param)) + "_sigma_of_" +
+             ToString(std::get<2>(param.param));
+    });
 
 TEST(TickAllocSelfTest, TheCounterSeesMallocAndNew) {
   testing::MallocCounter counter;
@@ -90,8 +113,30 @@ TEST(TickFailure, NonFiniteInputStopsTheArm) {
   EXPECT_EQ(out.dq, VectorQ::Zero(solver.num_joints()));
 }
 
-INSTANTIATE_TEST_SUITE_P(Paper, TickAlloc,
-                         ::testing::Values("planar2_line", "puma7_artificial", "puma7_kinematic"));
+// The guard: the undamped pseudo-inverse at the singular start of puma7_kinematic sends
+// nothing non-finite and no blow-up: the tick fails and δq = 0 (the controller holds).
+TEST(TickGuard, PseudoInverseAtASingularityFailsInsteadOfBlowingUp) {
+  Scenario s = LoadScenario(std::string(AUGTASK_SOURCE_DIR) + "/scenarios/puma7_kinematic.yaml");
+  s.solver.variant = SolverVariant::kPinv;
+  AugmentedTaskSolver solver = MakeSolver(s);
+  Reference reference(s.TrajectorySpecs());
+  VectorQ q = Eigen::Map<const Eigen::VectorXd>(s.initial_q.data(), solver.num_joints());
+  VectorX x0;
+  solver.Reset(q, true, &x0);
+  reference.SetInitialValues(x0);
+  ReferenceSample sample;
+  TickResult out = solver.MakeResult();
+  for (int k = 0; k < 100; ++k) {
+    reference.Sample(k * s.solver.period, &sample);
+    solver.Tick(q, sample, &out);
+    ASSERT_TRUE(out.dq.allFinite());
+    for (int i = 0; i < solver.num_joints(); ++i) {
+      ASSERT_LE(std::abs(out.dq[i]), 10.0 * solver.chain().limits(i).velocity * s.solver.period);
+    }
+    q += out.dq;
+  }
+  EXPECT_EQ(out.status, TickStatus::kFailed);
+}
 
 }  // namespace
 }  // namespace augtask

@@ -15,4 +15,7 @@ worst = max(abs(float(x) - float(y)) for ra, rb in zip(a[1:], b[1:]) for x, y in
 print(f"lockstep vs ideal: {len(a)-1} rows, max abs difference {worst:.3g}")
 assert worst <= 1e-9, f"difference {worst} > 1e-9"
 PY
-"$BUILD/common/augtask-report" --scenario "$scenario" --csv "$work/run/run.csv"
+# The claims about the weighting compare against plain DLS (w = 1), the ideal run of the same
+# scenario (the lockstep processes reproduce it: the demo runs it through them).
+"$BUILD/controller/augtask-offline" --scenario "$scenario" --solver-variant dls --csv "$work/dls.csv" --quiet
+"$BUILD/common/augtask-report" --scenario "$scenario" --csv "$work/run/run.csv" --dls-csv "$work/dls.csv"
