@@ -114,7 +114,7 @@ void CheckDampingErrorSplit(const Scenario& s, const std::vector<RunRecord>& r,
   }
   const DampingErrorSplit plain = CalcDampingErrorSplit(AnalyzeRun(s, *dls));
   // What w buys: the end-effector part of the damping error (1 − share) against plain DLS's.
-  // Measured 180× (puma7_artificial) to 1900× (planar2_line) smaller; bound at 60×.
+  // Measured 183× (puma7_artificial) to 2040× (planar2_line) smaller; bound at 60×.
   const double e_w = 1.0 - wdls.realised_share_C, e_d = 1.0 - plain.realised_share_C;
   out->push_back(
       Claim("while damped, the error lies along the constraint rows (eq. 18), far more than with "

@@ -64,7 +64,7 @@ def main(argv=None):
     for item in a.runs:
         if "=" not in item:
             pl.fail(PROG, "expected LABEL=RUN_DIR, got %s" % item)
-        label, d = item.split("=", 1)
+        label, d = item.rsplit("=", 1)
         runs.append((label, load(PROG, d)))
     has_rot = any(max(r["e_rot"]) > 0 for _, r in runs)
     head = ["variant", "peak ‖e_p‖ (m)", "RMS ‖e_p‖ (m)"]
