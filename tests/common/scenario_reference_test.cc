@@ -96,7 +96,7 @@ TEST(ScenarioReference, BadReferencesAreClearErrors) {
   };
   const std::vector<Case> cases = {
       {1, "{type: sine, amplitude: 0.1, period: 0}",
-       "key 'tasks[1].reference.period': must be > 0"},
+       "key 'tasks[1].reference.period': must be in (0, 86400] s (value '0')"},
       {1, "{type: spiral}",
        "key 'tasks[1].reference.type': must be one of constant, line, "
        "triangle, sine, waypoints, circle, rotation (value 'spiral')"},
