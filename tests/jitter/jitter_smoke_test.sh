@@ -62,7 +62,9 @@ check(rep["baseline"]["rt_effective"]["ok"] is True, "baseline: rt settings did 
 check(rep.get("loaded", {}).get("render") is not None, "loaded.render")
 for k in ("loop_miss_rate_over_baseline_ge_1ms_rate", "loaded_over_unloaded_miss_rate"):
     check(k in rep["ratios"], f"ratios.{k}")
-check(len(rep["targets"]) == 4, "four targets evaluated")
+check(len(rep["targets"]) == 5, "five targets evaluated")
+check(any(t["target"].startswith("live render >= 25 fps") for t in rep["targets"]),
+      "the live render's fps target is evaluated")
 check(rep["checks"]["all_ok"], "report consistency checks: " + ", ".join(rep["checks"]["failed"]))
 for png in ("baseline_latency.png", "plant_wakeup.png", "round_trip.png", "compute.png"):
     check(os.path.getsize(os.path.join(root, png)) > 1000, png)
