@@ -128,6 +128,16 @@ std::vector<std::string> PackageSearchPath(const std::vector<std::string>& extra
   return dirs;
 }
 
+void PrependPackagePath(const std::vector<std::string>& dirs) {
+  if (dirs.empty()) return;
+  std::string path;
+  for (const std::string& d : dirs) path += (path.empty() ? "" : ":") + d;
+  if (const char* old = std::getenv("AUGTASK_PACKAGE_PATH"); old != nullptr && old[0] != '\0') {
+    path += std::string(":") + old;
+  }
+  setenv("AUGTASK_PACKAGE_PATH", path.c_str(), 1);
+}
+
 MujocoUrdf PrepareUrdfForMujoco(const std::string& urdf_path,
                                 const std::vector<std::string>& package_path) {
   auto fail = [&](const std::string& problem) -> void {

@@ -21,6 +21,10 @@ struct MujocoUrdf {
 /// named NAME.
 std::vector<std::string> PackageSearchPath(const std::vector<std::string>& extra);
 
+/// The processes' --package-path flag: puts `dirs` in front of $AUGTASK_PACKAGE_PATH for this
+/// process, so that every later LoadMujocoModel looks there first. Call at set-up only.
+void PrependPackagePath(const std::vector<std::string>& dirs);
+
 /// Takes a URDF as published (no `<mujoco>` block, `package://` meshes, Gazebo and transmission
 /// tags) and returns what MuJoCo needs to load it with the chain's frames intact:
 ///   - `<mujoco><compiler fusestatic="false" discardvisual="false" .../>`: fixed-joint links

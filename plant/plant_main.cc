@@ -2,8 +2,10 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include "common/process_flags.h"
+#include "common/urdf_for_mujoco.h"
 #include "plant/plant_node.h"
 
 namespace {
@@ -33,8 +35,13 @@ int main(int argc, char** argv) {
       "seconds of plant time (periods) without a valid command before holding, 2 periods..1 s");
   auto* timeout_flag = app.add_option("--lockstep-timeout", timeout,
                                       "seconds to wait for each command (lockstep), 0.01..600");
+  std::vector<std::string> package_path;
+  app.add_option("--package-path", package_path,
+                 "folder(s) holding the URDF's package://NAME/... meshes (NAME inside, or the "
+                 "folder itself named NAME); before $AUGTASK_PACKAGE_PATH and $ROS_PACKAGE_PATH");
   augtask::IgnoreSigpipe();
   if (const int code = augtask::ParseFlags(app, argc, argv); code >= 0) return code;
+  augtask::PrependPackagePath(package_path);
 
   augtask::Scenario s;
   if (!f.Load("augtask-plant", &s)) return 1;

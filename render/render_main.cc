@@ -4,8 +4,10 @@
 #include <cstdio>
 #include <exception>
 #include <string>
+#include <vector>
 
 #include "common/process_flags.h"
+#include "common/urdf_for_mujoco.h"
 #include "render/render_run.h"
 
 int main(int argc, char** argv) {
@@ -50,8 +52,13 @@ int main(int argc, char** argv) {
                  "debug: sleep this long after each frame (makes live mode drop frames)")
       ->check(CLI::Range(0, 10000));
   app.add_flag("--quiet", o.quiet, "no progress lines");
+  std::vector<std::string> package_path;
+  app.add_option("--package-path", package_path,
+                 "folder(s) holding the URDF's package://NAME/... meshes (NAME inside, or the "
+                 "folder itself named NAME); before $AUGTASK_PACKAGE_PATH and $ROS_PACKAGE_PATH");
   augtask::IgnoreSigpipe();
   if (const int code = augtask::ParseFlags(app, argc, argv); code >= 0) return code;
+  augtask::PrependPackagePath(package_path);
   o.channel_prefix_set = prefix->count() > 0;
   o.live_idle = !live_normal;
   if (msaa->count() == 0) o.msaa = o.log_path.empty() ? 0 : 4;  // live: speed over smooth edges

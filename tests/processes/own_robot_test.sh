@@ -13,6 +13,22 @@ grep -q "drawn as capsules" "$work/run/plant.log" || { echo "FAIL: no missing-me
 "$BUILD/render/augtask-render" --scenario "$scenario" --log "$work/run/log.lcm" --out "$work/render" \
   --fps 4 --msaa 0 --quiet 2> "$work/render.err"
 grep -q "drawn as capsules" "$work/render.err" || { echo "FAIL: render did not warn of the missing meshes"; exit 1; }
+# --package-path: the collision meshes found there (binary STL), only the .dae visuals missing.
+mkdir -p "$work/pkgs/fake_arm_description/meshes/collision"
+$PY - "$work/pkgs/fake_arm_description/meshes/collision" <<'PY'
+import struct, sys
+tri = [((0, 0, 0), (0.05, 0, 0), (0, 0.05, 0)), ((0, 0, 0), (0, 0.05, 0), (0, 0, 0.05)),
+       ((0, 0, 0), (0, 0, 0.05), (0.05, 0, 0)), ((0.05, 0, 0), (0, 0, 0.05), (0, 0.05, 0))]
+for name in ["base_link"] + [f"link{i}" for i in range(1, 8)]:
+    with open(f"{sys.argv[1]}/{name}.stl", "wb") as f:
+        f.write(b"\0" * 80 + struct.pack("<I", len(tri)))
+        for t in tri:
+            f.write(struct.pack("<3f", 0, 0, 0) + b"".join(struct.pack("<3f", *v) for v in t) + b"\0\0")
+PY
+"$BUILD/render/augtask-render" --scenario "$scenario" --log "$work/run/log.lcm" --out "$work/render_pkg" \
+  --fps 1 --msaa 0 --quiet --package-path "$work/pkgs" 2> "$work/render_pkg.err"
+grep -q ": 8 mesh(es) not found" "$work/render_pkg.err" ||
+  { echo "FAIL: --package-path: $(cat "$work/render_pkg.err")"; exit 1; }
 frames=$(ls "$work/render/frames" | wc -l)
 [ "$frames" -eq 17 ] || { echo "FAIL: $frames frames, expected 17 (4 s at 4 fps)"; exit 1; }
 $PY - "$work/ideal.csv" "$work/run/run.csv" <<'PY'
