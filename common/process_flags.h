@@ -6,6 +6,7 @@
 #include <exception>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "common/rt_setup.h"
 #include "common/scenario.h"
@@ -87,6 +88,14 @@ struct ProcessFlags {
   }
   RtSettings Rt() const { return {!no_mlock, rt_priority, cpu, pm_qos}; }
 };
+
+/// --package-path DIR... (plant, render): folders for the URDF's package:// meshes; apply with
+/// PrependPackagePath (common/urdf_for_mujoco.h) after parsing.
+inline void AddPackagePathFlag(CLI::App& app, std::vector<std::string>* dirs) {
+  app.add_option("--package-path", *dirs,
+                 "folder(s) holding the URDF's package://NAME/... meshes (NAME inside, or the "
+                 "folder itself named NAME); before $AUGTASK_PACKAGE_PATH and $ROS_PACKAGE_PATH");
+}
 
 /// Parses the command line like CLI11_PARSE, but every bad flag exits 1 (CLI11's own codes
 /// differ per error); --help exits 0. Returns -1 to go on, else the exit code.

@@ -53,9 +53,7 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0, 10000));
   app.add_flag("--quiet", o.quiet, "no progress lines");
   std::vector<std::string> package_path;
-  app.add_option("--package-path", package_path,
-                 "folder(s) holding the URDF's package://NAME/... meshes (NAME inside, or the "
-                 "folder itself named NAME); before $AUGTASK_PACKAGE_PATH and $ROS_PACKAGE_PATH");
+  augtask::AddPackagePathFlag(app, &package_path);
   augtask::IgnoreSigpipe();
   if (const int code = augtask::ParseFlags(app, argc, argv); code >= 0) return code;
   augtask::PrependPackagePath(package_path);
