@@ -211,8 +211,14 @@ TrajectorySpec ReadReference(MapReader map, RowGroup* group) {
     spec.period = map.Number("period");
     Require(spec.period > 0.0 && spec.period <= kMaxDuration, map, "period",
             "must be in (0, 86400] s", spec.period);
+    Require(std::abs(spec.amplitude) <= kMaxReferenceOffset, map, "amplitude",
+            "must be in [-10, 10] m or rad", spec.amplitude);
     spec.phase = map.Number("phase", 0.0);
+    Require(std::abs(spec.phase) <= 2 * M_PI, map, "phase", "must be in [-2 pi, 2 pi] rad",
+            spec.phase);
     spec.offset = map.Number("offset", 0.0);
+    Require(std::abs(spec.offset) <= kMaxReferenceOffset, map, "offset",
+            "must be in [-10, 10] m or rad", spec.offset);
   } else if (type == "waypoints") {
     spec.type = TrajectoryType::kWaypoints;
     spec.times = map.Numbers("times");
@@ -221,10 +227,16 @@ TrajectorySpec ReadReference(MapReader map, RowGroup* group) {
       map.Fail(map.Key("values"), "must have as many entries as times (" +
                                       std::to_string(spec.times.size()) + ")");
     }
+    if (spec.times.size() > static_cast<std::size_t>(kMaxWaypoints)) {
+      map.Fail(map.Key("times"), "must have at most " + std::to_string(kMaxWaypoints) + " entries");
+    }
     for (std::size_t k = 0; k < spec.times.size(); ++k) {
-      Require(spec.times[k] > (k == 0 ? 0.0 : spec.times[k - 1]), map,
-              "times[" + std::to_string(k) + "]", "must be > 0 and later than the one before",
-              spec.times[k]);
+      Require(spec.times[k] > (k == 0 ? 0.0 : spec.times[k - 1]) && spec.times[k] <= kMaxDuration,
+              map, "times[" + std::to_string(k) + "]",
+              "must be > 0, later than the one before and <= 86400 s", spec.times[k]);
+      Require(std::abs(spec.values[k]) <= kMaxReferenceOffset, map,
+              "values[" + std::to_string(k) + "]", "must be in [-10, 10] m or rad",
+              spec.values[k]);
     }
     if (spec.times.empty()) map.Fail(map.Key("times"), "must have at least one entry");
   } else if (type == "circle" || type == "rotation") {
@@ -238,15 +250,23 @@ TrajectorySpec ReadReference(MapReader map, RowGroup* group) {
       }
       group->plane = {plane[0].as<std::string>(), plane[1].as<std::string>()};
       group->radius = map.Number("radius");
-      Require(group->radius > 0.0, map, "radius", "must be > 0", group->radius);
+      Require(group->radius > 0.0 && group->radius <= kMaxReferenceOffset, map, "radius",
+              "must be in (0, 10] m or rad", group->radius);
       group->period = map.Number("period");
       Require(group->period > 0.0 && group->period <= kMaxDuration, map, "period",
               "must be in (0, 86400] s", group->period);
       group->phase = map.Number("phase", 0.0);
+      Require(std::abs(group->phase) <= 2 * M_PI, map, "phase", "must be in [-2 pi, 2 pi] rad",
+              group->phase);
       if (map.Has("centre_offset")) {
         group->centre_offset = map.Numbers("centre_offset");
         if (group->centre_offset.size() != 2) {
           map.Fail(map.Key("centre_offset"), "must have 2 entries (one per row of the plane)");
+        }
+        for (int k = 0; k < 2; ++k) {
+          Require(std::abs(group->centre_offset[k]) <= kMaxReferenceOffset, map,
+                  "centre_offset[" + std::to_string(k) + "]", "must be in [-10, 10] m or rad",
+                  group->centre_offset[k]);
         }
       }
     } else if (group->primary) {
@@ -256,6 +276,8 @@ TrajectorySpec ReadReference(MapReader map, RowGroup* group) {
       Require(norm > 0.0, map, "axis", "must not be zero", norm);
       for (double& a : group->axis) a /= norm;
       group->rate = map.Number("rate");
+      Require(std::abs(group->rate) <= kMaxReferenceSpeed, map, "rate",
+              "must be in [-10, 10] rad/s", group->rate);
     }
   } else {
     map.Fail(map.Key("type"),

@@ -101,8 +101,16 @@ TEST(ScenarioReference, BadReferencesAreClearErrors) {
        "key 'tasks[1].reference.type': must be one of constant, line, "
        "triangle, sine, waypoints, circle, rotation (value 'spiral')"},
       {6, "{type: waypoints, times: [1.0, 0.5], values: [0, 1]}",
-       "key 'tasks[6].reference.times[1]': must be > 0 and later than the one before (value "
-       "'0.5')"},
+       "key 'tasks[6].reference.times[1]': must be > 0, later than the one before and <= 86400 s "
+       "(value '0.5')"},
+      {6, "{type: waypoints, times: [1.0], values: [11]}",
+       "key 'tasks[6].reference.values[0]': must be in [-10, 10] m or rad (value '11')"},
+      {1, "{type: sine, amplitude: 1e6, period: 1}",
+       "key 'tasks[1].reference.amplitude': must be in [-10, 10] m or rad"},
+      {0, "{type: circle, plane: [x, z], radius: 20, period: 2.0}",
+       "key 'tasks[0].reference.radius': must be in (0, 10] m or rad (value '20')"},
+      {5, "{type: rotation, axis: [0, 0, 1], rate: 1e3}",
+       "key 'tasks[5].reference.rate': must be in [-10, 10] rad/s"},
       {6, "{type: waypoints, times: [1.0], values: [0, 1]}",
        "key 'tasks[6].reference.values': must have as many entries as times (1)"},
       {0, "{type: circle, plane: [x, z], radius: 0.05, period: 2.0}",
