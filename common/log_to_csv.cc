@@ -149,7 +149,7 @@ LogContents ReadRunLog(const Scenario& s, const std::string& prefix, const std::
     solver.task().CalcJacobian(J_WE, &J);
     r.sigma_hat = st.sigma_hat;
     r.sigma_exact = CalcExactSigmaMin(J);
-    r.lambda = st.lambda;
+    r.lambda = st.damping;
     r.w = st.w;
     r.status = st.status;
     out.records.push_back(r);

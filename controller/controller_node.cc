@@ -287,7 +287,7 @@ class ControllerNode {
     status_.seq_answered = st.seq;
     status_.utime_sim = st.utime_sim;
     status_.sigma_hat = result_.sigma_hat;
-    status_.lambda = result_.lambda;
+    status_.damping = result_.lambda;
     status_.w = result_.w;
     status_.num_rows = rows_;
     for (int i = 0; i < rows_; ++i) {

@@ -19,6 +19,22 @@ add_dependencies(augtask_lcmtypes augtask_lcmtypes_gen)
 target_include_directories(augtask_lcmtypes SYSTEM INTERFACE ${gen_dir})
 target_link_libraries(augtask_lcmtypes INTERFACE lcm)
 
+# Python message types (package augtask_msgs in <build>/python, beside the augtask module): with
+# PYTHONPATH=<build>/python:<build>/lcm a script encodes and decodes the project's messages with
+# LCM 1.5.3's own Python module (examples/python, tests/python/lcm_types_test.py).
+set(py_dir ${CMAKE_BINARY_DIR}/python)
+set(py_files ${py_dir}/augtask_msgs/__init__.py)
+foreach(f ${AUGTASK_LCM_FILES})
+  get_filename_component(base ${f} NAME_WE)
+  list(APPEND py_files ${py_dir}/augtask_msgs/${base}.py)
+endforeach()
+add_custom_command(
+  OUTPUT ${py_files}
+  COMMAND ${LCM_GEN} --python --ppath ${py_dir} ${AUGTASK_LCM_FILES}
+  DEPENDS ${AUGTASK_LCM_FILES} ${LCM_GEN}
+  COMMENT "lcm-gen: Python message types")
+add_custom_target(augtask_lcmtypes_python ALL DEPENDS ${py_files})
+
 find_program(JAVAC javac)
 find_program(JAR jar)
 get_target_property(LCM_JAR lcm-java JAR_FILE)

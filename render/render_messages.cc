@@ -21,7 +21,7 @@ bool DecodeStatus(const void* data, int size, StatusSample* sample) {
   augtask_msgs::controller_status_t msg;
   if (msg.decode(data, 0, size) != size) return false;
   if (msg.num_rows < 1 || msg.num_rows > 16) return false;
-  if (!std::isfinite(msg.sigma_hat) || !std::isfinite(msg.lambda) || !std::isfinite(msg.w)) {
+  if (!std::isfinite(msg.sigma_hat) || !std::isfinite(msg.damping) || !std::isfinite(msg.w)) {
     return false;
   }
   for (int i = 0; i < msg.num_rows; ++i) {
@@ -30,7 +30,7 @@ bool DecodeStatus(const void* data, int size, StatusSample* sample) {
   sample->valid = true;
   sample->utime_sim = msg.utime_sim;
   sample->sigma_hat = msg.sigma_hat;
-  sample->lambda = msg.lambda;
+  sample->lambda = msg.damping;
   sample->w = msg.w;
   sample->status = msg.status;
   sample->x_desired.assign(msg.x_desired, msg.x_desired + msg.num_rows);

@@ -9,3 +9,7 @@ if(TARGET augtask_python)
                    ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
   set_tests_properties(python_solver_matches_cpp_tick PROPERTIES LABELS library TIMEOUT 120)
 endif()
+add_test(NAME python_lcm_types_decode_the_wire
+         COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/python/lcm_types_test.py
+                 ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
+set_tests_properties(python_lcm_types_decode_the_wire PROPERTIES LABELS library TIMEOUT 60)

@@ -71,7 +71,7 @@ void WriteTestLog(const Scenario& scenario, const TestLogSpec& spec, const std::
     status.seq_answered = i;
     status.utime_sim = utime;
     status.sigma_hat = 0.05 + 0.04 * std::cos(2.0 * M_PI * t);
-    status.lambda = 0.01 * (1.0 + std::sin(2.0 * M_PI * t));
+    status.damping = 0.01 * (1.0 + std::sin(2.0 * M_PI * t));
     status.w = 0.5 + 0.4 * std::sin(M_PI * t);
     status.num_rows = static_cast<int32_t>(scenario.tasks.size());
     for (size_t r = 0; r < scenario.tasks.size(); ++r) {
@@ -83,7 +83,7 @@ void WriteTestLog(const Scenario& scenario, const TestLogSpec& spec, const std::
       status.x_desired[r] = x;
       status.x_actual[r] = x;
     }
-    status.status = status.lambda > 0.015 ? 1 : 0;
+    status.status = status.damping > 0.015 ? 1 : 0;
     WriteEvent(&log, spec.channel_prefix + "controller_status", utime, status, path);
   }
 }
