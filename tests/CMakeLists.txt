@@ -23,7 +23,11 @@ augtask_test(wdls_test controller/wdls_test.cc)
 target_link_libraries(wdls_test PRIVATE augtask_core)
 
 augtask_test(reference_test controller/reference_test.cc)
-target_link_libraries(reference_test PRIVATE augtask_core augtask_malloc_counter)
+target_link_libraries(reference_test PRIVATE augtask_core)
+if(NOT AUGTASK_SANITIZE)  # the malloc interposer and ASan both replace malloc
+  target_link_libraries(reference_test PRIVATE augtask_malloc_counter)
+  target_compile_definitions(reference_test PRIVATE AUGTASK_MALLOC_COUNTER)
+endif()
 
 augtask_test(task_priority_test controller/task_priority_test.cc)
 target_link_libraries(task_priority_test PRIVATE augtask_core)

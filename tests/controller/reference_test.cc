@@ -5,7 +5,9 @@
 #include <cmath>
 #include <stdexcept>
 
+#ifdef AUGTASK_MALLOC_COUNTER
 #include "tests/common/malloc_counter.h"
+#endif
 
 namespace augtask {
 namespace {
@@ -105,6 +107,7 @@ TEST(Reference, LineAndTriangleKeepTheirShapes) {
   EXPECT_DOUBLE_EQ(At(r, 1.0).second, -0.6);
 }
 
+#ifdef AUGTASK_MALLOC_COUNTER  // (not in the sanitizer build: ASan replaces malloc itself)
 TEST(Reference, SamplingAllocatesNothing) {
   std::vector<TrajectorySpec> specs = {Sine(0.1, 1.0, 0.0, 0.0),
                                        Waypoints({0.5, 1.0, 2.0, 4.0}, {1, 2, 3, 4})};
@@ -114,6 +117,7 @@ TEST(Reference, SamplingAllocatesNothing) {
   for (int k = 0; k < 5000; ++k) r.Sample(k * 0.001, &out);
   EXPECT_EQ(counter.count(), 0);
 }
+#endif
 
 TEST(Reference, BadSpecsAreRejectedWithTheReason) {
   auto message = [](TrajectorySpec s) -> std::string {
