@@ -28,6 +28,10 @@ TaskPrioritySolver::TaskPrioritySolver(const Eigen::Ref<const VectorX>& is_const
   }
   e_rows_.conservativeResize(m_);
   c_rows_.conservativeResize(c_);
+  // Factorise once, so that the LLTs' info flag is defined before the first Solve() (Eigen leaves
+  // it unset; copying or moving the solver would read it: undefined behaviour).
+  llt_E_.compute(MatrixJ::Identity(1, 1));
+  llt_C_.compute(MatrixJ::Identity(1, 1));
   JE_.setZero(m_, cols);
   JC_.setZero(c_, cols);
   G_E_.setZero(m_, m_);

@@ -31,6 +31,11 @@ WdlsSolver::WdlsSolver(int rows, int cols)
   fixed7_buf_.dxw.setZero();
   fixed7_buf_.A.setZero();
   fixed7_buf_.b.setZero();
+  // Factorise once here, so that the factorisations' state is defined from the start: Eigen's
+  // LLT leaves its info flag unset until the first compute(), and copying or moving a solver
+  // before its first Solve() would read it (undefined behaviour; UBSan reports it).
+  dyn_.llt.compute(dyn_.A + MatrixQ::Identity(cols, cols));
+  fixed7_buf_.llt.compute(fixed7_buf_.A + Eigen::Matrix<double, 7, 7>::Identity());
 }
 
 template <class Buf, class OutQ>
