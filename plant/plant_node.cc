@@ -272,14 +272,24 @@ class PlantNode {
     }
     if (!engaged_ || holding_) {
       ++holding_ticks_;
+      miss_run_ = 0;
     } else {
       if (on_time) {
         ++on_time_;
+        miss_run_ = 0;
       } else {
         ++misses_;
         // A miss at a tick where the plant itself woke > half a period late (or the tick
         // before) coincides with a machine stall; the rest are the loop's own.
-        if (stalled_now_ || stalled_) ++misses_in_stall_;
+        const bool in_stall = stalled_now_ || stalled_;
+        if (in_stall) ++misses_in_stall_;
+        // Consecutive misses are one episode (what cyclictest counts once per late wake-up:
+        // a controller kept off its CPU for 20 ms misses 20 ticks in one episode).
+        if (miss_run_++ == 0) {
+          ++miss_episodes_;
+          if (in_stall) ++miss_episodes_in_stall_;
+        }
+        if (miss_run_ > longest_miss_run_) longest_miss_run_ = miss_run_;
       }
     }
     // Watchdog (realtime; lockstep waits for every command instead): no valid command answering
@@ -411,7 +421,9 @@ class PlantNode {
         ", \"watchdog_trips_late\": %" PRId64 ", \"soft_starts_after_misses\": %" PRId64
         ", \"holding_at_exit\": %d"
         ", \"mlock_ok\": %d, \"fifo_ok\": %d, \"affinity_ok\": %d"
-        ", \"deadline_misses_in_stall\": %" PRId64 ", \"ticks_holding\": %" PRId64
+        ", \"deadline_misses_in_stall\": %" PRId64 ", \"miss_episodes\": %" PRId64
+        ", \"miss_episodes_in_stall\": %" PRId64 ", \"longest_miss_run\": %" PRId64
+        ", \"ticks_holding\": %" PRId64
         ", \"rt_setup\": \"%s\""
         ", \"period_p50_ns\": %d, \"period_p99_ns\": %d, \"period_max_ns\": %d"
         ", \"wakeup_p50_ns\": %d, \"wakeup_p99_ns\": %d, \"wakeup_max_ns\": %d"
@@ -430,7 +442,8 @@ class PlantNode {
         rejected_by_[static_cast<int>(Reject::kOutOfLimits)], status_.rejected_other_controller,
         status_.rejected_bad_tag, auth_.enabled() ? "true" : "false", granted_id_, grants_,
         status_.watchdog_trips, watchdog_trips_late_, soft_starts_, status_.holding,
-        status_.mlock_ok, status_.fifo_ok, status_.affinity_ok, misses_in_stall_, holding_ticks_,
+        status_.mlock_ok, status_.fifo_ok, status_.affinity_ok, misses_in_stall_, miss_episodes_,
+        miss_episodes_in_stall_, longest_miss_run_, holding_ticks_,
         rt_.Summary().c_str(), status_.period_p50_ns, status_.period_p99_ns, status_.period_max_ns,
         status_.wakeup_p50_ns, status_.wakeup_p99_ns, status_.wakeup_max_ns, rtt_.count(),
         status_.rtt_p50_us, status_.rtt_p99_us, status_.rtt_max_us, log_.dropped(),
@@ -493,6 +506,7 @@ class PlantNode {
   LatencyHistogram period_, wakeup_, rtt_;
   bool stalled_ = false, stalled_now_ = false;
   int64_t misses_in_stall_ = 0;
+  int64_t miss_run_ = 0, miss_episodes_ = 0, miss_episodes_in_stall_ = 0, longest_miss_run_ = 0;
   // Ticks without a bound controller (before the first command, or held).
   int64_t holding_ticks_ = 0;
 };

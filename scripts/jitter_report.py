@@ -316,6 +316,7 @@ def read_render_log(path):
 # Aggregation
 
 REQUIRED_PLANT = ("ticks", "ticks_on_time", "deadline_misses", "deadline_misses_in_stall",
+                  "miss_episodes", "miss_episodes_in_stall", "longest_miss_run",
                   "ticks_holding", "skipped_cycles", "late_commands", "rejected_commands",
                   "watchdog_trips", "rtt_samples", "mlock_ok", "fifo_ok", "affinity_ok",
                   "rt_setup", "wakeup_max_ns", "period_max_ns", "rtt_max_us",
@@ -458,6 +459,10 @@ def aggregate_loop(dirs, case, prio, cpu_plant, cpu_controller):
                 and period_sum_low + ticks >= expected_us,
             "misses_in_stall_at_most_misses":
                 0 <= p["deadline_misses_in_stall"] <= p["deadline_misses"],
+            "miss_episodes_add_up":
+                0 <= p["miss_episodes_in_stall"] <= p["miss_episodes"] <= p["deadline_misses"]
+                and (p["longest_miss_run"] > 0) == (p["deadline_misses"] > 0)
+                and p["longest_miss_run"] * max(p["miss_episodes"], 1) >= p["deadline_misses"],
             # The processes' own percentiles, recomputed from their CSVs (C++ double rank).
             "plant_percentiles_match_csv": single_run_matches(p, wake, period),
             "controller_percentiles_match_csv": (
@@ -517,6 +522,11 @@ def aggregate_loop(dirs, case, prio, cpu_plant, cpu_controller):
         "misses_in_stall_rate": rate(in_stall),
         "misses_own": misses - in_stall,
         "misses_own_rate": rate(misses - in_stall),
+        # Runs of consecutive misses: one stall of the controller's vCPU misses many ticks in one
+        # episode, as cyclictest counts one late wake-up per stall.
+        "miss_episodes": total("miss_episodes"),
+        "miss_episodes_in_stall": total("miss_episodes_in_stall"),
+        "longest_miss_run": max(x["longest_miss_run"] for x in plants),
         "skipped_cycles": total("skipped_cycles"),
         "periods_elapsed": ticks + total("skipped_cycles"),
         "late_commands": total("late_commands"),
@@ -686,6 +696,9 @@ def markdown(rep):
     row("… in a stall (the machine's)",
         lambda c: f"{c['misses_in_stall']} ({pct(c['misses_in_stall_rate'])})")
     row("… the loop's own", lambda c: f"{c['misses_own']} ({pct(c['misses_own_rate'])})")
+    row("miss episodes (runs of consecutive misses; in a stall) / longest run",
+        lambda c: f"{c['miss_episodes']} ({c['miss_episodes_in_stall']}) / "
+                  f"{c['longest_miss_run']} ticks")
     row("late commands", lambda c: str(c["late_commands"]))
     row("skipped cycles", lambda c: str(c["skipped_cycles"]))
     row("holding ticks", lambda c: str(c["ticks_holding"]))

@@ -1,8 +1,11 @@
 #!/usr/bin/env bash
-# Smoke test of the timing-jitter suite: scripts/jitter --quick (about 1 s per case) runs end to
-# end; report.json holds every figure; the counters add up (ticks = on time + missed + holding,
-# every histogram's total equals its sample count, periods elapsed = ticks + skipped); and, as a
-# mechanism check, the loop's miss rate is at most 3x the baseline's >= 1 ms rate + 1%.
+# Smoke test of the timing-jitter suite: scripts/jitter --quick --duration 3 --slices 3 (three interleaved
+# rounds of 1 s per case, about 16 s) runs end to end; report.json holds every figure; the
+# counters add up (ticks = on time + missed + holding, every histogram's total equals its sample
+# count, periods elapsed = ticks + skipped); and, as a mechanism check, the loop's miss rate is at
+# most 3x the baseline's >= 1 ms rate + 1%. Three interleaved slices, not one: the machine's
+# stalls come in bursts (one 1 s slice measured 2.4% misses against a baseline 0.40% in the
+# second before it, in CI on 2026-12-15), and interleaving spreads a burst over the cases.
 # usage: jitter_smoke_test.sh PORT   (the loop uses PORT, the loaded case PORT+1)
 set -euo pipefail
 SRC=${AUGTASK_SOURCE_DIR:?}
@@ -18,7 +21,7 @@ command -v cyclictest >/dev/null || { echo "SKIP: cyclictest (rt-tests) is not i
 [ "$(id -u)" -eq 0 ] || { echo "SKIP: needs root for SCHED_FIFO and mlockall"; exit 77; }
 
 start=$(date +%s.%N)
-"$SRC/scripts/jitter" --quick --out "$work/jitter" --lcm-port "$port" || fail "scripts/jitter failed"
+"$SRC/scripts/jitter" --quick --duration 3 --slices 3 --out "$work/jitter" --lcm-port "$port" || fail "scripts/jitter failed"
 wall=$(echo "$(date +%s.%N) - $start" | bc)
 echo "jitter_smoke: suite took ${wall} s"
 
@@ -44,7 +47,8 @@ for f in latency_keys:
 loop_keys = ("ticks", "ticks_on_time", "ticks_holding", "engaged_ticks", "deadline_misses",
              "miss_rate", "misses_in_stall", "misses_in_stall_rate", "misses_own",
              "misses_own_rate", "skipped_cycles", "watchdog_trips", "late_commands",
-             "rt_effective", "environment", "per_slice")
+             "rt_effective", "environment", "per_slice", "miss_episodes",
+             "miss_episodes_in_stall", "longest_miss_run")
 for case in ("loop", "loaded"):
     check(case in rep, case)
     c = rep.get(case, {})
@@ -72,8 +76,8 @@ for name in ("report.md",):
     check("| target |" in open(os.path.join(root, name)).read(), f"{name} has the targets table")
 
 # Counts add up, recomputed here from the raw files of the slice.
-for case in ("loop", "loaded"):
-    d = os.path.join(root, "slice1", case)
+for case, sl in [(c, n) for c in ("loop", "loaded") for n in (1, 2, 3)]:
+    d = os.path.join(root, f"slice{sl}", case)
     p = json.load(open(os.path.join(d, "plant.json")))
     ctl = json.load(open(os.path.join(d, "controller.json")))
     h = jr.read_hist_csv(os.path.join(d, "plant_hist.csv"))
@@ -86,15 +90,22 @@ for case in ("loop", "loaded"):
     check(jr.hist_total(ch["compute"]) == ctl["ticks"], f"{case}: compute total != ticks")
     check(p["ticks"] >= 900, f"{case}: only {p['ticks']} ticks in a 1 s slice")
     check(p["ticks_on_time"] + p["deadline_misses"] >= 800, f"{case}: the loop hardly engaged")
+for case in ("loop", "loaded"):
+    ps = [json.load(open(os.path.join(root, f"slice{n}", case, "plant.json"))) for n in (1, 2, 3)]
     r = rep[case]
-    check(r["engaged_ticks"] == p["ticks_on_time"] + p["deadline_misses"], f"{case}: engaged")
-    check(r["plant_wakeup"]["samples"] == p["ticks"], f"{case}: report wake-up samples")
+    check(r["engaged_ticks"] == sum(p["ticks_on_time"] + p["deadline_misses"] for p in ps),
+          f"{case}: engaged")
+    check(r["plant_wakeup"]["samples"] == sum(p["ticks"] for p in ps),
+          f"{case}: report wake-up samples")
     check(r["misses_in_stall"] + r["misses_own"] == r["deadline_misses"], f"{case}: attribution")
-    check(r["periods_elapsed"] == p["ticks"] + p["skipped_cycles"], f"{case}: periods elapsed")
+    check(r["periods_elapsed"] == sum(p["ticks"] + p["skipped_cycles"] for p in ps),
+          f"{case}: periods elapsed")
+    check(r["miss_episodes"] == sum(p["miss_episodes"] for p in ps), f"{case}: miss episodes")
+    check(len(r["per_slice"]) == 3, f"{case}: three slices")
 for k in ("cpu0", "cpu1"):
     t = rep["baseline"]["threads"][k]
     check(t["samples"] == t["cycles"], f"baseline {k}: histogram total != cycles")
-    check(t["samples"] >= 900, f"baseline {k}: only {t['samples']} cycles in 1 s")
+    check(t["samples"] >= 2700, f"baseline {k}: only {t['samples']} cycles in 3 x 1 s")
 
 # Mechanism check: the loop misses no more often than the machine stalls, within reason.
 base = rep["baseline"]["combined"]["ge_1ms_rate"]
