@@ -6,6 +6,7 @@ import json
 import math
 import os
 import random
+import subprocess
 import sys
 import tempfile
 import unittest
@@ -184,6 +185,26 @@ class ReaderTest(unittest.TestCase):
         self.assertEqual(jr.hist_total(t0["hist"]), t0["cycles"])
         self.assertEqual(jr.percentile(t0["hist"], 1, t0["max_us"]), 123456.0)
         self.assertEqual(t1["hist"], {30: 2})
+
+    def test_summaries_lacking_keys_are_input_errors(self):
+        with self.assertRaises(jr.InputError) as e:
+            jr.need_keys({"ticks": 1}, jr.REQUIRED_PLANT, "slice1/loop/plant.json")
+        self.assertIn("slice1/loop/plant.json lacks ticks_on_time", str(e.exception))
+        self.assertIn("longest_miss_run", str(e.exception))
+        jr.need_keys({"ticks": 1}, ("ticks",), "x")  # nothing missing: no error
+
+
+class PackageTest(unittest.TestCase):
+    def test_the_command_line_runs_from_each_entry(self):
+        scripts = os.path.join(SRC, "scripts")
+        for cmd in ([sys.executable, os.path.join(scripts, "jitter_report.py")],
+                    [sys.executable, os.path.join(scripts, "jitter_report")],
+                    [sys.executable, "-m", "jitter_report"]):
+            with self.subTest(cmd=cmd):
+                r = subprocess.run(cmd + ["/nonexistent-jitter-dir"], cwd=scripts,
+                                   capture_output=True, text=True)
+                self.assertEqual(r.returncode, 2)
+                self.assertEqual(r.stderr, "jitter_report: no folder /nonexistent-jitter-dir\n")
 
 
 if __name__ == "__main__":
