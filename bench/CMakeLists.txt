@@ -1,14 +1,33 @@
-# Benchmarks (not tests): see bench/tick_bench.cc for what each one measures.
+# Benchmarks (not tests): bench/README.md says what each one measures and how to read it.
 # Orocos KDL is a comparison baseline only: it is linked into tick_bench and nowhere else.
 find_package(benchmark REQUIRED)
 find_package(orocos_kdl REQUIRED)
 
-add_executable(tick_bench tick_bench.cc)
+# tick_bench: one Google Benchmark binary, one file per subject (bench/tick_bench.h); the
+# figures and targets come from its JSON output through bench/summary.py.
+add_executable(tick_bench
+  tick_bench_main.cc
+  tick_cases.cc
+  tick_benchmarks.cc
+  baseline_benchmarks.cc
+  message_auth_benchmarks.cc
+  experiment_benchmarks.cc)
 target_link_libraries(tick_bench PRIVATE augtask_common augtask_comm benchmark::benchmark
                       ${orocos_kdl_LIBRARIES})
 # KDL's and Google Benchmark's headers are not ours to keep warning-free.
 target_include_directories(tick_bench SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
 target_compile_definitions(tick_bench PRIVATE AUGTASK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# The summary script on a hand-written JSON (unit tests), and on a short real run of tick_bench
+# (every figure it reports is there: no benchmark renamed or lost).
+add_test(NAME bench_summary_computes_targets
+         COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/bench/bench_summary_test.py)
+set_tests_properties(bench_summary_computes_targets PROPERTIES LABELS "bench;unit" TIMEOUT 60)
+add_test(NAME bench_summary_reads_tick_bench
+         COMMAND bash ${CMAKE_SOURCE_DIR}/tests/bench/tick_bench_summary_test.sh
+                 $<TARGET_FILE:tick_bench>)
+set_tests_properties(bench_summary_reads_tick_bench PROPERTIES
+  ENVIRONMENT "AUGTASK_SOURCE_DIR=${CMAKE_SOURCE_DIR}" LABELS bench TIMEOUT 300)
 
 # servo_bench: tracking error and lag of the plant's servos on a chirp and the case studies'
 # commands (prints its figures; see bench/servo_bench.cc).

@@ -1,26 +1,22 @@
-#pragma once
-
-// Cost of authenticating the 1 kHz messages (common/message_auth.h), for tick_bench: per
-// message, what the sender adds (encode + sign) and what the receiver adds (verify + decode),
-// against the same message without a key (encode alone, decode alone). One joint_state_t
-// (the plant sends one, the controller receives one per tick) and one joint_command_t (the
-// other way round) with 7 joints.
+// Cost of authenticating the 1 kHz messages (common/message_auth.h), per message: what the sender
+// adds (encode + sign) and what the receiver adds (verify + decode), against the same message
+// without a key (encode alone, decode alone). One joint_state_t (the plant sends one, the
+// controller receives one per tick) and one joint_command_t (the other way round) with 7 joints.
 
 #include <benchmark/benchmark.h>
 
 #include <cstdint>
-#include <cstdio>
-#include <functional>
-#include <string>
 
+#include "bench/tick_bench.h"
 #include "common/lcm_bus.h"
 #include "common/message_auth.h"
 #include "common/messages.h"
 
 namespace augtask {
-namespace message_auth_bench {
+namespace bench {
+namespace {
 
-inline const MessageAuth& BenchKey() {
+const MessageAuth& BenchKey() {
   static const uint8_t key[kAuthKeyBytes] = {7, 1, 4, 2, 8, 5, 7, 1, 4, 2, 8, 5, 7, 1, 4, 2,
                                              8, 5, 7, 1, 4, 2, 8, 5, 7, 1, 4, 2, 8, 5, 7, 1};
   static const MessageAuth auth = MessageAuth::FromKey(key);
@@ -84,7 +80,9 @@ void BM_VerifyDecode(benchmark::State& state, bool with_key) {
   if (bad) state.SkipWithError("a signed message did not verify");
 }
 
-inline void Register() {
+}  // namespace
+
+void RegisterMessageAuthBenchmarks() {
   using augtask_msgs::joint_command_t;
   using augtask_msgs::joint_state_t;
   benchmark::RegisterBenchmark("auth/state/encode", BM_EncodeSign<joint_state_t>, false);
@@ -98,23 +96,5 @@ inline void Register() {
                                true);
 }
 
-/// Summary lines; `us(name)` is a benchmark's median in µs, `line(what, value)` prints one.
-inline void PrintSummary(const std::function<double(const std::string&)>& us,
-                         const std::function<void(const char*, double)>& line) {
-  std::printf(" authentication of the 1 kHz messages (crypto_auth, 7 joints), per message\n");
-  for (const char* msg : {"state", "command"}) {
-    const std::string p = std::string("auth/") + msg + "/";
-    const std::string enc = std::string(msg) + ": encode / encode + sign";
-    line(enc.c_str(), us(p + "encode"));
-    line("", us(p + "encode_sign"));
-    const std::string dec = std::string(msg) + ": decode / decode + verify";
-    line(dec.c_str(), us(p + "decode"));
-    line("", us(p + "decode_verify"));
-  }
-  const double per_tick = us("auth/command/encode_sign") - us("auth/command/encode") +
-                          us("auth/state/decode_verify") - us("auth/state/decode");
-  line("controller per tick: sign command + verify state", per_tick);
-}
-
-}  // namespace message_auth_bench
+}  // namespace bench
 }  // namespace augtask
