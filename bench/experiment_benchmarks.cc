@@ -28,19 +28,36 @@ namespace augtask {
 namespace bench {
 namespace {
 
-// SigmaEstimator's 7×7 update with the sweep's pairs in round-robin order (circle method on
-// 8 players, player 7 a bye): 7 rounds of 3 disjoint pairs.
-class RoundRobinSigmaEstimator7 {
+// SigmaEstimator's 7×7 update (Reset, warm start B = J V, one sweep of CalcJacobiRotation and
+// RotateColumns, σ̂ = min ‖B_i‖/‖V_i‖, unit columns) with the sweep's pair order as the only
+// change. kRow is the solver's order (its wavefront order computes the same, bit for bit: the
+// check that this class is the solver's estimator); kRoundRobin is the circle method on
+// 8 players, player 7 a bye: 7 rounds of 3 disjoint pairs.
+enum class SweepOrder { kRow, kRoundRobin };
+
+template <SweepOrder kOrder>
+class OrderedSigmaEstimator7 {
  public:
   using Matrix7 = Eigen::Matrix<double, 7, 7>;
   static constexpr int kN = 7;
+  static constexpr bool kRoundRobin = kOrder == SweepOrder::kRoundRobin;
   static constexpr int kPlayers = kN + kN % 2;
-  static constexpr int kRounds = kPlayers - 1;
-  static constexpr int kPairsPerRound = kPlayers / 2;
+  static constexpr int kRounds = kRoundRobin ? kPlayers - 1 : kN * (kN - 1) / 2;
+  static constexpr int kPairsPerRound = kRoundRobin ? kPlayers / 2 : 1;
 
-  RoundRobinSigmaEstimator7() {
+  OrderedSigmaEstimator7() {
     V_.setIdentity();
     B_.setZero();
+    if (!kRoundRobin) {
+      int r = 0;
+      for (int i = 0; i < kN - 1; ++i) {
+        for (int j = i + 1; j < kN; ++j) {
+          pairs_[static_cast<std::size_t>(r)][0] = {i, j};
+          pairs_in_round_[static_cast<std::size_t>(r++)] = 1;
+        }
+      }
+      return;
+    }
     std::array<int, kPlayers> p{};
     for (int i = 0; i < kPlayers; ++i) p[static_cast<std::size_t>(i)] = i;
     for (int r = 0; r < kRounds; ++r) {
@@ -58,14 +75,17 @@ class RoundRobinSigmaEstimator7 {
     }
   }
 
-  /// Exact start, as SigmaEstimator::Reset.
-  void Reset(const Matrix7& J) {
-    Eigen::JacobiSVD<Matrix7> svd(J, Eigen::ComputeFullV);
-    V_ = svd.matrixV();
-    B_.noalias() = J * V_;
+  /// Exact start, as SigmaEstimator::Reset (on the same bounded-dynamic types, then copied).
+  void Reset(const MatrixJ& J) {
+    Eigen::JacobiSVD<MatrixJ> svd(J, Eigen::ComputeFullV);
+    const MatrixQ V = svd.matrixV();
+    MatrixJ B;
+    B.noalias() = J * V;
+    V_ = V;
+    B_ = B;
   }
 
-  /// One warm-started sweep in round-robin order; the estimate σ̂_n.
+  /// One warm-started sweep in this order; the estimate σ̂_n.
   double Update(const Matrix7& J) noexcept {
     B_.noalias() = J.lazyProduct(V_);
     for (int r = 0; r < kRounds; ++r) {
@@ -86,7 +106,10 @@ class RoundRobinSigmaEstimator7 {
       }
     }
     double sigma = std::numeric_limits<double>::infinity();
-    for (int i = 0; i < kN; ++i) sigma = std::min(sigma, B_.col(i).norm() / V_.col(i).norm());
+    for (int i = 0; i < kN; ++i) {
+      const double ratio = B_.col(i).norm() / V_.col(i).norm();
+      sigma = ratio < sigma ? ratio : sigma;
+    }
     for (int i = 0; i < kN; ++i) {
       const double inv = 1.0 / V_.col(i).norm();
       V_.col(i) *= inv;
@@ -102,23 +125,33 @@ class RoundRobinSigmaEstimator7 {
   std::array<int, kRounds> pairs_in_round_{};
 };
 
-// Accuracy along the replay: max |σ̂ − σ| / max(σ, ε) of the round-robin and the cyclic order.
+using RoundRobinSigmaEstimator7 = OrderedSigmaEstimator7<SweepOrder::kRoundRobin>;
+using RowOrderSigmaEstimator7 = OrderedSigmaEstimator7<SweepOrder::kRow>;
+
+// Along the replay: max |σ̂ − σ| / max(σ, ε) of the round-robin and the solver's cyclic order,
+// and max |σ̂ − σ̂_solver| of this class in the solver's order (0: it is the solver's estimator).
 struct Accuracy {
   double round_robin = 0.0;
   double cyclic = 0.0;
+  double row_order_vs_solver = 0.0;
 };
 
 Accuracy CheckAlongReplay(const Trajectory& t, double epsilon) {
   RoundRobinSigmaEstimator7 round_robin;
-  SigmaEstimator cyclic(7, 7, 1);
+  RowOrderSigmaEstimator7 row_order;
+  SigmaEstimator solver(7, 7, 1);
   round_robin.Reset(t.J[0]);
-  cyclic.Reset(t.J[0]);
+  row_order.Reset(t.J[0]);
+  solver.Reset(t.J[0]);
   Accuracy a;
   for (const Eigen::MatrixXd& J : t.J) {
     const double exact = CalcExactSigmaMin(J);
     const double scale = std::max(exact, epsilon);
+    const double sigma_solver = solver.Update(J);
     a.round_robin = std::max(a.round_robin, std::abs(round_robin.Update(J) - exact) / scale);
-    a.cyclic = std::max(a.cyclic, std::abs(cyclic.Update(J) - exact) / scale);
+    a.cyclic = std::max(a.cyclic, std::abs(sigma_solver - exact) / scale);
+    a.row_order_vs_solver =
+        std::max(a.row_order_vs_solver, std::abs(row_order.Update(J) - sigma_solver));
   }
   return a;
 }
@@ -126,13 +159,14 @@ Accuracy CheckAlongReplay(const Trajectory& t, double epsilon) {
 void BM_RoundRobinSigmaTrajectory(benchmark::State& state, const Trajectory* t, Accuracy accuracy) {
   const std::vector<RoundRobinSigmaEstimator7::Matrix7> Js(t->J.begin(), t->J.end());
   RoundRobinSigmaEstimator7 estimator;
-  estimator.Reset(Js[0]);
+  estimator.Reset(t->J[0]);
   PingPong index(static_cast<int>(Js.size()));
   for (auto _ : state) {
     benchmark::DoNotOptimize(estimator.Update(Js[static_cast<std::size_t>(index.Next())]));
   }
   state.counters["max_rel_error"] = accuracy.round_robin;
   state.counters["max_rel_error_cyclic"] = accuracy.cyclic;
+  state.counters["row_order_vs_solver"] = accuracy.row_order_vs_solver;
 }
 
 }  // namespace

@@ -201,6 +201,8 @@ def rows(r):
     out.append(("note", "  max |sigma_hat - sigma| / max(sigma, eps) over the replay: round-robin "
                         f"{r.counter(rr, 'max_rel_error'):.1e}, cyclic "
                         f"{r.counter(rr, 'max_rel_error_cyclic'):.1e} (the solver's bound: 1e-8)"))
+    out.append(("note", "  the same code in the solver's order vs SigmaEstimator, max |diff| "
+                        f"{r.counter(rr, 'row_order_vs_solver'):.1e} (0: only the order differs)"))
     return out
 
 

@@ -25,6 +25,9 @@ grep -Eq "KDL chain vs URDF chain .* max \|diff\| [0-9.]+e-[0-9]+\)" "$work/summ
   || fail "no KDL chain check"
 grep -Eq "round-robin [0-9.]+e-[0-9]+, cyclic [0-9.]+e-[0-9]+" "$work/summary.txt" \
   || fail "no round-robin accuracy"
+# The experiment's estimator in the solver's order is the solver's estimator, bit for bit.
+grep -Eq "in the solver's order vs SigmaEstimator, max \|diff\| 0\.0e\+00" "$work/summary.txt" \
+  || fail "the experiment's estimator in row order is not the solver's"
 # With one benchmark filtered out, --require-all fails and names it.
 "$bench" --benchmark_filter='-^kdl_part/fk$' --benchmark_repetitions=1 \
   --benchmark_min_time=0.002 --benchmark_min_warmup_time=0 \
