@@ -48,6 +48,11 @@ constexpr int64_t kSoftStartGap = 10;
 // its link is) when a fresh late answer arrived within this many states before it.
 constexpr int64_t kLateRecent = 10;
 
+// Flood batching (WaitUntil): a controller's tick brings one command (a re-send or a second
+// controller two or three); past this many in one period the plant drains every kBatchSleepNs.
+constexpr int kBatchAfterMessages = 4;
+constexpr int64_t kBatchSleepNs = 100000;  // 0.1 ms: 10% of the period, far below the deadline
+
 class PlantNode {
  public:
   PlantNode(const Scenario& s, const PlantOptions& o)
@@ -216,18 +221,35 @@ class PlantNode {
   // Handles commands as they arrive until the deadline. Woken past it (the plant itself was
   // late or stalled), it still takes what is already in the socket: a command that arrived
   // while the plant was not running is not the controller's miss.
+  //
+  // Under a flood (more messages this period than a controller sends), waking for every message
+  // costs the CPU more than the messages do: LCM's receive thread (one priority below, same CPU)
+  // hands over one datagram per wake-up, ~5 context switches each (measured: 143k switches/s and
+  // half a CPU at 20k stranger commands/s, and a watchdog trip). Past kBatchAfterMessages the
+  // plant sleeps kBatchSleepNs between drains instead, so the receive thread queues a batch; a
+  // timely command then waits at most that long (its round trip counts it).
   void WaitUntil(int64_t deadline_ns) noexcept {
     const int fd = lcm_get_fileno(bus_.get());
+    int handled = 0;
     for (bool polled = false;; polled = true) {
-      const int64_t remaining = deadline_ns - MonotonicNs();
+      const int64_t now = MonotonicNs();
+      const int64_t remaining = deadline_ns - now;
       if (remaining <= 0) {
         if (!polled) bus_.Drain();
         return;
       }
+      if (handled >= kBatchAfterMessages) {
+        const int64_t wake_ns = now + std::min(remaining, kBatchSleepNs);
+        const timespec until{static_cast<time_t>(wake_ns / 1000000000),
+                             static_cast<long>(wake_ns % 1000000000)};
+        clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &until, nullptr);
+        handled += bus_.Drain();
+        continue;
+      }
       const timespec ts{static_cast<time_t>(remaining / 1000000000),
                         static_cast<long>(remaining % 1000000000)};
       pollfd p{fd, POLLIN, 0};
-      if (ppoll(&p, 1, &ts, nullptr) > 0) bus_.Drain();
+      if (ppoll(&p, 1, &ts, nullptr) > 0) handled += bus_.Drain();
     }
   }
 
