@@ -52,7 +52,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(GTest REQUIRED)
 find_package(mujoco REQUIRED)
 find_package(PkgConfig REQUIRED)
-# Optional authentication of states and commands (common/message_auth.h): Debian's libsodium.
+# Optional authentication of states and commands (transport/message_auth.h): Debian's libsodium.
 pkg_check_modules(SODIUM REQUIRED IMPORTED_TARGET libsodium)
 # LCM 1.5.3 from the project-local prefix that scripts/setup unpacks (the PyPI wheel), never
 # Debian's liblcm 1.3.1 (its fragment reassembly writes out of bounds on hostile datagrams:
@@ -71,8 +71,20 @@ include_directories(${CMAKE_SOURCE_DIR})
 
 enable_testing()
 
+# Layers, lowest first (docs/design.md "Layout"; tests/layout/ checks the includes): the core
+# (cmake/core.cmake, above), the message types, transport, simulation, configuration, analysis,
+# then the processes and tools.
 add_subdirectory(lcmtypes)
-add_subdirectory(common)
+add_subdirectory(transport)
+add_subdirectory(sim)
+add_subdirectory(config)
+add_subdirectory(analysis)
+# The targets' names before the layer folders (common/): for branches written against them.
+add_library(augtask_comm ALIAS augtask_transport)
+add_library(augtask_mujoco ALIAS augtask_sim)
+add_library(augtask_scenario_json ALIAS augtask_config)
+add_library(augtask_common ALIAS augtask_analysis)
+add_library(augtask_log ALIAS augtask_analysis)
 add_subdirectory(controller)
 add_subdirectory(plant)
 add_subdirectory(render)

@@ -4,7 +4,7 @@ find_package(benchmark REQUIRED)
 find_package(orocos_kdl REQUIRED)
 
 add_executable(tick_bench tick_bench.cc)
-target_link_libraries(tick_bench PRIVATE augtask_common augtask_comm benchmark::benchmark
+target_link_libraries(tick_bench PRIVATE augtask_config augtask_transport benchmark::benchmark
                       ${orocos_kdl_LIBRARIES})
 # KDL's and Google Benchmark's headers are not ours to keep warning-free.
 target_include_directories(tick_bench SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})

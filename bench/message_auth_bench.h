@@ -1,6 +1,6 @@
 #pragma once
 
-// Cost of authenticating the 1 kHz messages (common/message_auth.h), for tick_bench: per
+// Cost of authenticating the 1 kHz messages (transport/message_auth.h), for tick_bench: per
 // message, what the sender adds (encode + sign) and what the receiver adds (verify + decode),
 // against the same message without a key (encode alone, decode alone). One joint_state_t
 // (the plant sends one, the controller receives one per tick) and one joint_command_t (the
@@ -13,9 +13,9 @@
 #include <functional>
 #include <string>
 
-#include "common/lcm_bus.h"
-#include "common/message_auth.h"
-#include "common/messages.h"
+#include "transport/lcm_bus.h"
+#include "transport/message_auth.h"
+#include "transport/messages.h"
 
 namespace augtask {
 namespace message_auth_bench {

@@ -24,12 +24,12 @@
 #include <string>
 #include <vector>
 
-#include "common/mujoco_model.h"
-#include "common/scenario.h"
+#include "config/scenario.h"
 #include "controller/ideal_run.h"
 #include "controller/kinematic_chain.h"
 #include "plant/joint_servo.h"
 #include "plant/servo_gains.h"
+#include "sim/mujoco_model.h"
 
 namespace augtask {
 namespace {

@@ -59,7 +59,7 @@
 #include <vector>
 
 #include "bench/message_auth_bench.h"
-#include "common/scenario.h"
+#include "config/scenario.h"
 #include "controller/augmented_task_solver.h"
 #include "controller/kinematic_chain.h"
 #include "controller/reference.h"
@@ -150,7 +150,7 @@ struct TickCase {
 std::unique_ptr<TickCase> MakeScenarioCase(const std::string& file, const std::vector<double>& q) {
   const Scenario scenario = LoadScenario(ScenarioPath(file));
   auto c = std::make_unique<TickCase>();
-  c->solver = std::make_unique<AugmentedTaskSolver>(MakeSolver(scenario));
+  c->solver = std::make_unique<AugmentedTaskSolver>(MakeSolver(scenario.solver_setup()));
   if (static_cast<int>(q.size()) != c->solver->num_joints()) {
     throw std::runtime_error(file + ": benchmark configuration has the wrong size");
   }
@@ -252,7 +252,7 @@ struct Trajectory {
 
 Trajectory MakeTrajectory(const std::string& file, int ticks) {
   const Scenario scenario = LoadScenario(ScenarioPath(file));
-  AugmentedTaskSolver solver = MakeSolver(scenario);
+  AugmentedTaskSolver solver = MakeSolver(scenario.solver_setup());
   Reference reference(scenario.TrajectorySpecs());
   VectorQ q = ToVectorQ(scenario.initial_q);
   VectorX x0;

@@ -5,9 +5,11 @@ set(AUGTASK_CORE_SOURCES
   ${core_dir}/kinematic_chain.cc
   ${core_dir}/task.cc
   ${core_dir}/sigma_estimator.cc
+  ${core_dir}/schedule.cc
   ${core_dir}/wdls.cc
   ${core_dir}/task_priority.cc
   ${core_dir}/reference.cc
+  ${core_dir}/solver_params.cc
   ${core_dir}/augmented_task_solver.cc
   CACHE INTERNAL "controller core sources")
 set(AUGTASK_CORE_HEADERS
@@ -15,9 +17,11 @@ set(AUGTASK_CORE_HEADERS
   ${core_dir}/kinematic_chain.h
   ${core_dir}/task.h
   ${core_dir}/sigma_estimator.h
+  ${core_dir}/schedule.h
   ${core_dir}/wdls.h
   ${core_dir}/task_priority.h
   ${core_dir}/reference.h
+  ${core_dir}/solver_params.h
   ${core_dir}/augmented_task_solver.h
   CACHE INTERNAL "controller core public headers")
 

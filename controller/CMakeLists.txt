@@ -1,14 +1,14 @@
-# The controller's math (eq. 12 and friends) is the library augtask_core (core/CMakeLists.txt,
+# The controller's math (eq. 12 and friends) is the library augtask_core (cmake/core.cmake,
 # built first by the top level); the controller process and tools are thin executables.
 
 add_library(augtask_ideal_run ideal_run.cc)
-target_link_libraries(augtask_ideal_run PUBLIC augtask_common)
+target_link_libraries(augtask_ideal_run PUBLIC augtask_analysis)
 
 add_executable(augtask-offline offline_main.cc)
 target_link_libraries(augtask-offline PRIVATE augtask_ideal_run CLI11::CLI11)
 
 add_library(augtask_controller_node controller_node.cc seq_follower.cc)
-target_link_libraries(augtask_controller_node PUBLIC augtask_common augtask_comm)
+target_link_libraries(augtask_controller_node PUBLIC augtask_analysis augtask_transport)
 
 add_executable(augtask-controller controller_main.cc)
 target_link_libraries(augtask-controller PRIVATE augtask_controller_node CLI11::CLI11)

@@ -6,44 +6,6 @@
 
 namespace augtask {
 
-const char* ToString(SolverVariant variant) {
-  switch (variant) {
-    case SolverVariant::kWdls:
-      return "wdls";
-    case SolverVariant::kDls:
-      return "dls";
-    case SolverVariant::kTaskPriority:
-      return "task_priority";
-    case SolverVariant::kPinv:
-      return "pinv";
-  }
-  return "?";
-}
-
-const char* ToString(SigmaOf sigma_of) { return sigma_of == SigmaOf::kJ ? "J" : "WJ"; }
-
-bool ParseSolverVariant(const std::string& text, SolverVariant* out) {
-  for (SolverVariant v : {SolverVariant::kWdls, SolverVariant::kDls, SolverVariant::kTaskPriority,
-                          SolverVariant::kPinv}) {
-    if (text == ToString(v)) {
-      *out = v;
-      return true;
-    }
-  }
-  return false;
-}
-
-bool ParseSigmaOf(const std::string& text, SigmaOf* out) {
-  if (text == "J") {
-    *out = SigmaOf::kJ;
-  } else if (text == "WJ") {
-    *out = SigmaOf::kWeightedJ;
-  } else {
-    return false;
-  }
-  return true;
-}
-
 AugmentedTaskSolver::AugmentedTaskSolver(KinematicChain chain, AugmentedTask task,
                                          SolverParams params)
     : chain_(std::move(chain)),
@@ -51,28 +13,14 @@ AugmentedTaskSolver::AugmentedTaskSolver(KinematicChain chain, AugmentedTask tas
       params_(params),
       estimator_(task_.num_rows(), chain_.num_joints(), params.estimator_sweeps),
       wdls_(task_.num_rows(), chain_.num_joints()) {
-  const ScheduleParams& s = params_.schedule;
   if (task_.num_joints() != chain_.num_joints()) {
     throw std::invalid_argument("the task is for " + std::to_string(task_.num_joints()) +
                                 " joints but the chain has " +
                                 std::to_string(chain_.num_joints()));
   }
-  if (!(s.epsilon > 0.0)) throw std::invalid_argument("epsilon must be > 0");
-  if (!(s.lambda_max >= 0.0)) throw std::invalid_argument("lambda_max must be >= 0");
-  if (!(s.w_min > 0.0 && s.w_min <= 1.0)) throw std::invalid_argument("w_min must be in (0, 1]");
-  if (!(params_.period > 0.0)) throw std::invalid_argument("period must be > 0");
-  if (static_cast<int>(params_.gain.size()) != task_.num_rows()) {
-    throw std::invalid_argument("the gain K needs one entry per task row");
-  }
+  CheckSolverParams(params_, task_);
   gain_.setZero(task_.num_rows());
-  for (int i = 0; i < task_.num_rows(); ++i) {
-    const double k = params_.gain[static_cast<std::size_t>(i)];
-    if (!(k >= 0.0 && k * params_.period < 1.0)) {
-      throw std::invalid_argument("gain K of row '" + task_.row(i).name +
-                                  "' must satisfy 0 <= K * period < 1");
-    }
-    gain_[i] = k;
-  }
+  for (int i = 0; i < task_.num_rows(); ++i) gain_[i] = params_.gain[static_cast<std::size_t>(i)];
   J_WE_.setZero(6, chain_.num_joints());
   J_.setZero(task_.num_rows(), chain_.num_joints());
   J_weighted_.setZero(task_.num_rows(), chain_.num_joints());
@@ -184,6 +132,18 @@ TickStatus AugmentedTaskSolver::Tick(const Eigen::Ref<const VectorQ>& q,
   }
   out->status = schedule.lambda > 0.0 ? TickStatus::kDegraded : TickStatus::kOk;
   return out->status;
+}
+
+AugmentedTaskSolver MakeSolver(const SolverSetup& setup) {
+  KinematicChain chain =
+      KinematicChain::FromUrdfFile(setup.urdf_path, setup.base_link, setup.tip_link);
+  const int n = chain.num_joints();
+  try {
+    AugmentedTask task(setup.rows, n);
+    return AugmentedTaskSolver(std::move(chain), std::move(task), setup.params);
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error(setup.source + ": " + e.what());
+  }
 }
 
 }  // namespace augtask

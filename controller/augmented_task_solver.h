@@ -8,6 +8,7 @@
 #include "controller/kinematic_chain.h"
 #include "controller/reference.h"
 #include "controller/sigma_estimator.h"
+#include "controller/solver_params.h"
 #include "controller/task.h"
 #include "controller/task_priority.h"
 #include "controller/wdls.h"
@@ -32,55 +33,6 @@ struct TickResult {
   double w = 1.0;          ///< constraint weight w, eq. (20)
   TickStatus status = TickStatus::kFailed;
 };
-
-/// Which solution the tick computes. kWdls is the paper's scheme; the others are ablations
-/// (docs/claims.md): each keeps the same σ̂, the same schedules of eqs. (19)–(20) and the same
-/// closed-loop δx, and changes only the step.
-enum class SolverVariant : int8_t {
-  kWdls = 0,          ///< eq. (12): weighted damped least squares, λ and w from eqs. (19)–(20)
-  kDls = 1,           ///< eq. (12) with w = 1: plain damped least squares, same λ schedule
-  kTaskPriority = 2,  ///< eq. (6) with damped pseudo-inverses, same λ (TaskPrioritySolver)
-  kPinv = 3,          ///< eq. (4): the undamped inverse J⁻¹ = J⁺ (λ = 0, w = 1)
-};
-
-/// Which matrix σ̂ estimates.
-enum class SigmaOf : int8_t {
-  kJ = 0,          ///< the unweighted J (the default; see AugmentedTaskSolver)
-  kWeightedJ = 1,  ///< J̃ = W J as §3 of the paper says, W from the previous tick's w
-};
-
-/// Deliberate faults, for the tests that show that each claim can fail (tests/common/
-/// paper_claims_mutation_test.cc). Not settable from a scenario file; kNone everywhere else.
-enum class SolverFault : int8_t {
-  kNone = 0,
-  kNoWeighting = 1,    ///< w = 1 always
-  kNoDamping = 2,      ///< λ = 0 always
-  kEq20WrongSign = 3,  ///< the other root of eq. (20): w = 1 + √(1 − s²)(1 − w_min) > 1
-  kFrozenSigma = 4,    ///< σ̂ never updated after Reset
-  kNoFeedback = 5,     ///< δx = ẋ_d δt (K = 0 on every row: open loop)
-};
-
-/// Parameters of the solver.
-struct SolverParams {
-  ScheduleParams schedule;     ///< ε, λ_max, w_min
-  /// K (1/s) of the closed-loop increment δx = ẋ_d δt + K e δt, one entry per task row
-  /// (a diagonal gain: a constraint whose reference leaves the reachable set, as in §4.1, wants
-  /// a lower K than the end-effector rows, since K e δt / λ is the step a large error forces
-  /// through the damped directions). Each entry ≥ 0 with K δt < 1.
-  std::vector<double> gain;
-  double period = 0.001;       ///< δt (s), the tick period
-  int estimator_sweeps = 1;    ///< Jacobi sweeps per tick in the σ̂ estimator (fixed work)
-  SolverVariant variant = SolverVariant::kWdls;  ///< the step: eq. (12) or an ablation
-  SigmaOf sigma_of = SigmaOf::kJ;                ///< σ̂ of J (default) or of J̃ = W J
-  SolverFault fault = SolverFault::kNone;        ///< tests only
-};
-
-/// Scenario spellings: "wdls", "dls", "task_priority", "pinv"; "J", "WJ".
-const char* ToString(SolverVariant variant);
-const char* ToString(SigmaOf sigma_of);
-/// @return false if `text` names no variant (then *out is unchanged).
-bool ParseSolverVariant(const std::string& text, SolverVariant* out);
-bool ParseSigmaOf(const std::string& text, SigmaOf* out);
 
 /// One fixed-time tick of the augmented-task controller: forward kinematics, Jacobian, task
 /// errors, σ̂ (incremental), λ and w (eqs. 19–20), and the weighted damped least-squares step
@@ -150,5 +102,10 @@ class AugmentedTaskSolver {
   VectorQ step_limit_;     // 10 v_max δt per joint
   VectorQ lower_, upper_;  // position limits widened by the guard's 0.05
 };
+
+/// Builds the chain (KinematicChain::FromUrdfFile), the task and the solver of `setup`.
+/// @throws std::runtime_error from the URDF, or "SOURCE: PROBLEM" when the task or the
+///   parameters do not fit the chain (CheckSolverParams).
+AugmentedTaskSolver MakeSolver(const SolverSetup& setup);
 
 }  // namespace augtask

@@ -1,7 +1,7 @@
 // augtask-controller: the augmented-task WDLS controller, one tick per plant state over LCM.
 #include <CLI/CLI.hpp>
 
-#include "common/process_flags.h"
+#include "config/process_flags.h"
 #include "controller/controller_node.h"
 
 int main(int argc, char** argv) {

@@ -10,14 +10,15 @@
 #include <memory>
 #include <random>
 
-#include "common/lcm_bus.h"
-#include "common/loop_log.h"
-#include "common/message_auth.h"
-#include "common/messages.h"
-#include "common/run_record.h"
-#include "common/timing_stats.h"
+#include "analysis/run_record.h"
+#include "controller/augmented_task_solver.h"
 #include "controller/progress_window.h"
 #include "controller/seq_follower.h"
+#include "transport/lcm_bus.h"
+#include "transport/loop_log.h"
+#include "transport/message_auth.h"
+#include "transport/messages.h"
+#include "transport/timing_stats.h"
 
 namespace augtask {
 namespace {
@@ -46,7 +47,7 @@ class ControllerNode {
         o_(o),
         channels_(o.channel_prefix),
         bus_(o.lcm_url),
-        solver_(MakeSolver(s)),
+        solver_(MakeSolver(s.solver_setup())),
         reference_(s.TrajectorySpecs()),
         n_(solver_.num_joints()),
         rows_(solver_.num_rows()),

@@ -2,11 +2,13 @@
 
 #include <cmath>
 
+#include "controller/augmented_task_solver.h"
+
 namespace augtask {
 
 std::vector<RunRecord> RunIdeal(const Scenario& scenario,
                                 const std::function<void(double)>& progress) {
-  AugmentedTaskSolver solver = MakeSolver(scenario);
+  AugmentedTaskSolver solver = MakeSolver(scenario.solver_setup());
   Reference reference(scenario.TrajectorySpecs());
   const int n = solver.num_joints();
 

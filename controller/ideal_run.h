@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
-#include "common/run_record.h"
-#include "common/scenario.h"
+#include "analysis/run_record.h"
+#include "config/scenario.h"
 
 namespace augtask {
 

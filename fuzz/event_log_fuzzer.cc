@@ -1,4 +1,4 @@
-// libFuzzer target for the LCM-log reader (common/event_log): the input is a log file. Every
+// libFuzzer target for the LCM-log reader (transport/event_log): the input is a log file. Every
 // input must be read to its end or rejected with a LogFormatError naming event and byte; no
 // other exception, crash, leak or UB. Built by scripts/fuzz (clang, ASan + UBSan).
 #include <unistd.h>
@@ -9,7 +9,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "common/event_log.h"
+#include "transport/event_log.h"
 
 namespace {
 

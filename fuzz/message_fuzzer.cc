@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <cstring>
 
-#include "common/messages.h"
+#include "transport/messages.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   static const double lower[augtask::kWireCapacity] = {-3, -3, -3, -3, -3, -3, -3, -3,

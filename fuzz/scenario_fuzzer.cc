@@ -1,4 +1,4 @@
-// libFuzzer target for the scenario loader (common/scenario): the input is a scenario file,
+// libFuzzer target for the scenario loader (config/scenario): the input is a scenario file,
 // written next to a `models` folder so that the shipped relative URDF paths resolve. Every
 // input must load or be rejected with a std::runtime_error whose message starts with the file
 // name; no other exception (no bare yaml-cpp or std::stod error), crash, leak or UB.
@@ -12,7 +12,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "common/scenario.h"
+#include "config/scenario.h"
 
 namespace {
 

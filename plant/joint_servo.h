@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "common/scenario.h"
+#include "config/scenario.h"
 #include "plant/command_limiter.h"
 
 namespace augtask {

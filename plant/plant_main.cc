@@ -4,9 +4,9 @@
 #include <string>
 #include <vector>
 
-#include "common/process_flags.h"
-#include "common/urdf_for_mujoco.h"
+#include "config/process_flags.h"
 #include "plant/plant_node.h"
+#include "sim/urdf_for_mujoco.h"
 
 namespace {
 std::string FormatSeconds(double seconds) {

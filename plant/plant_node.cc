@@ -13,14 +13,14 @@
 #include <random>
 #include <stdexcept>
 
-#include "common/lcm_bus.h"
-#include "common/loop_log.h"
-#include "common/message_auth.h"
-#include "common/messages.h"
-#include "common/mujoco_model.h"
-#include "common/timing_stats.h"
 #include "plant/joint_servo.h"
 #include "plant/servo_gains.h"
+#include "sim/mujoco_model.h"
+#include "transport/lcm_bus.h"
+#include "transport/loop_log.h"
+#include "transport/message_auth.h"
+#include "transport/messages.h"
+#include "transport/timing_stats.h"
 
 namespace augtask {
 namespace {

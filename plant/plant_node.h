@@ -2,8 +2,8 @@
 
 #include <string>
 
-#include "common/rt_setup.h"
-#include "common/scenario.h"
+#include "config/scenario.h"
+#include "transport/rt_setup.h"
 
 namespace augtask {
 

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "common/scenario.h"
+#include "config/scenario.h"
 #include "controller/kinematic_chain.h"
 #include "plant/joint_servo.h"
 

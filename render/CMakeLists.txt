@@ -14,7 +14,7 @@ add_library(augtask_render
   log_scan.cc
   render_run.cc)
 target_link_libraries(augtask_render PUBLIC
-  augtask_common augtask_comm augtask_mujoco augtask_lcmtypes PkgConfig::OSMESA PkgConfig::LIBPNG)
+  augtask_config augtask_transport augtask_sim augtask_lcmtypes PkgConfig::OSMESA PkgConfig::LIBPNG)
 
 add_executable(augtask-render render_main.cc)
 target_link_libraries(augtask-render PRIVATE augtask_render CLI11::CLI11)

@@ -5,9 +5,9 @@
 #include <stdexcept>
 #include <vector>
 
-#include "common/event_log.h"
 #include "render/frame_clock.h"
 #include "render/render_messages.h"
+#include "transport/event_log.h"
 
 namespace augtask {
 

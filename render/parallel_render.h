@@ -3,7 +3,7 @@
 #include <functional>
 #include <string>
 
-#include "common/scenario.h"
+#include "config/scenario.h"
 #include "render/frame_output.h"
 #include "render/offline_plan.h"
 

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "common/scenario.h"
+#include "config/scenario.h"
 #include "render/png_writer.h"
 #include "render/scene_renderer.h"
 

@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "common/process_flags.h"
-#include "common/urdf_for_mujoco.h"
+#include "config/process_flags.h"
 #include "render/render_run.h"
+#include "sim/urdf_for_mujoco.h"
 
 int main(int argc, char** argv) {
   CLI::App app{

@@ -17,8 +17,7 @@
 #include <utility>
 #include <vector>
 
-#include "common/event_log.h"
-#include "common/scenario.h"
+#include "config/scenario.h"
 #include "render/frame_clock.h"
 #include "render/frame_output.h"
 #include "render/log_scan.h"
@@ -26,6 +25,7 @@
 #include "render/parallel_render.h"
 #include "render/render_messages.h"
 #include "render/scene_renderer.h"
+#include "transport/event_log.h"
 
 namespace augtask {
 namespace {

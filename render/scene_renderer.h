@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "common/mujoco_model.h"
-#include "common/scenario.h"
+#include "config/scenario.h"
 #include "render/osmesa_context.h"
+#include "sim/mujoco_model.h"
 
 namespace augtask {
 

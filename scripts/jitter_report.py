@@ -25,7 +25,7 @@ import re
 import sys
 from fractions import Fraction
 
-LAST_BIN = 99999  # µs; holds every sample >= 100 ms (as in common/timing_stats.h)
+LAST_BIN = 99999  # µs; holds every sample >= 100 ms (as in transport/timing_stats.h)
 PERIOD_US = 1000  # the loop's and cyclictest's period
 CASES = ("baseline", "loop", "loaded")
 CASE_TITLES = {"baseline": "baseline (cyclictest)", "loop": "loop", "loaded": "loop + render"}
@@ -258,7 +258,7 @@ def describe_probe(rows, label):
     return ", ".join(parts) + f", VmLck {threads[0]['vmlck_kb']} kB"
 
 
-# common/loop_log.cc names its printer thread so: SCHED_OTHER on purpose (it does the loop's
+# transport/loop_log.cc names its printer thread so: SCHED_OTHER on purpose (it does the loop's
 # terminal I/O), not a thread the loop's messages pass through.
 LOOP_LOG_THREAD = "loop-log"
 

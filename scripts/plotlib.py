@@ -3,7 +3,7 @@
 
 Run CSVs come from `augtask-offline --csv` or `augtask-log2csv` (out/NAME/run.csv): columns
 t, q1..qn, then per task row R: xd_R, x_R, e_R; then e_pos, e_rot, e_c, sigma_hat, sigma,
-lambda, w, status (see common/run_record.h).
+lambda, w, status (see analysis/run_record.h).
 
 Every input problem (missing or unreadable file, missing column, bad number, bad scenario)
 ends the script with a one-line message on stderr and exit code 2, never a traceback.

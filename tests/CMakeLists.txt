@@ -38,30 +38,30 @@ target_link_libraries(sigma_estimator_test PRIVATE augtask_core)
 augtask_test(case_studies_test controller/case_studies_test.cc)
 target_link_libraries(case_studies_test PRIVATE augtask_ideal_run)
 
-augtask_test(paper_claims_mutation_test common/paper_claims_mutation_test.cc)
+augtask_test(paper_claims_mutation_test analysis/paper_claims_mutation_test.cc)
 target_link_libraries(paper_claims_mutation_test PRIVATE augtask_ideal_run)
 set_tests_properties(${paper_claims_mutation_test_TESTS} PROPERTIES TIMEOUT 600)
 
-augtask_test(scenario_test common/scenario_test.cc)
-target_link_libraries(scenario_test PRIVATE augtask_common)
+augtask_test(scenario_test config/scenario_test.cc)
+target_link_libraries(scenario_test PRIVATE augtask_config)
 
-augtask_test(scenario_reference_test common/scenario_reference_test.cc)
-target_link_libraries(scenario_reference_test PRIVATE augtask_common)
+augtask_test(scenario_reference_test config/scenario_reference_test.cc)
+target_link_libraries(scenario_reference_test PRIVATE augtask_config)
 
-augtask_test(urdf_for_mujoco_test common/urdf_for_mujoco_test.cc)
-target_link_libraries(urdf_for_mujoco_test PRIVATE augtask_mujoco augtask_core)
+augtask_test(urdf_for_mujoco_test sim/urdf_for_mujoco_test.cc)
+target_link_libraries(urdf_for_mujoco_test PRIVATE augtask_sim augtask_core)
 
-augtask_test(event_log_test common/event_log_test.cc)
-target_link_libraries(event_log_test PRIVATE augtask_comm)
+augtask_test(event_log_test transport/event_log_test.cc)
+target_link_libraries(event_log_test PRIVATE augtask_transport)
 
-augtask_test(loop_log_test common/loop_log_test.cc)
-target_link_libraries(loop_log_test PRIVATE augtask_comm)
+augtask_test(loop_log_test transport/loop_log_test.cc)
+target_link_libraries(loop_log_test PRIVATE augtask_transport)
 
-augtask_test(lcm_bus_test common/lcm_bus_test.cc)  # LCM ports 7906, 7907
-target_link_libraries(lcm_bus_test PRIVATE augtask_comm)
+augtask_test(lcm_bus_test transport/lcm_bus_test.cc)  # LCM ports 7906, 7907
+target_link_libraries(lcm_bus_test PRIVATE augtask_transport)
 
-augtask_test(message_auth_test common/message_auth_test.cc)
-target_link_libraries(message_auth_test PRIVATE augtask_comm augtask_common)
+augtask_test(message_auth_test transport/message_auth_test.cc)
+target_link_libraries(message_auth_test PRIVATE augtask_transport augtask_config)
 
 augtask_test(seq_follower_test controller/seq_follower_test.cc)
 target_link_libraries(seq_follower_test PRIVATE augtask_controller_node)
@@ -77,11 +77,12 @@ target_link_libraries(command_limiter_test PRIVATE augtask_plant)
 # that uses Eigen in this binary must agree on it), and links the malloc interposer.
 if(NOT AUGTASK_SANITIZE)  # the malloc interposer and ASan both replace malloc
 augtask_test(tick_alloc_test controller/tick_alloc_test.cc
-             ${AUGTASK_CORE_SOURCES} ${AUGTASK_COMMON_SOURCES})
+             ${AUGTASK_CORE_SOURCES} ${AUGTASK_CONFIG_SOURCES} ${AUGTASK_ANALYSIS_SOURCES})
 target_compile_definitions(tick_alloc_test PRIVATE EIGEN_RUNTIME_NO_MALLOC)
-target_link_libraries(tick_alloc_test PRIVATE augtask_malloc_counter augtask_comm Eigen3::Eigen
-                      ${urdfdom_LIBRARIES} yaml-cpp)
+target_link_libraries(tick_alloc_test PRIVATE augtask_malloc_counter augtask_transport Eigen3::Eigen
+                      ${urdfdom_LIBRARIES} yaml-cpp nlohmann_json::nlohmann_json)
 endif()
+add_subdirectory(layout)
 add_subdirectory(processes)
 add_subdirectory(render)
 add_subdirectory(scripts)

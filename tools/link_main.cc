@@ -24,9 +24,9 @@
 
 #include <CLI/CLI.hpp>
 
-#include "common/lcm_bus.h"
-#include "common/messages.h"
-#include "common/timing_stats.h"
+#include "transport/lcm_bus.h"
+#include "transport/messages.h"
+#include "transport/timing_stats.h"
 
 namespace {
 

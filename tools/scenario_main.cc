@@ -6,8 +6,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "common/scenario.h"
-#include "common/scenario_json.h"
+#include "config/scenario.h"
+#include "config/scenario_json.h"
 
 int main(int argc, char** argv) {
   CLI::App app{

@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "common/paper_claims.h"
+#include "analysis/paper_claims.h"
 #include "controller/ideal_run.h"
 
 namespace augtask {

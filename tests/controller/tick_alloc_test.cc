@@ -6,11 +6,12 @@
 #include <string>
 #include <tuple>
 
-#include "common/loop_log.h"
-#include "common/message_auth.h"
-#include "common/messages.h"
-#include "common/scenario.h"
+#include "config/scenario.h"
+#include "controller/augmented_task_solver.h"
 #include "tests/common/malloc_counter.h"
+#include "transport/loop_log.h"
+#include "transport/message_auth.h"
+#include "transport/messages.h"
 
 namespace augtask {
 namespace {
@@ -24,7 +25,7 @@ TEST_P(TickAlloc, TenThousandTicksAllocateNothing) {
   Scenario s = LoadScenario(std::string(AUGTASK_SOURCE_DIR) + "/scenarios/" + name + ".yaml");
   s.solver.variant = variant;
   s.solver.sigma_of = sigma_of;
-  AugmentedTaskSolver solver = MakeSolver(s);
+  AugmentedTaskSolver solver = MakeSolver(s.solver_setup());
   Reference reference(s.TrajectorySpecs());
   VectorQ q = Eigen::Map<const Eigen::VectorXd>(s.initial_q.data(), solver.num_joints());
   TickResult out = solver.MakeResult();
@@ -135,7 +136,7 @@ TEST(MessageAuthAlloc, SignAndVerifyAllocateNothing) {
 TEST(TickFailure, NonFiniteInputStopsTheArm) {
   const Scenario s =
       LoadScenario(std::string(AUGTASK_SOURCE_DIR) + "/scenarios/puma7_artificial.yaml");
-  AugmentedTaskSolver solver = MakeSolver(s);
+  AugmentedTaskSolver solver = MakeSolver(s.solver_setup());
   VectorQ q = Eigen::Map<const Eigen::VectorXd>(s.initial_q.data(), solver.num_joints());
   VectorX x0;
   solver.Reset(q, true, &x0);
@@ -155,7 +156,7 @@ TEST(TickFailure, NonFiniteInputStopsTheArm) {
 TEST(TickGuard, PseudoInverseAtASingularityFailsInsteadOfBlowingUp) {
   Scenario s = LoadScenario(std::string(AUGTASK_SOURCE_DIR) + "/scenarios/puma7_kinematic.yaml");
   s.solver.variant = SolverVariant::kPinv;
-  AugmentedTaskSolver solver = MakeSolver(s);
+  AugmentedTaskSolver solver = MakeSolver(s.solver_setup());
   Reference reference(s.TrajectorySpecs());
   VectorQ q = Eigen::Map<const Eigen::VectorXd>(s.initial_q.data(), solver.num_joints());
   VectorX x0;

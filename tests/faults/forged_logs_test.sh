@@ -8,7 +8,7 @@ scenario=$SRC/scenarios/planar2_line.yaml
 good=$work/good.lcm
 "$BUILD/tests/render/augtask-render-test-log" --scenario "$scenario" --out "$good" --duration 0.1
 log2csv() {  # log out_dir
-  "$BUILD/common/augtask-log2csv" --scenario "$scenario" --log "$1" --csv "$2/run.csv" \
+  "$BUILD/tools/augtask-log2csv" --scenario "$scenario" --log "$1" --csv "$2/run.csv" \
     --states-csv "$2/states.csv" --commands-csv "$2/commands.csv" \
     --plant-status-csv "$2/plant_status.csv"
 }

@@ -89,7 +89,7 @@ for line in open(f"{w}/memory.txt"):
 # has its steady set. The attacks may grow it by
 # at most 64 MB resident and 16 MB locked: LCM keeps at most 16 MB of partial messages plus the
 # one being received (each bomb's 256 MB is never touched beyond one page; the plant and the
-# controller lock memory only as it is touched, see common/rt_setup.h), at most 1000 queued
+# controller lock memory only as it is touched, see transport/rt_setup.h), at most 1000 queued
 # messages per subscription, and a cache entry per channel name seen (10^5 names, ~10 MB).
 # Under ASan (which also makes mlockall a no-op) add its quarantine, which keeps up to 256 MB
 # of freed memory resident (quarantine_size_mb's default): measured +164 MB.

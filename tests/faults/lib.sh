@@ -26,7 +26,7 @@ finish_run() {  # scenario: the plant ends by itself; stop the rest, write the C
   to_csv "$1"
 }
 to_csv() {  # scenario
-  "$BUILD/common/augtask-log2csv" --scenario "$1" --log "$work/log.lcm" --csv "$work/run.csv" \
+  "$BUILD/tools/augtask-log2csv" --scenario "$1" --log "$work/log.lcm" --csv "$work/run.csv" \
     --states-csv "$work/states.csv" --commands-csv "$work/commands.csv" \
     --plant-status-csv "$work/plant_status.csv" > "$work/log2csv.log"
 }

@@ -9,8 +9,8 @@
 #include <random>
 #include <string>
 
-#include "common/mujoco_model.h"
 #include "plant/joint_servo.h"
+#include "sim/mujoco_model.h"
 
 namespace augtask {
 namespace {

@@ -10,7 +10,7 @@
 #include <memory>
 #include <string>
 
-#include "common/mujoco_model.h"
+#include "sim/mujoco_model.h"
 
 namespace augtask {
 namespace {

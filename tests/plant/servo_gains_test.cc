@@ -11,7 +11,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "common/mujoco_model.h"
+#include "sim/mujoco_model.h"
 
 namespace augtask {
 namespace {

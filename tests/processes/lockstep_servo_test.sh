@@ -19,7 +19,7 @@ scenario=$work/scenarios/$name.yaml
 "$BUILD/controller/augtask-offline" --scenario "$SRC/scenarios/$name.yaml" --csv "$work/ideal.csv" --quiet
 "$BUILD/controller/augtask-offline" --scenario "$SRC/scenarios/$name.yaml" --solver-variant dls \
   --csv "$work/dls.csv" --quiet
-"$BUILD/common/augtask-report" --scenario "$scenario" --csv "$work/run/run.csv" \
+"$BUILD/tools/augtask-report" --scenario "$scenario" --csv "$work/run/run.csv" \
   --dls-csv "$work/dls.csv" || echo "(paper-claims table: informational for the physics servo)"
 $PY - "$work/ideal.csv" "$work/run/run.csv" "$work/run/plant_summary.json" "$name" <<'PY'
 import csv, json, sys

@@ -18,4 +18,4 @@ PY
 # The claims about the weighting compare against plain DLS (w = 1), the ideal run of the same
 # scenario (the lockstep processes reproduce it: the demo runs it through them).
 "$BUILD/controller/augtask-offline" --scenario "$scenario" --solver-variant dls --csv "$work/dls.csv" --quiet
-"$BUILD/common/augtask-report" --scenario "$scenario" --csv "$work/run/run.csv" --dls-csv "$work/dls.csv"
+"$BUILD/tools/augtask-report" --scenario "$scenario" --csv "$work/run/run.csv" --dls-csv "$work/dls.csv"

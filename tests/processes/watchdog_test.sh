@@ -21,7 +21,7 @@ controller=$!
 wait $plant || fail "plant exited non-zero"
 kill -INT $controller; wait $controller || true
 sleep 0.2; kill -INT $logger; wait $logger || true
-"$BUILD/common/augtask-log2csv" --scenario "$scenario" --log "$work/log.lcm" --csv "$work/run.csv" \
+"$BUILD/tools/augtask-log2csv" --scenario "$scenario" --log "$work/log.lcm" --csv "$work/run.csv" \
   --states-csv "$work/states.csv" --commands-csv "$work/commands.csv" > /dev/null
 grep -q "watchdog: no valid command" "$work/plant.log" || fail "plant did not report the hold"
 grep -q "resuming" "$work/plant.log" || fail "plant did not report resuming"

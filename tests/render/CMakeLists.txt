@@ -1,6 +1,6 @@
 # Render tests. Each test that uses LCM's network has its own LCM URL (port), so ctest -j works.
 add_library(augtask_render_test_log STATIC test_log.cc)
-target_link_libraries(augtask_render_test_log PUBLIC augtask_common augtask_lcmtypes)
+target_link_libraries(augtask_render_test_log PUBLIC augtask_analysis augtask_lcmtypes)
 
 add_executable(augtask-render-test-log make_test_log_main.cc)
 target_link_libraries(augtask-render-test-log PRIVATE augtask_render_test_log CLI11::CLI11)

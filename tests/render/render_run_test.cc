@@ -16,7 +16,7 @@
 #include <thread>
 #include <vector>
 
-#include "common/scenario.h"
+#include "config/scenario.h"
 #include "tests/render/test_log.h"
 
 namespace augtask {

@@ -13,11 +13,11 @@
 #include <string>
 #include <vector>
 
-#include "common/mujoco_model.h"
-#include "common/scenario.h"
+#include "config/scenario.h"
 #include "render/frame_clock.h"
 #include "render/offline_plan.h"
 #include "render/png_writer.h"
+#include "sim/mujoco_model.h"
 
 namespace augtask {
 namespace {

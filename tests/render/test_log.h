@@ -2,7 +2,7 @@
 
 #include <string>
 
-#include "common/scenario.h"
+#include "config/scenario.h"
 
 namespace augtask {
 

@@ -1,0 +1,11 @@
+# Configuration layer: the scenario (loading, validation, its JSON dump) and the processes'
+# shared flags. It includes the core's data headers only (controller/solver_params.h, task.h,
+# reference.h, kinematic_chain.h), never the solver (tests/layout checks it).
+set(AUGTASK_CONFIG_SOURCES
+  ${CMAKE_CURRENT_SOURCE_DIR}/scenario.cc
+  ${CMAKE_CURRENT_SOURCE_DIR}/scenario_json.cc
+  CACHE INTERNAL "configuration sources")
+add_library(augtask_config ${AUGTASK_CONFIG_SOURCES})
+# process_flags.h (header only) uses transport/rt_setup.h.
+target_link_libraries(augtask_config PUBLIC augtask_core augtask_transport yaml-cpp
+                      PRIVATE nlohmann_json::nlohmann_json)

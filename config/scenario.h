@@ -1,0 +1,111 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "controller/reference.h"
+#include "controller/solver_params.h"
+#include "controller/task.h"
+
+namespace augtask {
+
+/// How the plant paces itself (DESIGN.md "Two timing modes, one code path").
+enum class TimingMode {
+  kRealtime,  ///< wall-clock 1 kHz, absolute clock_nanosleep
+  kLockstep,  ///< the plant waits for the command answering each state; repeatable
+};
+
+/// How the plant's joints follow a command.
+enum class ServoMode {
+  kIdeal,  ///< joints follow the commanded position exactly (the paper's kinematic simulation)
+  kPd,     ///< joint PD + gravity compensation through qfrc_applied, MuJoCo dynamics
+  kComputedTorque,  ///< the arm's inverse dynamics (M(q), bias) + PD set as a bandwidth
+};
+
+/// One row of the augmented task with its reference.
+struct ScenarioTask {
+  TaskRow row;
+  TrajectorySpec reference;
+  double gain = 0.0;  ///< K of this row (1/s): the row's `gain`, else solver.gain
+};
+
+/// Render camera (MuJoCo free camera), optional in the scenario.
+struct CameraSpec {
+  double lookat[3] = {0.0, 0.0, 0.0};  ///< m, in W
+  double distance = 3.0;               ///< m
+  double azimuth = 90.0;               ///< deg
+  double elevation = -20.0;            ///< deg
+  bool set = false;                    ///< false: the renderer chooses from the model's extent
+};
+
+/// Everything one run needs, read from a YAML scenario file (see scenarios/*.yaml).
+struct Scenario {
+  std::string name;            ///< scenario name (run directory out/<name>/)
+  std::string file;            ///< path of the scenario file it was read from
+  std::string description;
+  std::string claims;          ///< which paper claims apply (see paper_claims.h), may be empty
+  std::string urdf_path;       ///< absolute or relative to the current directory
+  std::string base_link;
+  std::string tip_link;
+  std::vector<double> initial_q;  ///< rad or m, size n
+  std::vector<ScenarioTask> tasks;
+  SolverParams solver;
+  double duration = 1.0;       ///< s
+  TimingMode timing = TimingMode::kLockstep;
+  ServoMode servo = ServoMode::kIdeal;
+  std::vector<double> kp;      ///< N·m/rad (pd servo), size n
+  std::vector<double> kd;      ///< N·m·s/rad (pd servo), size n
+  /// Physics servo settings (scenario keys plant.bandwidth, plant.substeps; docs/plant.md).
+  double servo_bandwidth = 40.0;  ///< Hz, computed-torque servo: Kp = ω², Kd = 2ω, ω = 2π·f
+  int servo_substeps = 4;         ///< MuJoCo steps per period for the physics servos
+  /// Per-joint command limits beyond the URDF's (plant.velocity_limit, plant.acceleration_limit,
+  /// plant.jerk_limit: a number for every joint or a list, one per joint). Empty: the URDF's
+  /// velocity and the defaults below.
+  std::vector<double> velocity_limit;      ///< rad/s (or m/s); overrides the URDF's
+  std::vector<double> acceleration_limit;  ///< rad/s², default kDefaultAccelerationLimit
+  std::vector<double> jerk_limit;          ///< rad/s³, default kDefaultJerkLimit
+  static constexpr double kDefaultAccelerationLimit = 5e4;
+  static constexpr double kDefaultJerkLimit = 1e8;
+  double armature = 0.1;       ///< kg·m² (or kg) rotor inertia added to every joint (pd servo)
+  double watchdog = 0.05;      ///< s without a valid command before the plant holds
+  double lockstep_timeout = 2.0;  ///< s the lockstep plant waits for a command before failing
+  std::string lcm_url = "udpm://239.255.76.67:7667?ttl=0";
+  std::string channel_prefix = "augtask/";
+  /// lcm.auth_key_file: shared key authenticating states and commands (docs/security.md),
+  /// relative to the scenario file's folder; empty: none. Read by plant and controller only.
+  std::string auth_key_file;
+  CameraSpec camera;
+
+  /// Number of ticks in the run: round(duration / period).
+  long num_ticks() const;
+  /// The task rows alone.
+  std::vector<TaskRow> TaskRows() const;
+  /// The trajectory specs alone, in row order.
+  std::vector<TrajectorySpec> TrajectorySpecs() const;
+  /// What the solver is built from (the core's MakeSolver(SolverSetup), in
+  /// controller/augmented_task_solver.h: the configuration does not include the solver).
+  SolverSetup solver_setup() const;
+};
+
+/// Reads and validates a scenario file. Relative paths inside it (the URDF) are relative to
+/// the scenario file's folder.
+/// @throws std::runtime_error "FILE: key 'K': PROBLEM (value 'V')" for an unreadable file,
+///   bad YAML, a missing or unknown key, a wrong type or an out-of-range value; also when the
+///   URDF chain cannot be loaded or does not fit the task.
+Scenario LoadScenario(const std::string& path);
+
+/// Sets the solver variant and the matrix σ̂ estimates (scenario keys solver.variant and
+/// solver.sigma_of; the --solver-variant / --sigma-of flags of augtask-controller and
+/// augtask-offline override them), spelled as ToString(SolverVariant) and ToString(SigmaOf).
+/// @throws std::invalid_argument "must be ... (value 'V')" naming the accepted values.
+void SetSolverVariant(const std::string& variant, const std::string& sigma_of, Scenario* s);
+
+/// Checks that the solver the scenario describes can be built (the chain from the URDF, the task
+/// on it, the solver parameters: CheckSolverParams), without building it.
+/// @throws std::runtime_error as MakeSolver(scenario.solver_setup()) would.
+void CheckSolverSetup(const Scenario& scenario);
+
+const char* ToString(TimingMode mode);
+const char* ToString(ServoMode mode);
+
+}  // namespace augtask

@@ -1,0 +1,93 @@
+#include "config/scenario_json.h"
+
+#include <nlohmann/json.hpp>
+
+namespace augtask {
+namespace {
+
+const char* ToString(TrajectoryType t) {
+  switch (t) {
+    case TrajectoryType::kConstant:
+      return "constant";
+    case TrajectoryType::kLine:
+      return "line";
+    case TrajectoryType::kTriangle:
+      return "triangle";
+    case TrajectoryType::kSine:
+      return "sine";
+    case TrajectoryType::kWaypoints:
+      return "waypoints";
+  }
+  return "?";
+}
+
+}  // namespace
+
+std::string ScenarioToJson(const Scenario& s) {
+  using nlohmann::json;
+  json tasks = json::array();
+  for (const ScenarioTask& t : s.tasks) {
+    const TrajectorySpec& r = t.reference;
+    tasks.push_back(
+        {{"component", t.row.name},
+         {"priority", t.row.priority == TaskPriority::kConstraint ? "constraint" : "end_effector"},
+         {"joint", t.row.joint},
+         {"gain", t.gain},
+         {"reference",
+          {{"type", ToString(r.type)},
+           {"start", r.start_at_initial ? json(nullptr) : json(r.start)},
+           {"velocity", r.velocity},
+           {"amplitude", r.amplitude},
+           {"period", r.period},
+           {"phase", r.phase},
+           {"offset", r.offset},
+           {"times", r.times},
+           {"values", r.values}}}});
+  }
+  json camera = nullptr;
+  if (s.camera.set) {
+    camera = {{"lookat", {s.camera.lookat[0], s.camera.lookat[1], s.camera.lookat[2]}},
+              {"distance", s.camera.distance},
+              {"azimuth", s.camera.azimuth},
+              {"elevation", s.camera.elevation}};
+  }
+  const json out = {
+      {"file", s.file},
+      {"name", s.name},
+      {"description", s.description},
+      {"claims", s.claims},
+      {"robot", {{"urdf", s.urdf_path}, {"base_link", s.base_link}, {"tip_link", s.tip_link}}},
+      {"initial_q", s.initial_q},
+      {"tasks", tasks},
+      {"solver",
+       {{"epsilon", s.solver.schedule.epsilon},
+        {"lambda_max", s.solver.schedule.lambda_max},
+        {"w_min", s.solver.schedule.w_min},
+        {"period", s.solver.period},
+        {"estimator_sweeps", s.solver.estimator_sweeps},
+        {"variant", ToString(s.solver.variant)},
+        {"sigma_of", ToString(s.solver.sigma_of)}}},
+      {"duration", s.duration},
+      {"timing", ToString(s.timing)},
+      {"plant",
+       {{"servo", ToString(s.servo)},
+        {"kp", s.kp},
+        {"kd", s.kd},
+        {"armature", s.armature},
+        {"bandwidth", s.servo_bandwidth},
+        {"substeps", s.servo_substeps},
+        {"velocity_limit", s.velocity_limit},
+        {"acceleration_limit", s.acceleration_limit},
+        {"jerk_limit", s.jerk_limit},
+        {"watchdog", s.watchdog},
+        {"lockstep_timeout", s.lockstep_timeout}}},
+      {"lcm",
+       {{"url", s.lcm_url},
+        {"channel_prefix", s.channel_prefix},
+        {"auth_key_file", s.auth_key_file}}},
+      {"render", {{"camera", camera}}},
+  };
+  return out.dump(2);
+}
+
+}  // namespace augtask

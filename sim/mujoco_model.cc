@@ -1,0 +1,174 @@
+#include "sim/mujoco_model.h"
+
+#include <sys/stat.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <mutex>
+#include <stdexcept>
+
+#include "sim/urdf_for_mujoco.h"
+
+namespace augtask {
+namespace {
+
+// Broken MuJoCo invariant: report and abort (never return into MuJoCo, never throw across C).
+void MujocoError(const char* msg) {
+  std::fprintf(stderr, "MuJoCo error: %s\n", msg);
+  std::fflush(stderr);
+  std::abort();
+}
+
+// Warnings: print at most kMaxWarningsPerSecond per second, count the rest.
+void MujocoWarning(const char* msg) {
+  constexpr int kMaxWarningsPerSecond = 10;
+  static std::mutex mutex;
+  static std::chrono::steady_clock::time_point window_start;
+  static int in_window = 0;
+  static long suppressed = 0;
+  std::lock_guard<std::mutex> lock(mutex);
+  const auto now = std::chrono::steady_clock::now();
+  if (now - window_start >= std::chrono::seconds(1)) {
+    window_start = now;
+    in_window = 0;
+  }
+  if (in_window >= kMaxWarningsPerSecond) {
+    ++suppressed;
+    return;
+  }
+  ++in_window;
+  if (suppressed > 0) {
+    std::fprintf(stderr, "MuJoCo warning: %s (%ld earlier warnings suppressed)\n", msg, suppressed);
+    suppressed = 0;
+  } else {
+    std::fprintf(stderr, "MuJoCo warning: %s\n", msg);
+  }
+}
+
+}  // namespace
+
+void InstallMujocoMessageHandlers() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    mju_user_error = MujocoError;
+    mju_user_warning = MujocoWarning;
+  });
+}
+
+MjModelPtr LoadMujocoModel(const std::string& urdf_path,
+                           const std::vector<std::string>& package_path) {
+  InstallMujocoMessageHandlers();
+  struct stat info {};
+  if (stat(urdf_path.c_str(), &info) == 0 && S_ISDIR(info.st_mode)) {
+    throw std::runtime_error(urdf_path + ": is a directory, not a model file");
+  }
+  char error[1024] = "";
+  const bool urdf =
+      urdf_path.size() >= 5 && urdf_path.compare(urdf_path.size() - 5, 5, ".urdf") == 0;
+  if (!urdf) {
+    // MJCF (or anything else MuJoCo reads) as it is; problems land in the error buffer.
+    MjModelPtr m(mj_loadXML(urdf_path.c_str(), nullptr, error, sizeof(error)));
+    if (!m) {
+      throw std::runtime_error(
+          urdf_path + ": MuJoCo could not load the model: " +
+          (error[0] != '\0' ? std::string(error) : std::string("unknown error")));
+    }
+    return m;
+  }
+  // A URDF as published: made ready for MuJoCo in memory (urdf_for_mujoco.h) and loaded from a
+  // virtual file system holding it and its meshes.
+  const MujocoUrdf prepared = PrepareUrdfForMujoco(urdf_path, PackageSearchPath(package_path));
+  if (!prepared.missing_meshes.empty()) {
+    // One warning, naming the first few (a published arm has two meshes per link).
+    std::string names;
+    const std::size_t shown = std::min<std::size_t>(prepared.missing_meshes.size(), 4);
+    for (std::size_t i = 0; i < shown; ++i) names += (i ? ", " : "") + prepared.missing_meshes[i];
+    if (shown < prepared.missing_meshes.size()) {
+      names += " and " + std::to_string(prepared.missing_meshes.size() - shown) + " more";
+    }
+    std::fprintf(
+        stderr,
+        "augtask: warning: %s: %zu mesh(es) not found or not readable by MuJoCo 2.2, drawn "
+        "as capsules between the joint frames: %s (set --package-path or "
+        "AUGTASK_PACKAGE_PATH for package:// meshes)\n",
+        urdf_path.c_str(), prepared.missing_meshes.size(), names.c_str());
+  }
+  struct VfsDeleter {
+    void operator()(mjVFS* v) const noexcept {
+      mj_deleteVFS(v);
+      delete v;
+    }
+  };
+  std::unique_ptr<mjVFS, VfsDeleter> vfs(new mjVFS);
+  mj_defaultVFS(vfs.get());
+  auto add = [&](const std::string& name, const std::string& text) {
+    if (mj_makeEmptyFileVFS(vfs.get(), name.c_str(), static_cast<int>(text.size())) != 0) {
+      throw std::runtime_error(urdf_path + ": MuJoCo's virtual file system is full (" + name + ")");
+    }
+    const int i = mj_findFileVFS(vfs.get(), name.c_str());
+    std::memcpy(vfs->filedata[i], text.data(), text.size());
+  };
+  add("model.urdf", prepared.xml);
+  for (const auto& [name, file] : prepared.meshes) {
+    std::ifstream in(file, std::ios::binary);
+    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (!in && !in.eof()) throw std::runtime_error(urdf_path + ": cannot read mesh " + file);
+    add(name, bytes);
+  }
+  MjModelPtr m(mj_loadXML("model.urdf", vfs.get(), error, sizeof(error)));
+  if (!m) {
+    throw std::runtime_error(
+        urdf_path + ": MuJoCo could not load the model: " +
+        (error[0] != '\0' ? std::string(error) : std::string("unknown error")));
+  }
+  return m;
+}
+
+MjDataPtr MakeMujocoData(const mjModel* m) {
+  MjDataPtr d(mj_makeData(m));
+  if (!d) throw std::runtime_error("MuJoCo could not allocate mjData");
+  return d;
+}
+
+std::vector<int> JointQposAddresses(const mjModel* m, const std::vector<std::string>& joint_names,
+                                    const std::string& source) {
+  std::vector<int> addresses;
+  addresses.reserve(joint_names.size());
+  for (const std::string& name : joint_names) {
+    const int id = mj_name2id(m, mjOBJ_JOINT, name.c_str());
+    if (id < 0) {
+      // List the model's joints so that a renamed or fused joint is easy to spot.
+      std::string known;
+      for (int j = 0; j < m->njnt; ++j) {
+        const char* jn = mj_id2name(m, mjOBJ_JOINT, j);
+        known += (j > 0 ? ", " : "") + std::string(jn != nullptr ? jn : "?");
+      }
+      throw std::runtime_error(source + ": joint '" + name +
+                               "' not found in the MuJoCo model (joints: " + known + ")");
+    }
+    if (m->jnt_type[id] != mjJNT_HINGE && m->jnt_type[id] != mjJNT_SLIDE) {
+      throw std::runtime_error(source + ": joint '" + name +
+                               "' is not a hinge or slide joint in the MuJoCo model");
+    }
+    addresses.push_back(m->jnt_qposadr[id]);
+  }
+  return addresses;
+}
+
+int BodyId(const mjModel* m, const std::string& body_name, const std::string& source) {
+  const int id = mj_name2id(m, mjOBJ_BODY, body_name.c_str());
+  if (id < 0) {
+    throw std::runtime_error(source + ": body '" + body_name +
+                             "' not found in the MuJoCo model (fused away? the URDF needs "
+                             "<mujoco><compiler fusestatic=\"false\"/></mujoco>)");
+  }
+  return id;
+}
+
+}  // namespace augtask

@@ -1,0 +1,256 @@
+#include "sim/urdf_for_mujoco.h"
+
+#include <sys/stat.h>
+#include <tinyxml2.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <map>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+namespace augtask {
+namespace {
+
+using tinyxml2::XMLElement;
+
+bool IsFile(const std::string& path) {
+  struct stat info {};
+  return stat(path.c_str(), &info) == 0 && S_ISREG(info.st_mode);
+}
+bool IsDir(const std::string& path) {
+  struct stat info {};
+  return stat(path.c_str(), &info) == 0 && S_ISDIR(info.st_mode);
+}
+
+std::string DirName(const std::string& path) {
+  const std::size_t slash = path.find_last_of('/');
+  return slash == std::string::npos ? std::string(".") : path.substr(0, slash);
+}
+std::string BaseName(const std::string& path) {
+  const std::size_t slash = path.find_last_of('/');
+  return slash == std::string::npos ? path : path.substr(slash + 1);
+}
+
+void SplitInto(const char* list, std::vector<std::string>* out) {
+  if (list == nullptr) return;
+  std::stringstream in(list);
+  std::string dir;
+  while (std::getline(in, dir, ':')) {
+    if (!dir.empty()) out->push_back(dir);
+  }
+}
+
+// The file a mesh reference names, or "" if it is not there.
+std::string ResolveMesh(const std::string& ref, const std::string& urdf_dir,
+                        const std::vector<std::string>& package_path) {
+  const std::string kPackage = "package://", kFile = "file://";
+  if (ref.compare(0, kPackage.size(), kPackage) == 0) {
+    const std::string rest = ref.substr(kPackage.size());
+    const std::size_t slash = rest.find('/');
+    if (slash == std::string::npos) return "";
+    const std::string name = rest.substr(0, slash), inside = rest.substr(slash + 1);
+    for (const std::string& dir : package_path) {
+      for (const std::string& root : {dir + "/" + name, BaseName(dir) == name ? dir : ""}) {
+        if (!root.empty() && IsFile(root + "/" + inside)) return root + "/" + inside;
+      }
+    }
+    return "";
+  }
+  std::string path = ref.compare(0, kFile.size(), kFile) == 0 ? ref.substr(kFile.size()) : ref;
+  if (!path.empty() && path[0] != '/') path = urdf_dir + "/" + path;
+  return IsFile(path) ? path : "";
+}
+
+bool MujocoReadsMesh(const std::string& path) {
+  std::string ext = path.substr(
+      path.find_last_of('.') == std::string::npos ? path.size() : path.find_last_of('.') + 1);
+  std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
+  return ext == "stl" || ext == "obj" || ext == "msh";
+}
+
+std::vector<double> ParseXyz(const XMLElement* origin) {
+  std::vector<double> xyz = {0.0, 0.0, 0.0};
+  const char* text = origin != nullptr ? origin->Attribute("xyz") : nullptr;
+  if (text != nullptr) {
+    std::stringstream in(text);
+    in >> xyz[0] >> xyz[1] >> xyz[2];
+  }
+  return xyz;
+}
+
+std::string Format(double a, double b, double c) {
+  std::ostringstream out;
+  out.precision(9);
+  out << a << " " << b << " " << c;
+  return out.str();
+}
+
+// Adds <visual> cylinder + spheres from the link's origin to `to` (the link frame), radius r.
+void AddCapsule(tinyxml2::XMLDocument* doc, XMLElement* link, const std::vector<double>& to,
+                double r) {
+  const double len = std::sqrt(to[0] * to[0] + to[1] * to[1] + to[2] * to[2]);
+  auto visual = [&](const std::string& xyz, const std::string& rpy) {
+    XMLElement* v = doc->NewElement("visual");
+    XMLElement* o = doc->NewElement("origin");
+    o->SetAttribute("xyz", xyz.c_str());
+    o->SetAttribute("rpy", rpy.c_str());
+    v->InsertEndChild(o);
+    XMLElement* g = doc->NewElement("geometry");
+    v->InsertEndChild(g);
+    link->InsertEndChild(v);
+    return g;
+  };
+  XMLElement* sphere = doc->NewElement("sphere");
+  sphere->SetAttribute("radius", r);
+  visual(Format(0, 0, 0), Format(0, 0, 0))->InsertEndChild(sphere);
+  if (len < 1e-4) return;
+  // A cylinder along z rotated onto the segment: R = Rz(yaw) Ry(pitch) takes z to to/len.
+  const double pitch = std::acos(std::clamp(to[2] / len, -1.0, 1.0));
+  const double yaw = std::atan2(to[1], to[0]);
+  XMLElement* cylinder = doc->NewElement("cylinder");
+  cylinder->SetAttribute("radius", r);
+  cylinder->SetAttribute("length", len);
+  visual(Format(to[0] / 2, to[1] / 2, to[2] / 2), Format(0, pitch, yaw))->InsertEndChild(cylinder);
+  XMLElement* end = doc->NewElement("sphere");
+  end->SetAttribute("radius", r);
+  visual(Format(to[0], to[1], to[2]), Format(0, 0, 0))->InsertEndChild(end);
+}
+
+}  // namespace
+
+std::vector<std::string> PackageSearchPath(const std::vector<std::string>& extra) {
+  std::vector<std::string> dirs = extra;
+  SplitInto(std::getenv("AUGTASK_PACKAGE_PATH"), &dirs);
+  SplitInto(std::getenv("ROS_PACKAGE_PATH"), &dirs);
+  return dirs;
+}
+
+void PrependPackagePath(const std::vector<std::string>& dirs) {
+  if (dirs.empty()) return;
+  std::string path;
+  for (const std::string& d : dirs) path += (path.empty() ? "" : ":") + d;
+  if (const char* old = std::getenv("AUGTASK_PACKAGE_PATH"); old != nullptr && old[0] != '\0') {
+    path += std::string(":") + old;
+  }
+  setenv("AUGTASK_PACKAGE_PATH", path.c_str(), 1);
+}
+
+MujocoUrdf PrepareUrdfForMujoco(const std::string& urdf_path,
+                                const std::vector<std::string>& package_path) {
+  auto fail = [&](const std::string& problem) -> void {
+    throw std::runtime_error(urdf_path + ": " + problem);
+  };
+  if (IsDir(urdf_path)) fail("is a directory, not a URDF file");
+  tinyxml2::XMLDocument doc;
+  if (doc.LoadFile(urdf_path.c_str()) != tinyxml2::XML_SUCCESS) {
+    fail(std::string("cannot read it as XML: ") + doc.ErrorStr());
+  }
+  XMLElement* robot = doc.FirstChildElement("robot");
+  if (robot == nullptr) fail("no <robot> element: not a URDF");
+
+  // What MuJoCo cannot simulate here.
+  std::map<std::string, std::vector<std::vector<double>>> child_origins;  // link -> joint origins
+  for (XMLElement* j = robot->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint")) {
+    const std::string name = j->Attribute("name") ? j->Attribute("name") : "?";
+    const std::string type = j->Attribute("type") ? j->Attribute("type") : "";
+    if (type == "floating" || type == "planar") {
+      fail("joint '" + name + "' is " + type +
+           ": only fixed, revolute, continuous and prismatic "
+           "joints are supported (a floating base is not)");
+    }
+    if (j->FirstChildElement("mimic") != nullptr) {
+      fail("joint '" + name + "' is a mimic joint: mimic joints are not supported");
+    }
+    const XMLElement* parent = j->FirstChildElement("parent");
+    if (parent != nullptr && parent->Attribute("link")) {
+      child_origins[parent->Attribute("link")].push_back(ParseXyz(j->FirstChildElement("origin")));
+    }
+  }
+
+  // The <mujoco> extension: keep the URDF's compiler settings, add what the chain needs.
+  XMLElement* mujoco = robot->FirstChildElement("mujoco");
+  if (mujoco == nullptr) {
+    mujoco = doc.NewElement("mujoco");
+    robot->InsertFirstChild(mujoco);
+  }
+  XMLElement* compiler = mujoco->FirstChildElement("compiler");
+  if (compiler == nullptr) {
+    compiler = doc.NewElement("compiler");
+    mujoco->InsertFirstChild(compiler);
+  }
+  compiler->SetAttribute("fusestatic", "false");
+  compiler->SetAttribute("discardvisual", "false");
+  if (!compiler->Attribute("boundmass")) compiler->SetAttribute("boundmass", "1e-4");
+  if (!compiler->Attribute("boundinertia")) compiler->SetAttribute("boundinertia", "1e-8");
+  // A meshdir of the URDF's own <mujoco> block is where MuJoCo would look for each mesh's file
+  // name: kept as a last place to look; the meshes then go by unique names in the VFS.
+  std::string meshdir;
+  if (const char* dir = compiler->Attribute("meshdir")) {
+    meshdir = dir[0] == '/' ? dir : DirName(urdf_path) + "/" + dir;
+  }
+  compiler->DeleteAttribute("meshdir");
+
+  // Meshes: resolve each; a missing one goes, and its link is drawn as capsules.
+  MujocoUrdf out;
+  const std::string urdf_dir = DirName(urdf_path);
+  std::map<std::string, std::string> vfs_name_of;  // file on disk -> its name in the VFS
+  std::set<std::string> links_to_draw;
+  for (XMLElement* link = robot->FirstChildElement("link"); link;
+       link = link->NextSiblingElement("link")) {
+    for (const char* kind : {"visual", "collision"}) {
+      for (XMLElement* v = link->FirstChildElement(kind); v;) {
+        XMLElement* next = v->NextSiblingElement(kind);
+        XMLElement* geometry = v->FirstChildElement("geometry");
+        XMLElement* mesh = geometry ? geometry->FirstChildElement("mesh") : nullptr;
+        if (mesh != nullptr) {
+          const std::string ref = mesh->Attribute("filename") ? mesh->Attribute("filename") : "";
+          std::string file = ResolveMesh(ref, urdf_dir, package_path);
+          if (file.empty() && !meshdir.empty() && IsFile(meshdir + "/" + BaseName(ref))) {
+            file = meshdir + "/" + BaseName(ref);
+          }
+          if (!file.empty() && !MujocoReadsMesh(file)) file.clear();
+          if (file.empty()) {
+            if (std::find(out.missing_meshes.begin(), out.missing_meshes.end(), ref) ==
+                out.missing_meshes.end()) {
+              out.missing_meshes.push_back(ref);
+            }
+            if (std::string(kind) == "visual") links_to_draw.insert(link->Attribute("name"));
+            link->DeleteChild(v);
+          } else {
+            auto found = vfs_name_of.find(file);
+            if (found == vfs_name_of.end()) {
+              const std::string name =
+                  "mesh" + std::to_string(vfs_name_of.size()) + "_" + BaseName(file);
+              found = vfs_name_of.emplace(file, name).first;
+              out.meshes.emplace_back(name, file);
+            }
+            mesh->SetAttribute("filename", found->second.c_str());
+          }
+        }
+        v = next;
+      }
+    }
+  }
+  // Capsules for the links that lost their mesh: to each child joint, size from the segment.
+  for (XMLElement* link = robot->FirstChildElement("link"); link;
+       link = link->NextSiblingElement("link")) {
+    const char* name = link->Attribute("name");
+    if (name == nullptr || !links_to_draw.count(name)) continue;
+    const auto& children = child_origins[name];
+    double longest = 0.0;
+    for (const auto& d : children) longest = std::max(longest, std::hypot(d[0], d[1], d[2]));
+    const double r = std::clamp(0.12 * longest, 0.015, 0.05);
+    if (children.empty()) AddCapsule(&doc, link, {0, 0, 0}, r);
+    for (const auto& d : children) AddCapsule(&doc, link, d, r);
+  }
+
+  tinyxml2::XMLPrinter printer;
+  doc.Print(&printer);
+  out.xml = printer.CStr();
+  return out;
+}
+
+}  // namespace augtask

@@ -1,0 +1,50 @@
+// augtask-report: checks the paper's claims (§4) on a run CSV and prints them as a table.
+#include <csignal>
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <exception>
+#include <string>
+
+#include "analysis/paper_claims.h"
+#include "analysis/run_analysis.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "augtask-report: reads a run CSV (augtask-offline or augtask-log2csv) and checks every "
+      "claim of the paper's case study named by the scenario's `claims` key, over the whole "
+      "run. Prints a Markdown table; exits 1 if any claim fails (rows marked 'finding' are "
+      "measurements, not pass/fail)."};
+  std::string scenario_path, csv, dls_csv, analysis_csv;
+  app.add_option("--scenario", scenario_path, "scenario YAML file of the run")->required();
+  app.add_option("--csv", csv, "run CSV")->required();
+  app.add_option("--dls-csv", dls_csv,
+                 "run CSV of the same scenario with --solver-variant dls (plain damped least "
+                 "squares, w = 1): the claims about the weighting are checked against it");
+  app.add_option("--analysis-csv", analysis_csv,
+                 "also write the per-tick analysis here: all singular values of J and the "
+                 "damping error of eq. (17), predicted and realised, split into x_E and x_C");
+  CLI11_PARSE(app, argc, argv);
+  std::signal(SIGPIPE, SIG_IGN);  // a closed stdout (| head) must not kill us
+  try {
+    const augtask::Scenario s = augtask::LoadScenario(scenario_path);
+    const auto records = augtask::ReadRunCsv(s, csv);
+    std::vector<augtask::RunRecord> dls;
+    if (!dls_csv.empty()) dls = augtask::ReadRunCsv(s, dls_csv);
+    if (!analysis_csv.empty()) {
+      augtask::WriteAnalysisCsv(augtask::AnalyzeRun(s, records), analysis_csv);
+    }
+    const auto claims = augtask::CheckPaperClaims(s, records, dls_csv.empty() ? nullptr : &dls);
+    std::printf("| claim | over | measured | bound | result |\n| --- | --- | --- | --- | --- |\n");
+    bool ok = true;
+    for (const auto& c : claims) {
+      std::printf("| %s | %s | %s | %s | %s |\n", c.claim.c_str(), c.over.c_str(),
+                  c.measured.c_str(), c.bound.c_str(),
+                  !c.checked ? "finding" : (c.pass ? "pass" : "FAIL"));
+      ok = ok && (c.pass || !c.checked);
+    }
+    return ok ? 0 : 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "augtask-report: error: %s\n", e.what());
+    return 2;
+  }
+}
