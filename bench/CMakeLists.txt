@@ -12,7 +12,7 @@ add_executable(tick_bench
   baseline_benchmarks.cc
   message_auth_benchmarks.cc
   experiment_benchmarks.cc)
-target_link_libraries(tick_bench PRIVATE augtask_common augtask_comm benchmark::benchmark
+target_link_libraries(tick_bench PRIVATE augtask_config augtask_transport benchmark::benchmark
                       ${orocos_kdl_LIBRARIES})
 # KDL's and Google Benchmark's headers are not ours to keep warning-free.
 target_include_directories(tick_bench SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})

@@ -1,4 +1,4 @@
-// Cost of authenticating the 1 kHz messages (common/message_auth.h), per message: what the sender
+// Cost of authenticating the 1 kHz messages (transport/message_auth.h), per message: what the sender
 // adds (encode + sign) and what the receiver adds (verify + decode), against the same message
 // without a key (encode alone, decode alone). One joint_state_t (the plant sends one, the
 // controller receives one per tick) and one joint_command_t (the other way round) with 7 joints.
@@ -8,9 +8,9 @@
 #include <cstdint>
 
 #include "bench/tick_bench.h"
-#include "common/lcm_bus.h"
-#include "common/message_auth.h"
-#include "common/messages.h"
+#include "transport/lcm_bus.h"
+#include "transport/message_auth.h"
+#include "transport/messages.h"
 
 namespace augtask {
 namespace bench {

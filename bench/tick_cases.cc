@@ -5,7 +5,7 @@
 #include <stdexcept>
 
 #include "bench/tick_bench.h"
-#include "common/scenario.h"
+#include "config/scenario.h"
 #include "controller/kinematic_chain.h"
 #include "controller/task.h"
 

@@ -5,7 +5,7 @@ convention of augtask::LatencyHistogram::PercentileNs)."""
 import math
 from fractions import Fraction
 
-LAST_BIN = 99999  # µs; holds every sample >= 100 ms (as in common/timing_stats.h)
+LAST_BIN = 99999  # µs; holds every sample >= 100 ms (as in transport/timing_stats.h)
 PERIOD_US = 1000  # the loop's and cyclictest's period
 
 

@@ -48,7 +48,7 @@ def describe_probe(rows, label):
     return ", ".join(parts) + f", VmLck {threads[0]['vmlck_kb']} kB"
 
 
-# common/loop_log.cc names its printer thread so: SCHED_OTHER on purpose (it does the loop's
+# transport/loop_log.cc names its printer thread so: SCHED_OTHER on purpose (it does the loop's
 # terminal I/O), not a thread the loop's messages pass through.
 LOOP_LOG_THREAD = "loop-log"
 
