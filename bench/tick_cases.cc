@@ -73,7 +73,7 @@ std::string ScenarioPath(const std::string& file) {
 std::unique_ptr<TickCase> MakeScenarioCase(const std::string& file, const std::vector<double>& q) {
   const Scenario scenario = LoadScenario(ScenarioPath(file));
   auto c = std::make_unique<TickCase>();
-  c->solver = std::make_unique<AugmentedTaskSolver>(MakeSolver(scenario));
+  c->solver = std::make_unique<AugmentedTaskSolver>(MakeSolver(scenario.solver_setup()));
   if (static_cast<int>(q.size()) != c->solver->num_joints()) {
     throw std::runtime_error(file + ": benchmark configuration has the wrong size");
   }
@@ -128,7 +128,7 @@ std::unique_ptr<TickCase> MakeRandomCase(int n, unsigned seed) {
 
 Trajectory MakeTrajectory(const std::string& file, int ticks) {
   const Scenario scenario = LoadScenario(ScenarioPath(file));
-  AugmentedTaskSolver solver = MakeSolver(scenario);
+  AugmentedTaskSolver solver = MakeSolver(scenario.solver_setup());
   Reference reference(scenario.TrajectorySpecs());
   VectorQ q = ToVectorQ(scenario.initial_q);
   VectorX x0;
