@@ -32,3 +32,7 @@ add_executable(augtask-log2csv log2csv_main.cc)
 target_link_libraries(augtask-log2csv PRIVATE augtask_log CLI11::CLI11)
 add_executable(augtask-report report_main.cc)
 target_link_libraries(augtask-report PRIVATE augtask_common CLI11::CLI11)
+
+# The processes' one-line summary JSON (nlohmann-json), off the real-time path.
+add_library(augtask_json_line json_line.cc)
+target_link_libraries(augtask_json_line PUBLIC nlohmann_json::nlohmann_json)

@@ -8,7 +8,12 @@ add_executable(augtask-offline offline_main.cc)
 target_link_libraries(augtask-offline PRIVATE augtask_ideal_run CLI11::CLI11)
 
 add_library(augtask_controller_node controller_node.cc seq_follower.cc)
-target_link_libraries(augtask_controller_node PUBLIC augtask_common augtask_comm)
+target_link_libraries(augtask_controller_node PUBLIC augtask_common augtask_comm
+                      PRIVATE augtask_json_line)
+
+# The process: the node on LCM and CLOCK_MONOTONIC.
+add_library(augtask_controller_process controller_process.cc)
+target_link_libraries(augtask_controller_process PUBLIC augtask_controller_node)
 
 add_executable(augtask-controller controller_main.cc)
-target_link_libraries(augtask-controller PRIVATE augtask_controller_node CLI11::CLI11)
+target_link_libraries(augtask-controller PRIVATE augtask_controller_process CLI11::CLI11)

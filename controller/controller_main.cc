@@ -2,7 +2,7 @@
 #include <CLI/CLI.hpp>
 
 #include "common/process_flags.h"
-#include "controller/controller_node.h"
+#include "controller/controller_process.h"
 
 int main(int argc, char** argv) {
   CLI::App app{

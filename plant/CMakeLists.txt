@@ -1,5 +1,10 @@
 add_library(augtask_plant command_limiter.cc joint_servo.cc plant_node.cc servo_gains.cc)
-target_link_libraries(augtask_plant PUBLIC augtask_common augtask_comm augtask_mujoco)
+target_link_libraries(augtask_plant PUBLIC augtask_common augtask_comm augtask_mujoco
+                      PRIVATE augtask_json_line)
+
+# The process: the node on LCM and CLOCK_MONOTONIC.
+add_library(augtask_plant_process plant_process.cc)
+target_link_libraries(augtask_plant_process PUBLIC augtask_plant)
 
 add_executable(augtask-plant plant_main.cc)
-target_link_libraries(augtask-plant PRIVATE augtask_plant CLI11::CLI11)
+target_link_libraries(augtask-plant PRIVATE augtask_plant_process CLI11::CLI11)

@@ -6,7 +6,7 @@
 
 #include "common/process_flags.h"
 #include "common/urdf_for_mujoco.h"
-#include "plant/plant_node.h"
+#include "plant/plant_process.h"
 
 namespace {
 std::string FormatSeconds(double seconds) {

@@ -66,6 +66,19 @@ target_link_libraries(message_auth_test PRIVATE augtask_comm augtask_common)
 augtask_test(seq_follower_test controller/seq_follower_test.cc)
 target_link_libraries(seq_follower_test PRIVATE augtask_controller_node)
 
+# The node classes' rules without LCM or real time; the malloc interposer checks their
+# real-time entry points allocate nothing.
+augtask_test(plant_node_test plant/plant_node_test.cc)
+target_link_libraries(plant_node_test PRIVATE augtask_plant)
+augtask_test(controller_node_test controller/controller_node_test.cc)
+target_link_libraries(controller_node_test PRIVATE augtask_controller_node)
+if(NOT AUGTASK_SANITIZE)  # the malloc interposer and ASan both replace malloc
+  foreach(node_test plant_node_test controller_node_test)
+    target_link_libraries(${node_test} PRIVATE augtask_malloc_counter)
+    target_compile_definitions(${node_test} PRIVATE AUGTASK_MALLOC_COUNTER)
+  endforeach()
+endif()
+
 augtask_test(joint_servo_test plant/joint_servo_test.cc plant/computed_torque_test.cc
              plant/servo_gains_test.cc)
 target_link_libraries(joint_servo_test PRIVATE augtask_plant)

@@ -1,0 +1,20 @@
+#pragma once
+
+/// The processes' summary JSON (plant, controller): built with nlohmann-json (names escaped,
+/// non-finite numbers written as null), printed on one line in the form the summaries have always
+/// had, which scripts and tests read: `{"key": 1, "list": [1, 2], "name": "x"}`.
+/// Off the real-time path (allocates).
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace augtask {
+
+/// `value` on one line with ", " and ": " separators; scalars as nlohmann-json dumps them.
+std::string DumpJsonLine(const nlohmann::ordered_json& value);
+
+/// `x` rounded to `digits` significant digits, as printf's "%.*g" prints it (a figure whose
+/// further digits are noise); non-finite values are returned as they are.
+double RoundSignificant(double x, int digits);
+
+}  // namespace augtask

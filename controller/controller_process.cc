@@ -1,0 +1,132 @@
+#include "controller/controller_process.h"
+
+#include <signal.h>
+
+#include <atomic>
+#include <cinttypes>
+#include <cstdio>
+#include <memory>
+#include <stdexcept>
+
+#include "common/lcm_bus.h"
+#include "common/message_auth.h"
+#include "common/timing_stats.h"
+
+namespace augtask {
+namespace {
+
+std::atomic<bool> g_stop{false};
+std::atomic<int> g_signal{0};  // the signal that stopped the run (exit 128 + it)
+void OnSignal(int signal_number) {
+  g_signal = signal_number;
+  g_stop = true;
+}
+
+// The node's clock and publisher in the process: CLOCK_MONOTONIC and LCM (commands signed with
+// the key).
+class LcmControllerIo final : public ControllerIo {
+ public:
+  LcmControllerIo(LcmBus& bus, const Channels& channels) : bus_(bus), channels_(channels) {}
+  void set_auth(const MessageAuth& auth) { auth_ = auth; }
+
+  int64_t NowNs() noexcept override { return MonotonicNs(); }
+  void PublishCommand(const augtask_msgs::joint_command_t& msg) noexcept override {
+    PublishAuthenticated(bus_, channels_.command, msg, buffer_, kMaxMessageBytes, auth_);
+  }
+  void PublishStatus(const augtask_msgs::controller_status_t& msg) noexcept override {
+    bus_.Publish(channels_.controller_status, msg, buffer_, kMaxMessageBytes);
+  }
+
+ private:
+  LcmBus& bus_;
+  const Channels& channels_;
+  MessageAuth auth_;
+  uint8_t buffer_[kMaxMessageBytes] = {};
+};
+
+// The process: LCM, the loop's waiting, the exit code.
+class ControllerProcess {
+ public:
+  ControllerProcess(const Scenario& s, const ControllerOptions& o)
+      : s_(s),
+        o_(o),
+        channels_(o.channel_prefix),
+        bus_(o.lcm_url),
+        io_(bus_, channels_),
+        node_(s, o, &io_) {
+    io_.set_auth(node_.auth());
+    bus_.Subscribe(channels_.state, &ControllerProcess::OnStateThunk, this);
+  }
+
+  int Run(const RtReport& rt) {
+    node_.set_rt_report(rt);
+    if (!o_.quiet) {
+      std::printf("augtask-controller: real-time set-up: %s; %s\n", rt.Summary().c_str(),
+                  bus_.receive_thread_summary().c_str());
+    }
+    if (!o_.quiet) {
+      std::printf(
+          "augtask-controller: %s, %d joints, %d task rows, LCM %s, channels %s*, "
+          "controller id %" PRId64 ", %s; waiting for the plant\n",
+          s_.name.c_str(), node_.num_joints(), node_.num_rows(), o_.lcm_url.c_str(),
+          o_.channel_prefix.c_str(), node_.controller_id(),
+          node_.auth().enabled() ? "states and commands authenticated (key file)"
+                                 : "no authentication key");
+      std::fflush(stdout);
+    }
+    while (!g_stop) {
+      const bool got = bus_.WaitAndDrain(50);
+      node_.CheckPlantSilence();
+      if (!got) continue;
+      const ControllerStep step = node_.ActOnNewest();
+      if (step == ControllerStep::kFinished || step == ControllerStep::kRefused) break;
+    }
+    node_.FlushLog();
+    if (node_.other_controller_id() != 0) {
+      std::fprintf(stderr,
+                   "augtask-controller: the plant is controlled by another controller (id %" PRId64
+                   "); exiting\n",
+                   node_.other_controller_id());
+    }
+    node_.WriteSummary();
+    if (node_.other_controller_id() != 0) return 3;
+    // Interrupted before the end of a finite run: 130 (SIGINT) or 143 (SIGTERM), as a shell;
+    // with --forever a signal is the normal end.
+    return g_stop && !node_.finished() && o_.duration > 0 ? 128 + g_signal : 0;
+  }
+
+ private:
+  static void OnStateThunk(const lcm_recv_buf_t* rbuf, const char*, void* user) {
+    static_cast<ControllerProcess*>(user)->node_.HandleState(rbuf->data, rbuf->data_size);
+  }
+
+  const Scenario& s_;
+  ControllerOptions o_;
+  Channels channels_;
+  LcmBus bus_;
+  LcmControllerIo io_;
+  ControllerNode node_;
+};
+
+}  // namespace
+
+int RunController(const Scenario& scenario, const ControllerOptions& options) {
+  signal(SIGINT, OnSignal);
+  signal(SIGTERM, OnSignal);
+  // Real-time set-up first: LCM's receive thread, started below, inherits the scheduling
+  // policy and CPU affinity.
+  const RtReport rt = ApplyRtSettings(options.rt);
+  std::unique_ptr<ControllerProcess> process;
+  try {
+    process = std::make_unique<ControllerProcess>(scenario, options);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "augtask-controller: error: %s\n", e.what());
+    return 1;
+  }
+  // Set-up done: what is mapped stays locked, nothing mapped later is (hostile datagrams make
+  // LCM map up to 256 MB at a time: docs/hostile-input-transport.md).
+  if (rt.mlock.ok) StopLockingNewMemory();
+  return process->Run(rt);
+}
+
+}  // namespace augtask
