@@ -1,6 +1,7 @@
 #include "common/json_line.h"
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 
@@ -37,6 +38,15 @@ double RoundSignificant(double x, int digits) {
   char text[64];
   std::snprintf(text, sizeof text, "%.*g", digits, x);
   return std::strtod(text, nullptr);
+}
+
+nlohmann::ordered_json JsonNumber(double x, int digits) {
+  if (!std::isfinite(x)) return nullptr;
+  const double rounded = RoundSignificant(x, digits);
+  if (rounded == std::floor(rounded) && std::abs(rounded) < std::pow(10.0, digits)) {
+    return static_cast<int64_t>(rounded);
+  }
+  return rounded;
 }
 
 }  // namespace augtask

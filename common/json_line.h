@@ -17,4 +17,9 @@ std::string DumpJsonLine(const nlohmann::ordered_json& value);
 /// further digits are noise); non-finite values are returned as they are.
 double RoundSignificant(double x, int digits);
 
+/// `x` as the JSON number "%.*g" would print: rounded to `digits` significant digits, and an
+/// integer (`40`, `0`, not `40.0`) when the rounded value is one below 10^digits; non-finite
+/// values become null.
+nlohmann::ordered_json JsonNumber(double x, int digits);
+
 }  // namespace augtask

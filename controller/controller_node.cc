@@ -306,9 +306,9 @@ std::string ControllerNode::SummaryJson() const {
   j["scenario"] = s_.name;
   j["finished"] = done_;
   j["ticks"] = c_.ticks;
-  j["max_e_pos_m"] = RoundSignificant(max_e_pos_, 6);
-  j["max_e_rot_rad"] = RoundSignificant(max_e_rot_, 6);
-  j["max_e_c"] = RoundSignificant(max_e_c_, 6);
+  j["max_e_pos_m"] = JsonNumber(max_e_pos_, 6);
+  j["max_e_rot_rad"] = JsonNumber(max_e_rot_, 6);
+  j["max_e_c"] = JsonNumber(max_e_c_, 6);
   j["failed_ticks"] = c_.failed_ticks;
   j["states_rejected"] = c_.states_rejected;
   j["states_wrong_session"] = c_.states_wrong_session;

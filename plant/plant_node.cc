@@ -309,7 +309,7 @@ std::string PlantNode::SummaryJson(int exit_code) const {
   j["rtt_max_us"] = static_cast<int32_t>(rtt_.max_ns() / 1000);
   j["loop_log_dropped"] = log_.dropped();
   // The servo's counters: command limits by reason, torque saturation, MuJoCo warnings.
-  j["servo_bandwidth_hz"] = RoundSignificant(s_.servo_bandwidth, 6);
+  j["servo_bandwidth_hz"] = JsonNumber(s_.servo_bandwidth, 6);
   j["servo_substeps"] = s_.servo == ServoMode::kIdeal ? 1 : s_.servo_substeps;
   const CommandLimiter& limiter = servo_->limiter();
   for (int r = 0; r < static_cast<int>(LimitReason::kCount); ++r) {
