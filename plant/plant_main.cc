@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "config/process_flags.h"
-#include "plant/plant_node.h"
+#include "plant/plant_process.h"
 #include "sim/urdf_for_mujoco.h"
 
 namespace {

@@ -5,3 +5,7 @@ add_library(augtask_transport lcm_bus.cc messages.cc message_auth.cc rt_setup.cc
 find_package(Threads REQUIRED)
 target_link_libraries(augtask_transport PUBLIC augtask_lcmtypes lcm Threads::Threads
                       PkgConfig::SODIUM)
+
+# One-line JSON for the processes' summaries (nlohmann-json; off the real-time path).
+add_library(augtask_json_line json_line.cc)
+target_link_libraries(augtask_json_line PUBLIC nlohmann_json::nlohmann_json)
