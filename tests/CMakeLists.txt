@@ -45,6 +45,9 @@ set_tests_properties(${paper_claims_mutation_test_TESTS} PROPERTIES TIMEOUT 600)
 augtask_test(scenario_test config/scenario_test.cc)
 target_link_libraries(scenario_test PRIVATE augtask_config)
 
+augtask_test(scenario_solver_check_test config/scenario_solver_check_test.cc)
+target_link_libraries(scenario_solver_check_test PRIVATE augtask_config)
+
 augtask_test(scenario_reference_test config/scenario_reference_test.cc)
 target_link_libraries(scenario_reference_test PRIVATE augtask_config)
 

@@ -10,7 +10,10 @@
 ///   - the whole tick from a URDF chain: KinematicChain::FromUrdfFile, AugmentedTask,
 ///     AugmentedTaskSolver::Reset / Tick (controller/augmented_task_solver.h);
 ///   - your own Jacobian: SigmaEstimator (σ̂), CalcSchedule (λ, w) and WdlsSolver::Solve
-///     (eq. 12) on any rows×n J (controller/sigma_estimator.h, controller/wdls.h).
+///     (eq. 12) on any rows×n J (controller/sigma_estimator.h, controller/schedule.h,
+///     controller/wdls.h).
+/// The solver's parameters as plain data (SolverParams, SolverSetup for MakeSolver) are in
+/// controller/solver_params.h.
 /// Every call on the real-time path is noexcept and allocates nothing; construction allocates.
 /// Frames, units and the 6-vector order are in controller/notation.h.
 
@@ -18,6 +21,8 @@
 #include "controller/kinematic_chain.h"
 #include "controller/notation.h"
 #include "controller/reference.h"
+#include "controller/schedule.h"
 #include "controller/sigma_estimator.h"
+#include "controller/solver_params.h"
 #include "controller/task.h"
 #include "controller/wdls.h"
