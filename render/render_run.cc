@@ -9,7 +9,6 @@
 #include <cmath>
 #include <csignal>
 #include <cstdio>
-#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <memory>
@@ -374,30 +373,6 @@ void EnterIdleScheduling(bool quiet) {
   }
 }
 
-// Live: llvmpipe rasterizes in the render thread (LP_NUM_THREADS=0, unless the environment sets
-// it), so that the renderer never wakes a thread on the other CPU: with its default of one
-// rasterizer thread per CPU a 640x480 frame without MSAA costs the same CPU time but ~14
-// context switches instead of ~3, each a cross-CPU wake-up (an IPI into the loop's CPU) and,
-// at SCHED_IDLE on a busy machine, a wait behind every other runnable task. Must run before the
-// first GL context (llvmpipe reads it once per process).
-void UseRenderThreadForRasterizing() { setenv("LP_NUM_THREADS", "0", /*overwrite=*/0); }
-
-// Threads of this process named llvmpipe-N (Mesa's rasterizer threads).
-int CountRasterizerThreads() {
-  int n = 0;
-  std::error_code ec;
-  for (const auto& task : fs::directory_iterator("/proc/self/task", ec)) {
-    std::FILE* f = std::fopen((task.path() / "comm").c_str(), "r");
-    if (f == nullptr) continue;
-    char name[64] = "";
-    if (std::fgets(name, sizeof(name), f) != nullptr && std::strncmp(name, "llvmpipe", 8) == 0) {
-      ++n;
-    }
-    std::fclose(f);
-  }
-  return n;
-}
-
 }  // namespace
 
 RenderSummary RunRender(const RenderOptions& options) {
@@ -422,14 +397,7 @@ RenderSummary RunRender(const RenderOptions& options) {
   const bool offline = !options.log_path.empty();
   if (offline) SceneRenderer::CheckModel(scenario);  // before any output, without GL
   if (!offline && options.live_idle) EnterIdleScheduling(options.quiet);
-  if (!offline) UseRenderThreadForRasterizing();
   RenderJob job(options, scenario, offline);
-  if (!offline && !options.quiet) {
-    std::fprintf(stderr,
-                 "augtask-render: live: %d llvmpipe rasterizer threads (LP_NUM_THREADS=%s)\n",
-                 CountRasterizerThreads(),
-                 std::getenv("LP_NUM_THREADS") ? std::getenv("LP_NUM_THREADS") : "unset");
-  }
   try {
     if (offline) {
       RenderOffline(options.log_path, state_channel, status_channel, scan, &job);

@@ -8,7 +8,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -217,10 +216,6 @@ TEST_F(RenderRunTest, LiveUnderLoadDropsAndCountsFrames) {
   EXPECT_GE(slots, static_cast<long>(0.8 * until * 30)) << output;
   EXPECT_LE(slots, static_cast<long>(until * 30) + 2) << output;
   EXPECT_EQ(static_cast<long>(Frames(dir / "out").size()), written);
-  // Live, llvmpipe rasterizes in the render thread: no thread of it wakes on the loop's CPUs.
-  if (std::getenv("LP_NUM_THREADS") == nullptr) {
-    EXPECT_NE(output.find("live: 0 llvmpipe rasterizer threads"), std::string::npos) << output;
-  }
   fs::remove_all(dir);
 }
 
