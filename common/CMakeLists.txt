@@ -4,6 +4,7 @@ set(AUGTASK_COMMON_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/paper_claims.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/output_file.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/run_analysis.cc
+  ${CMAKE_CURRENT_SOURCE_DIR}/scenario_bounds.cc
   CACHE INTERNAL "common sources")
 
 add_library(augtask_common ${AUGTASK_COMMON_SOURCES})

@@ -7,13 +7,15 @@
 
 #include "common/paper_claims.h"
 #include "common/run_analysis.h"
+#include "common/scenario_bounds.h"
 
 int main(int argc, char** argv) {
   CLI::App app{
       "augtask-report: reads a run CSV (augtask-offline or augtask-log2csv) and checks every "
       "claim of the paper's case study named by the scenario's `claims` key, over the whole "
-      "run. Prints a Markdown table; exits 1 if any claim fails (rows marked 'finding' are "
-      "measurements, not pass/fail)."};
+      "run, and the scenario's generic `bounds` (docs/scenario.md). Prints a Markdown table; "
+      "exits 1 if a claim fails, 4 if a scenario bound is exceeded, 5 if both, 2 on an error "
+      "(rows marked 'finding' are measurements, not pass/fail)."};
   std::string scenario_path, csv, dls_csv, analysis_csv;
   app.add_option("--scenario", scenario_path, "scenario YAML file of the run")->required();
   app.add_option("--csv", csv, "run CSV")->required();
@@ -42,7 +44,13 @@ int main(int argc, char** argv) {
                   !c.checked ? "finding" : (c.pass ? "pass" : "FAIL"));
       ok = ok && (c.pass || !c.checked);
     }
-    return ok ? 0 : 1;
+    bool within_bounds = true;
+    for (const auto& c : augtask::CheckScenarioBounds(s, records)) {
+      std::printf("| %s | %s | %s | %s | %s |\n", c.claim.c_str(), c.over.c_str(),
+                  c.measured.c_str(), c.bound.c_str(), c.pass ? "pass" : "FAIL (bound)");
+      within_bounds = within_bounds && c.pass;
+    }
+    return (ok ? 0 : 1) | (within_bounds ? 0 : 4);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "augtask-report: error: %s\n", e.what());
     return 2;

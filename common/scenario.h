@@ -5,6 +5,7 @@
 
 #include "controller/augmented_task_solver.h"
 #include "controller/reference.h"
+#include "controller/reference_stream_spec.h"
 #include "controller/task.h"
 
 namespace augtask {
@@ -36,6 +37,19 @@ struct CameraSpec {
   double azimuth = 90.0;               ///< deg
   double elevation = -20.0;            ///< deg
   bool set = false;                    ///< false: the renderer chooses from the model's extent
+};
+
+/// The scenario's `bounds` block: limits augtask-report checks over the run (exit 4 when one is
+/// exceeded; docs/scenario.md "Bounds"). A negative value: not set.
+struct ScenarioBounds {
+  double max_e_pos = -1.0;         ///< m: max |e_pos| (end-effector position error norm)
+  double max_e_rot = -1.0;         ///< rad: max |e_rot| (end-effector orientation error norm)
+  double max_e_constraint = -1.0;  ///< units of the constraint rows: max |e_c|
+  double max_joint_speed = -1.0;   ///< rad/s (m/s): max |q_dot| of any joint, from the run's q
+  double after = 0.0;              ///< s: the error bounds apply from this time on (transients)
+  bool any() const {
+    return max_e_pos >= 0 || max_e_rot >= 0 || max_e_constraint >= 0 || max_joint_speed >= 0;
+  }
 };
 
 /// Everything one run needs, read from a YAML scenario file (see scenarios/*.yaml).
@@ -75,6 +89,9 @@ struct Scenario {
   /// relative to the scenario file's folder; empty: none. Read by plant and controller only.
   std::string auth_key_file;
   CameraSpec camera;
+  /// reference_stream: task rows whose desired values come live from reference_t messages.
+  ReferenceStreamSpec reference_stream;
+  ScenarioBounds bounds;  ///< bounds: generic limits checked by augtask-report
 
   /// Number of ticks in the run: round(duration / period).
   long num_ticks() const;

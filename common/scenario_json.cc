@@ -1,5 +1,7 @@
 #include "common/scenario_json.h"
 
+#include <cmath>
+
 #include <nlohmann/json.hpp>
 
 namespace augtask {
@@ -51,12 +53,50 @@ std::string ScenarioToJson(const Scenario& s) {
               {"azimuth", s.camera.azimuth},
               {"elevation", s.camera.elevation}};
   }
+  json stream = nullptr;
+  if (s.reference_stream.enabled) {
+    const ReferenceStreamSpec& r = s.reference_stream;
+    json rows = json::array();
+    for (const int i : r.rows) rows.push_back(s.tasks[i].row.name);
+    stream = {{"rows", rows},
+              {"row_indices", r.rows},
+              {"channel", s.channel_prefix + "reference"},
+              {"publisher_id", r.publisher_id},
+              {"timeout", r.timeout},
+              {"max_rate", r.max_rate},
+              {"max_offset", r.max_offset}};
+  }
+  // The chain's joints with their limits (null where the URDF has none: continuous joints).
+  auto finite = [](double v) { return std::isfinite(v) ? json(v) : json(nullptr); };
+  json joints = json::array();
+  const AugmentedTaskSolver solver = MakeSolver(s);
+  for (int i = 0; i < solver.num_joints(); ++i) {
+    const JointLimits& lim = solver.chain().limits(i);
+    joints.push_back({{"name", solver.chain().joint_names()[i]},
+                      {"lower", finite(lim.lower)},
+                      {"upper", finite(lim.upper)},
+                      {"velocity", finite(lim.velocity)},
+                      {"velocity_limit", i < static_cast<int>(s.velocity_limit.size())
+                                             ? finite(s.velocity_limit[i])
+                                             : json(nullptr)}});
+  }
+  // Unset bounds are null.
+  auto bound = [](double v) { return v < 0 ? json(nullptr) : json(v); };
+  const json bounds = {{"max_e_pos", bound(s.bounds.max_e_pos)},
+                       {"max_e_rot", bound(s.bounds.max_e_rot)},
+                       {"max_e_constraint", bound(s.bounds.max_e_constraint)},
+                       {"max_joint_speed", bound(s.bounds.max_joint_speed)},
+                       {"after", s.bounds.after}};
   const json out = {
       {"file", s.file},
       {"name", s.name},
       {"description", s.description},
       {"claims", s.claims},
-      {"robot", {{"urdf", s.urdf_path}, {"base_link", s.base_link}, {"tip_link", s.tip_link}}},
+      {"robot",
+       {{"urdf", s.urdf_path},
+        {"base_link", s.base_link},
+        {"tip_link", s.tip_link},
+        {"joints", joints}}},
       {"initial_q", s.initial_q},
       {"tasks", tasks},
       {"solver",
@@ -86,6 +126,8 @@ std::string ScenarioToJson(const Scenario& s) {
         {"channel_prefix", s.channel_prefix},
         {"auth_key_file", s.auth_key_file}}},
       {"render", {{"camera", camera}}},
+      {"reference_stream", stream},
+      {"bounds", bounds},
   };
   return out.dump(2);
 }

@@ -7,7 +7,7 @@ target_link_libraries(augtask_ideal_run PUBLIC augtask_common)
 add_executable(augtask-offline offline_main.cc)
 target_link_libraries(augtask-offline PRIVATE augtask_ideal_run CLI11::CLI11)
 
-add_library(augtask_controller_node controller_node.cc seq_follower.cc)
+add_library(augtask_controller_node controller_node.cc seq_follower.cc reference_stream.cc)
 target_link_libraries(augtask_controller_node PUBLIC augtask_common augtask_comm)
 
 add_executable(augtask-controller controller_main.cc)

@@ -17,6 +17,7 @@
 #include "common/run_record.h"
 #include "common/timing_stats.h"
 #include "controller/progress_window.h"
+#include "controller/reference_stream.h"
 #include "controller/seq_follower.h"
 
 namespace augtask {
@@ -52,7 +53,8 @@ class ControllerNode {
         rows_(solver_.num_rows()),
         result_(solver_.MakeResult()),
         auth_(o.auth_key_file.empty() ? MessageAuth() : MessageAuth::FromKeyFile(o.auth_key_file)),
-        controller_id_(DrawControllerId()) {
+        controller_id_(DrawControllerId()),
+        stream_(s.reference_stream, auth_) {
     silence_ns_ = static_cast<int64_t>(o.plant_silence * 1e9);
     for (int i = 0; i < n_; ++i) {
       lower_[i] = solver_.chain().limits(i).lower;
@@ -64,6 +66,9 @@ class ControllerNode {
     sample_.rate.setZero(rows_);
     record_.error.setZero(rows_);
     bus_.Subscribe(channels_.state, &ControllerNode::OnStateThunk, this);
+    if (stream_.enabled()) {
+      bus_.Subscribe(o.channel_prefix + "reference", &ControllerNode::OnReferenceThunk, this);
+    }
     if (!o.csv.empty() && o.duration > 0) records_.reserve(static_cast<std::size_t>(s.num_ticks()) + 1);
   }
 
@@ -154,6 +159,12 @@ class ControllerNode {
     static_cast<ControllerNode*>(user)->OnState(rbuf);
   }
 
+  // A live reference (reference_t): checked and kept by the stream. noexcept, no allocation.
+  static void OnReferenceThunk(const lcm_recv_buf_t* rbuf, const char*, void* user) {
+    ControllerNode* self = static_cast<ControllerNode*>(user);
+    self->stream_.Offer(rbuf->data, rbuf->data_size, MonotonicNs());
+  }
+
   // The progress line (a LoopLog line: no I/O here) over the ticks of second - 1 .. second.
   void PrintProgress(long second) noexcept {
     log_.Printf("augtask-controller: t = %ld s, last second (%" PRId64
@@ -233,6 +244,7 @@ class ControllerNode {
     for (int i = 0; i < n_; ++i) q_[i] = st.position[i];
     solver_.Reset(q_, true, &x0_);
     reference_.SetInitialValues(x0_);
+    stream_.Reset(x0_, st.session_id);
   }
 
   void FillCommandHeader(const augtask_msgs::joint_state_t& st) noexcept {
@@ -258,6 +270,7 @@ class ControllerNode {
   void TickAndPublish(const augtask_msgs::joint_state_t& st, long k) noexcept {
     for (int i = 0; i < n_; ++i) q_[i] = st.position[i];
     reference_.Sample(static_cast<double>(k) * s_.solver.period, &sample_);
+    stream_.Apply(MonotonicNs(), s_.solver.period, &sample_);
     const int64_t t0 = MonotonicNs();
     const TickStatus status = solver_.Tick(q_, sample_, &result_);
     const int64_t compute_ns = MonotonicNs() - t0;
@@ -343,6 +356,21 @@ class ControllerNode {
     }
   }
 
+  // The stream's counters for the summary JSON (", \"reference_...\": N, ..."), empty without one.
+  std::string ReferenceSummaryJson() const {
+    if (!stream_.enabled()) return "";
+    std::string text = ", \"reference_accepted\": " + std::to_string(stream_.accepted()) +
+                       ", \"reference_rejected\": " + std::to_string(stream_.rejected());
+    for (int r = 1; r < kNumReferenceRejects; ++r) {
+      const auto reason = static_cast<ReferenceReject>(r);
+      text += std::string(", \"reference_rejected_") + ToString(reason) +
+              "\": " + std::to_string(stream_.rejected(reason));
+    }
+    text += ", \"reference_stale_episodes\": " + std::to_string(stream_.stale_episodes()) +
+            ", \"reference_limited_ticks\": " + std::to_string(stream_.limited_ticks());
+    return text;
+  }
+
   void PrintSummary() {
     WriteCsv();
     if (!o_.histograms_csv.empty() &&
@@ -364,7 +392,7 @@ class ControllerNode {
         ", \"compute_p50_ns\": %" PRId64 ", \"compute_p99_ns\": %" PRId64
         ", \"compute_p999_ns\": %" PRId64 ", \"compute_max_ns\": %" PRId64
         ", \"mlock_ok\": %d, \"fifo_ok\": %d, \"affinity_ok\": %d, \"rt_setup\": \"%s\""
-        ", \"loop_log_dropped\": %" PRId64 "}",
+        ", \"loop_log_dropped\": %" PRId64 "%s}",
         s_.name.c_str(), done_ ? "true" : "false", ticks_, max_e_pos_, max_e_rot_, max_e_c_,
         failed_ticks_, states_rejected_, states_wrong_session_, states_bad_seq_,
         states_out_of_limits_, states_seq_held_, seq_jumps_adopted_, states_bad_tag_,
@@ -372,7 +400,7 @@ class ControllerNode {
         seq_gaps_, initialisations_, plant_losses_, compute_.PercentileNs(0.5),
         compute_.PercentileNs(0.99), compute_.PercentileNs(0.999), compute_.max_ns(),
         rt_.mlock.ok ? 1 : 0, rt_.fifo.ok ? 1 : 0, rt_.affinity.ok ? 1 : 0, rt_.Summary().c_str(),
-        log_.dropped());
+        log_.dropped(), ReferenceSummaryJson().c_str());
     if (!o_.quiet) {
       std::printf(
           "augtask-controller: %s %s\n"
@@ -384,6 +412,12 @@ class ControllerNode {
           states_rejected_, states_skipped_, seq_gaps_, max_e_pos_, max_e_rot_, max_e_c_,
           compute_.PercentileNs(0.5) / 1e3, compute_.PercentileNs(0.999) / 1e3,
           compute_.max_ns() / 1e3);
+    }
+    if (!o_.quiet && stream_.enabled()) {
+      std::printf("  reference stream: %" PRId64 " accepted, %" PRId64
+                  " rejected, stale %" PRId64 " times, rate-limited on %" PRId64 " ticks\n",
+                  stream_.accepted(), stream_.rejected(), stream_.stale_episodes(),
+                  stream_.limited_ticks());
     }
     if (!o_.summary_json.empty()) {
       std::ofstream out(o_.summary_json);
@@ -408,6 +442,7 @@ class ControllerNode {
   RunRecord record_;
   MessageAuth auth_;             ///< the shared key, or none
   const int64_t controller_id_;  ///< drawn at start, carried in every command
+  ReferenceStream stream_;       ///< the live reference_t rows (scenario reference_stream)
   SeqFollower seq_;              ///< the bound plant's sequence as it produces it
   ProgressWindow progress_;      ///< the ticks of the current second (progress line)
   uint8_t verify_buffer_[kMaxMessageBytes] = {};  ///< a state copied to check its tag

@@ -45,6 +45,13 @@ set_tests_properties(${paper_claims_mutation_test_TESTS} PROPERTIES TIMEOUT 600)
 augtask_test(scenario_test common/scenario_test.cc)
 target_link_libraries(scenario_test PRIVATE augtask_common)
 
+augtask_test(reference_stream_test controller/reference_stream_test.cc)
+target_link_libraries(reference_stream_test PRIVATE augtask_controller_node)
+if(NOT AUGTASK_SANITIZE)  # the malloc interposer and ASan both replace malloc
+  target_link_libraries(reference_stream_test PRIVATE augtask_malloc_counter)
+  target_compile_definitions(reference_stream_test PRIVATE AUGTASK_MALLOC_COUNTER)
+endif()
+
 augtask_test(scenario_reference_test common/scenario_reference_test.cc)
 target_link_libraries(scenario_reference_test PRIVATE augtask_common)
 

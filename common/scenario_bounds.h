@@ -1,0 +1,18 @@
+#pragma once
+
+#include <vector>
+
+#include "common/paper_claims.h"
+#include "common/run_record.h"
+#include "common/scenario.h"
+
+namespace augtask {
+
+/// Checks the scenario's generic `bounds` (docs/scenario.md "Bounds") against the records of a
+/// run, one result per bound set: max ‖e_pos‖ (m), max ‖e_rot‖ (rad) and max |e_c| over the
+/// records with t ≥ bounds.after, and the largest joint speed max_i |q_k+1,i − q_k,i| / δt
+/// (rad/s or m/s) over the whole run. Empty when the scenario sets no bound.
+std::vector<ClaimResult> CheckScenarioBounds(const Scenario& scenario,
+                                             const std::vector<RunRecord>& records);
+
+}  // namespace augtask
