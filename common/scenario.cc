@@ -517,6 +517,9 @@ void ReadReferenceStream(MapReader& top, Scenario* s) {
   spec.timeout = block.Number("timeout", spec.timeout);
   Require(spec.timeout >= 2 * s->solver.period && spec.timeout <= 10.0, block, "timeout",
           "must be in [2 periods, 10] s", spec.timeout);
+  spec.extrapolate = block.Number("extrapolate", std::min(spec.extrapolate, spec.timeout));
+  Require(spec.extrapolate >= 0.0 && spec.extrapolate <= spec.timeout, block, "extrapolate",
+          "must be in [0, timeout] s", spec.extrapolate);
   const std::string keys[2] = {"max_rate", "max_offset"};
   std::vector<double>* lists[2] = {&spec.max_rate, &spec.max_offset};
   for (int k = 0; k < 2; ++k) {
@@ -555,10 +558,10 @@ void ReadBounds(MapReader& top, Scenario* s) {
   s->bounds.after = block.Number("after", 0.0);
   Require(s->bounds.after >= 0.0 && s->bounds.after < s->duration, block, "after",
           "must be in [0, duration) s", s->bounds.after);
+  block.CheckNoUnknownKeys();
   if (!s->bounds.any()) {
     top.Fail("bounds", "sets no bound (max_e_pos, max_e_rot, max_e_constraint, max_joint_speed)");
   }
-  block.CheckNoUnknownKeys();
 }
 
 }  // namespace

@@ -63,6 +63,7 @@ std::string ScenarioToJson(const Scenario& s) {
               {"channel", s.channel_prefix + "reference"},
               {"publisher_id", r.publisher_id},
               {"timeout", r.timeout},
+              {"extrapolate", r.extrapolate},
               {"max_rate", r.max_rate},
               {"max_offset", r.max_offset}};
   }

@@ -25,7 +25,8 @@ ReferenceStream::ReferenceStream(const ReferenceStreamSpec& spec, const MessageA
     : spec_(spec),
       auth_(auth),
       rows_(static_cast<int>(spec.rows.size())),
-      timeout_ns_(static_cast<int64_t>(std::llround(spec.timeout * 1e9))) {}
+      timeout_ns_(static_cast<int64_t>(std::llround(spec.timeout * 1e9))),
+      extrapolate_ns_(static_cast<int64_t>(std::llround(spec.extrapolate * 1e9))) {}
 
 void ReferenceStream::Reset(const Eigen::Ref<const VectorX>& x0, int64_t session_id) noexcept {
   for (int r = 0; r < rows_; ++r) initial_[r] = x0[spec_.rows[r]];
@@ -97,7 +98,7 @@ void ReferenceStream::Apply(int64_t now_ns, double period, ReferenceSample* samp
   const bool stale = age_ns > timeout_ns_;
   if (stale && !stale_) ++stale_episodes_;
   stale_ = stale;
-  const double age = 1e-9 * static_cast<double>(std::min(age_ns, timeout_ns_));
+  const double age = 1e-9 * static_cast<double>(std::min(age_ns, extrapolate_ns_));
   bool limited = false;
   for (int r = 0; r < rows_; ++r) {
     const double goal = target_[r] + target_rate_[r] * age;

@@ -36,9 +36,9 @@ const char* ToString(ReferenceReject reason);
 /// Offer() takes one received message: decoded and checked in full (the tag, the source, the row
 /// count, finite values, bounded values and rates, a rising seq), the newest valid one becomes
 /// the target. Apply() runs once per tick: for each streamed row the desired value moves toward
-/// target + rate · age (age = wall time since the target arrived, at most `timeout`), by at most
+/// target + rate · min(age, extrapolate) (age = wall time since the target arrived), by at most
 /// max_rate · period per tick, so a step in the stream never makes the reference jump. Once no
-/// valid message came for `timeout` the target is held where it was at the timeout. Until the
+/// valid message came for `timeout` the stream is stale: the target stays where it is (counted). Until the
 /// first valid message the rows keep the scenario's own reference; the stream takes over from
 /// the value that reference had then. Offer() and Apply() are noexcept and allocate nothing.
 class ReferenceStream {
@@ -77,6 +77,7 @@ class ReferenceStream {
   MessageAuth auth_;
   int rows_ = 0;
   int64_t timeout_ns_ = 0;
+  int64_t extrapolate_ns_ = 0;
   augtask_msgs::reference_t incoming_{};
   uint8_t verify_buffer_[kMaxMessageBytes] = {};
   bool bound_ = false;        // Reset() seen: initial values known

@@ -14,6 +14,9 @@ struct ReferenceStreamSpec {
   /// Accepted publisher id (no unit); 0: only messages naming the bound plant run's session_id.
   int64_t publisher_id = 0;
   double timeout = 0.2;  ///< s (wall clock) without a valid message before the target is held
+  /// s (wall clock): a message's rates move its target for at most this long after it arrived
+  /// (value + rate · min(age, extrapolate)); ≤ timeout.
+  double extrapolate = 0.05;
   std::vector<double> max_rate;    ///< per streamed row: units/s the target may move (and rates)
   std::vector<double> max_offset;  ///< per streamed row: |value − the row's initial value| bound
 };

@@ -54,6 +54,8 @@ endif()
 
 augtask_test(scenario_reference_test common/scenario_reference_test.cc)
 target_link_libraries(scenario_reference_test PRIVATE augtask_common)
+augtask_test(scenario_stream_bounds_test common/scenario_stream_bounds_test.cc)
+target_link_libraries(scenario_stream_bounds_test PRIVATE augtask_common)
 
 augtask_test(urdf_for_mujoco_test common/urdf_for_mujoco_test.cc)
 target_link_libraries(urdf_for_mujoco_test PRIVATE augtask_mujoco augtask_core)

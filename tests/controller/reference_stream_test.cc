@@ -28,6 +28,7 @@ ReferenceStreamSpec Spec() {
   s.rows = {2, 0};
   s.publisher_id = kPublisher;
   s.timeout = 0.1;
+  s.extrapolate = 0.05;
   s.max_rate = {0.5, 0.5};
   s.max_offset = {0.2, 0.2};
   return s;
@@ -158,25 +159,25 @@ TEST(ReferenceStream, FollowsRatesWhileFreshAndHoldsWhenStale) {
   m.has_rate = 1;
   m.rate[0] = 0.2;  // row 2 moves at 0.2 units/s
   ASSERT_EQ(Offer(&stream, m, 0), ReferenceReject::kNone);
-  // Ticks every 1 ms of wall time; the timeout is 100 ms.
+  // Ticks every 1 ms of wall time; rates move the target for 50 ms, the timeout is 100 ms.
   for (int k = 1; k <= 300; ++k) {
     sample = ScenarioSample();
     stream.Apply(k * kMs, kPeriod, &sample);
-    if (k <= 100) {
+    if (k <= 50) {
       EXPECT_NEAR(sample.value[2], 3.0 + 0.2 * k * kPeriod, 1e-12) << "tick " << k;
       EXPECT_NEAR(sample.rate[2], 0.2, 1e-9);
     } else {
-      EXPECT_NEAR(sample.value[2], 3.0 + 0.2 * 0.1, 1e-12) << "stale: held at the timeout";
+      EXPECT_NEAR(sample.value[2], 3.0 + 0.2 * 0.05, 1e-12) << "held after 50 ms";
       EXPECT_EQ(sample.rate[2], 0.0);
     }
+    EXPECT_EQ(stream.stale(), k > 100) << "tick " << k;
   }
-  EXPECT_TRUE(stream.stale());
   EXPECT_EQ(stream.stale_episodes(), 1);
   // The stream comes back: it moves on from where it held, without a jump.
   ASSERT_EQ(Offer(&stream, Message(2, 3.1, 1.0), 301 * kMs), ReferenceReject::kNone);
   sample = ScenarioSample();
   stream.Apply(302 * kMs, kPeriod, &sample);
-  EXPECT_NEAR(sample.value[2], 3.02 + 0.5 * kPeriod, 1e-12);
+  EXPECT_NEAR(sample.value[2], 3.01 + 0.5 * kPeriod, 1e-12);
   EXPECT_FALSE(stream.stale());
 }
 

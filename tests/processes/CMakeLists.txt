@@ -22,6 +22,9 @@ augtask_process_test(progress_line_says_the_last_second progress_line_test.sh 79
 augtask_process_test(lockstep_servo_puma7_artificial lockstep_servo_test.sh puma7_artificial 7961)
 augtask_process_test(lockstep_servo_puma7_kinematic lockstep_servo_test.sh puma7_kinematic 7962)
 augtask_process_test(signals_sigpipe_sigint signals_test.sh 7920)
+# A live reference_t stream (examples/python/figure_eight.py) beside the realtime pair.
+augtask_process_test(reference_stream_figure_eight reference_stream_test.sh 8110)
+set_tests_properties(reference_stream_figure_eight PROPERTIES RUN_SERIAL TRUE)
 set_tests_properties(realtime_puma7_pd watchdog_controller_killed PROPERTIES RUN_SERIAL TRUE)
 if(NOT AUGTASK_SANITIZE)  # ASan replaces malloc itself
   augtask_process_test(rt_loops_allocate_nothing rt_alloc_test.sh 7719)
