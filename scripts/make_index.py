@@ -20,6 +20,11 @@ FIGURES = {
     "kinematic_singularity": [("fig7_q3.png", "Fig. 7: q3 from the kinematic singularity"),
                               ("fig8_sigma_first_0.5s.png", "Fig. 8: all singular values of J (top), sigma_7, sigma-hat_7 and lambda, first 0.5 s")],
 }
+# Every run's standard figures (scripts/plot_all.py), after the paper's.
+STANDARD_FIGURES = [("errors.png", "errors, weight w, and sigma-hat - sigma"),
+                    ("joints.png", "joint positions and speeds against their limits"),
+                    ("sigma_lambda_w.png", "sigma-hat and sigma with epsilon, lambda and w"),
+                    ("task_path.png", "the path in the task plane, actual against desired")]
 # The ablations (scripts/demo's run_ablations, docs/claims.md): one table and two figures per case.
 COMPARISON_FIGURES = [("variants_overlay.png", "solver variants overlaid: ‖e_p‖, ‖e_C‖, joint speed"),
                       ("accuracy_split.png", "user-defined accuracy: the damping error of eq. (17), "
@@ -125,7 +130,7 @@ def main():
         keys = scenario_keys(os.path.join(root, "scenarios", name + ".yaml"))
         report = open(os.path.join(run_dir, "report.md")).read().strip() \
             if os.path.exists(os.path.join(run_dir, "report.md")) else "(no report)"
-        figs = [(f, cap) for f, cap in FIGURES.get(keys["claims"], [])] + [("errors.png", "errors, weight w, and sigma-hat - sigma")]
+        figs = [(f, cap) for f, cap in FIGURES.get(keys["claims"], [])] + STANDARD_FIGURES
         picks = frames_for(run_dir, singular_moment(os.path.join(run_dir, "run.csv"), keys["epsilon"]))
         md += [f"## {name}", "", keys["description"], "", report, ""]
         if keys["claims"] in NOTES:

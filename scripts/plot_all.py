@@ -1,11 +1,17 @@
 #!/usr/bin/python3
 """Makes every figure relevant to one scenario's run into RUN_DIR/figures/ and prints the
-paths, one per line. Which figures is decided by the scenario's `claims:` key:
-  planar_line            -> fig2_path.png, fig3_sigma_lambda.png, errors.png
-  artificial_singularity -> fig5_q3_q5_q7.png, fig6_sigma_lambda.png, errors.png
-  kinematic_singularity  -> fig7_q3.png, fig8_sigma_first_0.5s.png, errors.png
-(any other or no claims: errors.png only, with a warning). The run CSV is RUN_DIR/run.csv
-unless --csv is given. Exit code 2 on bad input, 1 if a figure failed.
+paths, one per line. Every run gets the standard figures
+  errors.png          task errors, weight w, estimator error (plot_errors.py)
+  joints.png          joint positions and speeds against their limits (plot_joints.py)
+  sigma_lambda_w.png  sigma-hat and sigma with epsilon, lambda and w (plot_sigma_lambda_w.py)
+  task_path.png       the path in the task plane, actual against desired (plot_task_path.py;
+                      only with two or more task rows)
+and the paper's figures when the scenario's `claims:` key names a case study:
+  planar_line            -> fig2_path.png, fig3_sigma_lambda.png
+  artificial_singularity -> fig5_q3_q5_q7.png, fig6_sigma_lambda.png
+  kinematic_singularity  -> fig7_q3.png, fig8_sigma_first_0.5s.png
+The run CSV is RUN_DIR/run.csv unless --csv is given. Exit code 2 on bad input, 1 if a figure
+failed.
 
 example: scripts/plot_all.py --run-dir out/planar2_line --scenario scenarios/planar2_line.yaml \\
              --name planar2_line
@@ -27,7 +33,8 @@ FIGURES = {
     "kinematic_singularity": [("plot_fig7", "fig7_q3.png"),
                               ("plot_fig8", "fig8_sigma_first_0.5s.png")],
 }
-ALWAYS = [("plot_errors", "errors.png")]
+ALWAYS = [("plot_errors", "errors.png"), ("plot_joints", "joints.png"),
+          ("plot_sigma_lambda_w", "sigma_lambda_w.png"), ("plot_task_path", "task_path.png")]
 
 
 def main(argv=None):
@@ -48,13 +55,12 @@ def main(argv=None):
         pl.fail(PROG, "no run CSV %s" % csv_path)
     sc = pl.load_scenario(PROG, args.scenario)
     claims = sc.claims
-    figs = FIGURES.get(claims)
-    if figs is None:
-        sys.stderr.write("%s: warning: %s has %s; making errors.png only (known: %s)\n"
-                         % (PROG, args.scenario,
-                            "claims: %s" % claims if claims else "no claims: key",
-                            ", ".join(sorted(FIGURES))))
-        figs = []
+    figs = FIGURES.get(claims, [])
+    always = ALWAYS
+    with open(csv_path) as f:
+        header = f.readline().strip().split(",")
+    if sum(1 for c in header if c.startswith("xd_")) < 2:  # no plane to draw
+        always = [f for f in ALWAYS if f[0] != "plot_task_path"]
     fig_dir = os.path.join(args.run_dir, "figures")
     try:
         os.makedirs(fig_dir, exist_ok=True)
@@ -62,7 +68,7 @@ def main(argv=None):
         pl.fail(PROG, "cannot create %s: %s" % (fig_dir, e.strerror or e))
 
     failed = []
-    for module, png in figs + ALWAYS:
+    for module, png in figs + always:
         out = os.path.join(fig_dir, png)
         fig_args = ["--csv", csv_path, "--out", out, "--scenario", args.scenario,
                     "--name", args.name]

@@ -25,6 +25,8 @@ augtask_process_test(signals_sigpipe_sigint signals_test.sh 7920)
 # A live reference_t stream (examples/python/figure_eight.py) beside the realtime pair.
 augtask_process_test(reference_stream_figure_eight reference_stream_test.sh 8110)
 set_tests_properties(reference_stream_figure_eight PROPERTIES RUN_SERIAL TRUE)
+# Generic scenario bounds through scripts/run and augtask-report: met (exit 0), exceeded (exit 4).
+augtask_process_test(report_bounds_can_fail report_bounds_test.sh 8111)
 set_tests_properties(realtime_puma7_pd watchdog_controller_killed PROPERTIES RUN_SERIAL TRUE)
 if(NOT AUGTASK_SANITIZE)  # ASan replaces malloc itself
   augtask_process_test(rt_loops_allocate_nothing rt_alloc_test.sh 7719)

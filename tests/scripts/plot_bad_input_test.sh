@@ -41,9 +41,17 @@ expect plot_fig6.py "$c lacks column(s) sigma_hat, lambda (needs" -- --csv "$c" 
 expect plot_fig7.py "$work/no_q3.csv lacks column(s) q3 (needs" -- --csv "$work/no_q3.csv"
 expect plot_fig8.py "$c lacks column(s) sigma_hat, lambda (needs" -- --csv "$c" "${e[@]}"
 expect plot_errors.py "$c lacks column(s) w, sigma_hat (needs" -- --csv "$c"
+expect plot_sigma_lambda_w.py "$c lacks column(s) sigma_hat, lambda, w (needs" -- --csv "$c"
+expect plot_joints.py "needs --scenario YAML" -- --csv "$c"
+expect plot_joints.py "$work/no_q3.csv lacks column(s) q2, q3, q4, q5, q6, q7 (needs" -- --csv "$work/no_q3.csv" \
+  --scenario "$SRC/scenarios/puma7_artificial.yaml"
+expect plot_task_path.py "--rows x,w: give two of the run's task rows (x, y)" -- --csv "$c" --rows x,w
+expect plot_task_path.py "$work/no_q3.csv has 0 task row(s): a plane needs two" -- \
+  --csv "$work/no_q3.csv"
 
 # Missing, empty and non-numeric files; missing epsilon.
-figs=(plot_fig2.py plot_fig3.py plot_fig5.py plot_fig6.py plot_fig7.py plot_fig8.py plot_errors.py)
+figs=(plot_fig2.py plot_fig3.py plot_fig5.py plot_fig6.py plot_fig7.py plot_fig8.py plot_errors.py
+      plot_sigma_lambda_w.py)
 for s in "${figs[@]}"; do
   expect "$s" "cannot read $work/missing.csv" "No such file" -- --csv "$work/missing.csv" "${e[@]}"
 done
@@ -66,7 +74,7 @@ err=$("$PY" "$SRC/scripts/plot_all.py" --run-dir "$work" \
 echo "ok: $err"
 
 # --help works for every script.
-for s in "${figs[@]}" plot_all.py; do
+for s in "${figs[@]}" plot_joints.py plot_task_path.py plot_all.py; do
   "$PY" "$SRC/scripts/$s" --help | grep -q -- "--csv\|--run-dir" || fail "$s --help"
 done
 echo "PASS"
