@@ -88,12 +88,12 @@ ReferenceReject ReferenceStream::Offer(const void* data, uint32_t size, int64_t 
 
 void ReferenceStream::Apply(int64_t now_ns, double period, ReferenceSample* sample) noexcept {
   if (!spec_.enabled) return;
-  if (!have_target_ && !following_) {
-    // No target yet: the scenario's reference; the stream will start from its value.
+  if (!following_) {
+    // Not following yet: the scenario's reference; the stream starts from its value.
     for (int r = 0; r < rows_; ++r) desired_[r] = sample->value[spec_.rows[r]];
-    return;
+    if (!have_target_) return;
+    following_ = true;
   }
-  following_ = true;
   const int64_t age_ns = std::max<int64_t>(0, now_ns - target_ns_);
   const bool stale = age_ns > timeout_ns_;
   if (stale && !stale_) ++stale_episodes_;

@@ -86,7 +86,8 @@ target_link_libraries(command_limiter_test PRIVATE augtask_plant)
 # that uses Eigen in this binary must agree on it), and links the malloc interposer.
 if(NOT AUGTASK_SANITIZE)  # the malloc interposer and ASan both replace malloc
 augtask_test(tick_alloc_test controller/tick_alloc_test.cc
-             ${AUGTASK_CORE_SOURCES} ${AUGTASK_COMMON_SOURCES})
+             ${AUGTASK_CORE_SOURCES} ${AUGTASK_COMMON_SOURCES}
+             ${CMAKE_SOURCE_DIR}/controller/reference_stream.cc)
 target_compile_definitions(tick_alloc_test PRIVATE EIGEN_RUNTIME_NO_MALLOC)
 target_link_libraries(tick_alloc_test PRIVATE augtask_malloc_counter augtask_comm Eigen3::Eigen
                       ${urdfdom_LIBRARIES} yaml-cpp)

@@ -135,6 +135,7 @@ TEST(ReferenceStream, KeepsTheScenarioReferenceUntilTheFirstMessageThenMovesAtMa
   int ticks_to_reach = -1;
   for (int k = 1; k <= 400; ++k) {
     sample = ScenarioSample();
+    sample.value[2] = 3.05;  // the scenario's (constant) reference of row 2
     stream.Apply(kMs + k * kMs / 10, kPeriod, &sample);  // fresh: 0.1 ms apart
     const double now[2] = {sample.value[2], sample.value[0]};
     for (int r = 0; r < 2; ++r) {
@@ -148,6 +149,16 @@ TEST(ReferenceStream, KeepsTheScenarioReferenceUntilTheFirstMessageThenMovesAtMa
   EXPECT_NEAR(ticks_to_reach, 280, 1) << "0.14 at 0.5 units/s: 0.28 s";
   EXPECT_NEAR(last[1], 0.9, 1e-12);
   EXPECT_GT(stream.limited_ticks(), 0);
+}
+
+TEST(ReferenceStream, AMessageBeforeTheFirstTickStartsFromTheScenarioReference) {
+  ReferenceStream stream(Spec(), MessageAuth());
+  stream.Reset(Initial(), kSession);
+  ASSERT_EQ(Offer(&stream, Message(1, 3.1, 1.1), 0), ReferenceReject::kNone);
+  ReferenceSample sample = ScenarioSample();
+  stream.Apply(kMs, kPeriod, &sample);
+  EXPECT_NEAR(sample.value[2], 3.0 + 0.5 * kPeriod, 1e-15) << "one limited step from 3.0";
+  EXPECT_NEAR(sample.value[0], 1.0 + 0.5 * kPeriod, 1e-15);
 }
 
 TEST(ReferenceStream, FollowsRatesWhileFreshAndHoldsWhenStale) {

@@ -3,13 +3,16 @@
 // with it, so any Eigen heap allocation inside the tick would assert).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
+#include <vector>
 #include <tuple>
 
 #include "common/loop_log.h"
 #include "common/message_auth.h"
 #include "common/messages.h"
 #include "common/scenario.h"
+#include "controller/reference_stream.h"
 #include "tests/common/malloc_counter.h"
 
 namespace augtask {
@@ -68,6 +71,70 @@ INSTANTIATE_TEST_SUITE_P(
       return std::get<0>(param.param) + "_" + ToString(std::get<1>(param.param)) + "_sigma_of_" +
              ToString(std::get<2>(param.param));
     });
+
+// A live reference (controller/reference_stream.h) in the loop: receiving a message (valid or
+// forged) and applying it to the tick's sample allocate nothing, as the tick itself.
+TEST(TickAllocStream, ReceivingAndApplyingTheStreamAllocateNothing) {
+  const Scenario s =
+      LoadScenario(std::string(AUGTASK_SOURCE_DIR) + "/examples/python/arm7_figure_eight.yaml");
+  ASSERT_TRUE(s.reference_stream.enabled);
+  AugmentedTaskSolver solver = MakeSolver(s);
+  Reference reference(s.TrajectorySpecs());
+  ReferenceStream stream(s.reference_stream, MessageAuth());
+  VectorQ q = Eigen::Map<const Eigen::VectorXd>(s.initial_q.data(), solver.num_joints());
+  TickResult out = solver.MakeResult();
+  ReferenceSample sample;
+  sample.value.setZero(solver.num_rows());
+  sample.rate.setZero(solver.num_rows());
+  VectorX x0(solver.num_rows());
+  solver.Reset(q, true, &x0);
+  reference.SetInitialValues(x0);
+  stream.Reset(x0, 42);
+  // Encoded beforehand: a small figure in x and z, one message per 10 ticks, and a forged one.
+  std::vector<std::vector<uint8_t>> messages;
+  for (int m = 0; m < 200; ++m) {
+    augtask_msgs::reference_t r{};
+    r.session_id = 42;
+    r.seq = m + 1;
+    r.num_rows = 2;
+    r.has_rate = 1;
+    const double a = 2 * M_PI * m * 0.01 / 4.0;
+    r.value[0] = x0[0] + 0.05 * std::sin(a);
+    r.value[1] = x0[2] + 0.025 * std::sin(2 * a);
+    r.rate[0] = 0.05 * 2 * M_PI / 4.0 * std::cos(a);
+    r.rate[1] = 0.05 * 2 * M_PI / 4.0 * std::cos(2 * a);
+    messages.emplace_back(r.getEncodedSize());
+    r.encode(messages.back().data(), 0, static_cast<int>(messages.back().size()));
+  }
+  std::vector<uint8_t> forged(messages[0]);
+  forged[30] ^= 0x55;
+  int64_t allocations = 0;
+  long failed = 0;
+  {
+    Eigen::internal::set_is_malloc_allowed(false);
+    testing::MallocCounter counter;
+    for (int k = 0; k < 2000; ++k) {
+      const int64_t now_ns = static_cast<int64_t>(k) * 1000000;
+      if (k % 10 == 0) {
+        const auto& m = messages[k / 10];
+        stream.Offer(m.data(), static_cast<uint32_t>(m.size()), now_ns);
+        stream.Offer(forged.data(), static_cast<uint32_t>(forged.size()), now_ns);
+      }
+      reference.Sample(k * s.solver.period, &sample);
+      stream.Apply(now_ns, s.solver.period, &sample);
+      if (solver.Tick(q, sample, &out) == TickStatus::kFailed) ++failed;
+      q += out.dq;
+    }
+    allocations = counter.count();
+    Eigen::internal::set_is_malloc_allowed(true);
+  }
+  EXPECT_EQ(allocations, 0);
+  EXPECT_EQ(failed, 0);
+  EXPECT_EQ(stream.accepted(), 200);
+  EXPECT_GE(stream.rejected(), 200);
+  EXPECT_NEAR(out.x_desired[0], x0[0] + 0.05 * std::sin(2 * M_PI * 199 * 0.01 / 4.0), 1e-3)
+      << "the stream drove the x row";
+}
 
 TEST(TickAllocSelfTest, TheCounterSeesMallocAndNew) {
   testing::MallocCounter counter;
