@@ -524,8 +524,8 @@ void ReadReferenceStream(MapReader& top, Scenario* s) {
   std::vector<double>* lists[2] = {&spec.max_rate, &spec.max_offset};
   for (int k = 0; k < 2; ++k) {
     // max_rate is required; max_offset defaults to 1 (m, rad or joint units).
-    *lists[k] = (k == 0 || block.Has(keys[k])) ? NumberOrList(block, keys[k])
-                                               : std::vector<double>{1.0};
+    *lists[k] =
+        (k == 0 || block.Has(keys[k])) ? NumberOrList(block, keys[k]) : std::vector<double>{1.0};
     std::vector<double>& list = *lists[k];
     if (list.size() == 1) list.assign(spec.rows.size(), list[0]);
     if (list.size() != spec.rows.size()) {

@@ -65,8 +65,7 @@ std::vector<ClaimResult> CheckScenarioBounds(const Scenario& s,
   add("bounds.max_e_pos", "max |e_pos|", from, b.max_e_pos, pos, "m");
   add("bounds.max_e_rot", "max |e_rot|", from, b.max_e_rot, rot, "rad");
   add("bounds.max_e_constraint", "max |e_c|", from, b.max_e_constraint, con, "(row units)");
-  add("bounds.max_joint_speed", "max joint speed", "whole run", b.max_joint_speed, speed,
-      "rad/s");
+  add("bounds.max_joint_speed", "max joint speed", "whole run", b.max_joint_speed, speed, "rad/s");
   return out;
 }
 

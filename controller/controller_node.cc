@@ -414,8 +414,8 @@ class ControllerNode {
           compute_.max_ns() / 1e3);
     }
     if (!o_.quiet && stream_.enabled()) {
-      std::printf("  reference stream: %" PRId64 " accepted, %" PRId64
-                  " rejected, stale %" PRId64 " times, rate-limited on %" PRId64 " ticks\n",
+      std::printf("  reference stream: %" PRId64 " accepted, %" PRId64 " rejected, stale %" PRId64
+                  " times, rate-limited on %" PRId64 " ticks\n",
                   stream_.accepted(), stream_.rejected(), stream_.stale_episodes(),
                   stream_.limited_ticks());
     }

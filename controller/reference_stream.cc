@@ -7,16 +7,26 @@ namespace augtask {
 
 const char* ToString(ReferenceReject reason) {
   switch (reason) {
-    case ReferenceReject::kNone: return "accepted";
-    case ReferenceReject::kDecode: return "decode";
-    case ReferenceReject::kBadTag: return "bad_tag";
-    case ReferenceReject::kNotBound: return "not_bound";
-    case ReferenceReject::kWrongSource: return "wrong_source";
-    case ReferenceReject::kRowCount: return "row_count";
-    case ReferenceReject::kNonFinite: return "non_finite";
-    case ReferenceReject::kOutOfBounds: return "out_of_bounds";
-    case ReferenceReject::kRateTooHigh: return "rate_too_high";
-    case ReferenceReject::kOldSeq: return "old_seq";
+    case ReferenceReject::kNone:
+      return "accepted";
+    case ReferenceReject::kDecode:
+      return "decode";
+    case ReferenceReject::kBadTag:
+      return "bad_tag";
+    case ReferenceReject::kNotBound:
+      return "not_bound";
+    case ReferenceReject::kWrongSource:
+      return "wrong_source";
+    case ReferenceReject::kRowCount:
+      return "row_count";
+    case ReferenceReject::kNonFinite:
+      return "non_finite";
+    case ReferenceReject::kOutOfBounds:
+      return "out_of_bounds";
+    case ReferenceReject::kRateTooHigh:
+      return "rate_too_high";
+    case ReferenceReject::kOldSeq:
+      return "old_seq";
   }
   return "unknown";
 }

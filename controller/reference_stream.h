@@ -38,9 +38,9 @@ const char* ToString(ReferenceReject reason);
 /// the target. Apply() runs once per tick: for each streamed row the desired value moves toward
 /// target + rate · min(age, extrapolate) (age = wall time since the target arrived), by at most
 /// max_rate · period per tick, so a step in the stream never makes the reference jump. Once no
-/// valid message came for `timeout` the stream is stale: the target stays where it is (counted). Until the
-/// first valid message the rows keep the scenario's own reference; the stream takes over from
-/// the value that reference had then. Offer() and Apply() are noexcept and allocate nothing.
+/// valid message came for `timeout` the stream is stale: the target stays where it is (counted).
+/// Until the first valid message the rows keep the scenario's own reference; the stream takes over
+/// from the value that reference had then. Offer() and Apply() are noexcept and allocate nothing.
 class ReferenceStream {
  public:
   /// @pre spec validated by the scenario loader (rows within num_task_rows, bounds > 0).
@@ -80,8 +80,8 @@ class ReferenceStream {
   int64_t extrapolate_ns_ = 0;
   augtask_msgs::reference_t incoming_{};
   uint8_t verify_buffer_[kMaxMessageBytes] = {};
-  bool bound_ = false;        // Reset() seen: initial values known
-  int64_t session_id_ = 0;    // the bound plant run's
+  bool bound_ = false;      // Reset() seen: initial values known
+  int64_t session_id_ = 0;  // the bound plant run's
   double initial_[kWireCapacity] = {};
   // The newest accepted message.
   bool have_target_ = false;

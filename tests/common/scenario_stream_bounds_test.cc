@@ -45,9 +45,10 @@ TEST(ScenarioStream, TheBlockIsReadAsWrittenWithItsDefaults) {
   const Scenario none = LoadScenario(Write("none", ""));
   EXPECT_FALSE(none.reference_stream.enabled);
   EXPECT_FALSE(none.bounds.any());
-  const Scenario s = LoadScenario(
-      Write("stream", "reference_stream: {rows: [z, x, q3], max_rate: [0.1, 0.2, 0.3]}\n"
-                      "bounds: {max_e_pos: 1e-3, max_joint_speed: 2, after: 0.5}\n"));
+  const Scenario s =
+      LoadScenario(Write("stream",
+                         "reference_stream: {rows: [z, x, q3], max_rate: [0.1, 0.2, 0.3]}\n"
+                         "bounds: {max_e_pos: 1e-3, max_joint_speed: 2, after: 0.5}\n"));
   const ReferenceStreamSpec& r = s.reference_stream;
   EXPECT_TRUE(r.enabled);
   EXPECT_EQ(r.rows, (std::vector<int>{2, 0, 6}));
@@ -60,9 +61,10 @@ TEST(ScenarioStream, TheBlockIsReadAsWrittenWithItsDefaults) {
   EXPECT_LT(s.bounds.max_e_rot, 0.0) << "not set";
   EXPECT_EQ(s.bounds.max_joint_speed, 2.0);
   EXPECT_EQ(s.bounds.after, 0.5);
-  const Scenario t = LoadScenario(Write(
-      "stream2", "reference_stream: {rows: [y], publisher_id: 12345, timeout: 0.01, "
-                 "max_rate: 0.5, max_offset: 0.1}\n"));
+  const Scenario t =
+      LoadScenario(Write("stream2",
+                         "reference_stream: {rows: [y], publisher_id: 12345, timeout: 0.01, "
+                         "max_rate: 0.5, max_offset: 0.1}\n"));
   EXPECT_EQ(t.reference_stream.publisher_id, 12345);
   EXPECT_EQ(t.reference_stream.extrapolate, 0.01) << "at most the timeout";
   EXPECT_EQ(t.reference_stream.max_offset, (std::vector<double>{0.1}));

@@ -55,9 +55,7 @@ ReferenceReject Offer(ReferenceStream* stream, const augtask_msgs::reference_t& 
   return stream->Offer(buf.data(), static_cast<uint32_t>(buf.size()), now_ns);
 }
 
-ReferenceSample ScenarioSample() {
-  return ReferenceSample{Initial(), VectorX::Zero(3)};
-}
+ReferenceSample ScenarioSample() { return ReferenceSample{Initial(), VectorX::Zero(3)}; }
 
 TEST(ReferenceStream, EveryBadMessageIsRejectedAndCountedByReason) {
   ReferenceStream stream(Spec(), MessageAuth());

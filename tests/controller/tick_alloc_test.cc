@@ -5,8 +5,8 @@
 
 #include <cmath>
 #include <string>
-#include <vector>
 #include <tuple>
+#include <vector>
 
 #include "common/loop_log.h"
 #include "common/message_auth.h"
