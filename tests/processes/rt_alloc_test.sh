@@ -8,18 +8,24 @@
 # must allocate nothing; that the trace saw the set-up's allocations shows it was counting.
 # usage: rt_alloc_test.sh PORT [auth] [SERVO]: with "auth", both run with a shared key, so that
 # every state and command is signed and verified on the loops (libsodium's crypto_auth); SERVO is
-# the plant's --servo (default: the scenario's).
+# the plant's --servo (default: the scenario's). With "stream", the run is the live-reference
+# example (examples/python/arm7_figure_eight.yaml) with figure_eight.py publishing reference_t
+# messages through the steady window, so the controller's reference callback and the stream's
+# part of the tick run on the loop too.
 source "$(dirname "$0")/lib.sh"
-auth=() servo_args=()
+auth=() servo_args=() stream=0
+scenario=$SRC/scenarios/puma7_kinematic.yaml
 for arg in "${@:2}"; do
-  if [ "$arg" = auth ]; then
+  if [ "$arg" = stream ]; then
+    stream=1
+    scenario=$SRC/examples/python/arm7_figure_eight.yaml
+  elif [ "$arg" = auth ]; then
     head -c 32 /dev/urandom > "$work/key"; chmod 600 "$work/key"
     auth=(--auth-key "$work/key")
   else
     servo_args=(--servo "$arg")
   fi
 done
-scenario=$SRC/scenarios/puma7_kinematic.yaml
 url=$(url_for "$1")
 trace=$BUILD/tests/libaugtask_alloc_trace.so
 [ -f "$trace" ] || fail "$trace not built"
@@ -29,8 +35,12 @@ LD_PRELOAD=$trace AUGTASK_ALLOC_TRACE=$work/plant_alloc.csv "$BUILD/plant/augtas
 plant=$!
 LD_PRELOAD=$trace AUGTASK_ALLOC_TRACE=$work/controller_alloc.csv \
   "$BUILD/controller/augtask-controller" --scenario "$scenario" --lcm-url "$url" --forever \
-  "${auth[@]}" > "$work/controller.log" 2>&1 &
+  --summary-json "$work/controller.json" "${auth[@]}" > "$work/controller.log" 2>&1 &
 controller=$!
+if [ $stream -eq 1 ]; then
+  PYTHONPATH="$BUILD/python:$BUILD/lcm" $PY "$SRC/examples/python/figure_eight.py" "$scenario" \
+    --build "$BUILD" --lcm-url "$url" --duration 3.5 > "$work/publisher.log" 2>&1 &
+fi
 sleep 2
 kill -STOP $controller; sleep 0.12; kill -CONT $controller
 wait $plant || fail "plant exited non-zero: $(cat "$work/plant.log")"
@@ -39,11 +49,15 @@ kill -INT $controller; wait $controller || fail "controller exited non-zero"
 grep -q "watchdog: no valid command" "$work/plant.log" || fail "the plant's watchdog did not trip"
 grep -q "resuming" "$work/plant.log" || fail "the plant did not resume"
 grep -q "t = 2 s" "$work/controller.log" || fail "no progress line from the controller"
-$PY - "$work" <<'PY'
+$PY - "$work" $stream <<'PY'
 import csv, json, sys
 w = sys.argv[1]
 p = json.load(open(f"{w}/plant.json"))
 assert p["ticks_on_time"] > 3000, "the loop did not run"
+if sys.argv[2] == "1":
+    c = json.load(open(f"{w}/controller.json"))
+    print(f"controller: reference_t accepted {c['reference_accepted']}, rejected {c['reference_rejected']}")
+    assert c["reference_accepted"] >= 100, "the stream did not reach the controller"
 print(f"plant: auth {p['auth']}, commands with a bad tag {p['rejected_bad_tag']}")
 bad = []
 for name in ("plant", "controller"):
