@@ -5,7 +5,7 @@
 
 #include "controller/augmented_task_solver.h"
 #include "controller/reference.h"
-#include "controller/reference_stream_spec.h"
+#include "common/reference_stream_spec.h"
 #include "controller/task.h"
 
 namespace augtask {

@@ -4,6 +4,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "controller/kinematic_chain.h"
+
 namespace augtask {
 namespace {
 
@@ -70,10 +72,10 @@ std::string ScenarioToJson(const Scenario& s) {
   // The chain's joints with their limits (null where the URDF has none: continuous joints).
   auto finite = [](double v) { return std::isfinite(v) ? json(v) : json(nullptr); };
   json joints = json::array();
-  const AugmentedTaskSolver solver = MakeSolver(s);
-  for (int i = 0; i < solver.num_joints(); ++i) {
-    const JointLimits& lim = solver.chain().limits(i);
-    joints.push_back({{"name", solver.chain().joint_names()[i]},
+  const KinematicChain chain = KinematicChain::FromUrdfFile(s.urdf_path, s.base_link, s.tip_link);
+  for (int i = 0; i < chain.num_joints(); ++i) {
+    const JointLimits& lim = chain.limits(i);
+    joints.push_back({{"name", chain.joint_names()[i]},
                       {"lower", finite(lim.lower)},
                       {"upper", finite(lim.upper)},
                       {"velocity", finite(lim.velocity)},

@@ -7,7 +7,7 @@
 #include "common/message_auth.h"
 #include "common/messages.h"
 #include "controller/reference.h"
-#include "controller/reference_stream_spec.h"
+#include "common/reference_stream_spec.h"
 
 namespace augtask {
 
