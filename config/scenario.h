@@ -3,6 +3,7 @@
 #include <string>
 #include <vector>
 
+#include "config/reference_stream_spec.h"
 #include "controller/reference.h"
 #include "controller/solver_params.h"
 #include "controller/task.h"
@@ -38,23 +39,36 @@ struct CameraSpec {
   bool set = false;                    ///< false: the renderer chooses from the model's extent
 };
 
+/// The scenario's `bounds` block: limits augtask-report checks over the run (exit 4 when one is
+/// exceeded; docs/scenario.md "Bounds"). A negative value: not set.
+struct ScenarioBounds {
+  double max_e_pos = -1.0;         ///< m: max |e_pos| (end-effector position error norm)
+  double max_e_rot = -1.0;         ///< rad: max |e_rot| (end-effector orientation error norm)
+  double max_e_constraint = -1.0;  ///< units of the constraint rows: max |e_c|
+  double max_joint_speed = -1.0;   ///< rad/s (m/s): max |q_dot| of any joint, from the run's q
+  double after = 0.0;              ///< s: the error bounds apply from this time on (transients)
+  bool any() const {
+    return max_e_pos >= 0 || max_e_rot >= 0 || max_e_constraint >= 0 || max_joint_speed >= 0;
+  }
+};
+
 /// Everything one run needs, read from a YAML scenario file (see scenarios/*.yaml).
 struct Scenario {
-  std::string name;            ///< scenario name (run directory out/<name>/)
-  std::string file;            ///< path of the scenario file it was read from
+  std::string name;  ///< scenario name (run directory out/<name>/)
+  std::string file;  ///< path of the scenario file it was read from
   std::string description;
-  std::string claims;          ///< which paper claims apply (see paper_claims.h), may be empty
-  std::string urdf_path;       ///< absolute or relative to the current directory
+  std::string claims;     ///< which paper claims apply (see paper_claims.h), may be empty
+  std::string urdf_path;  ///< absolute or relative to the current directory
   std::string base_link;
   std::string tip_link;
   std::vector<double> initial_q;  ///< rad or m, size n
   std::vector<ScenarioTask> tasks;
   SolverParams solver;
-  double duration = 1.0;       ///< s
+  double duration = 1.0;  ///< s
   TimingMode timing = TimingMode::kLockstep;
   ServoMode servo = ServoMode::kIdeal;
-  std::vector<double> kp;      ///< N·m/rad (pd servo), size n
-  std::vector<double> kd;      ///< N·m·s/rad (pd servo), size n
+  std::vector<double> kp;  ///< N·m/rad (pd servo), size n
+  std::vector<double> kd;  ///< N·m·s/rad (pd servo), size n
   /// Physics servo settings (scenario keys plant.bandwidth, plant.substeps; docs/plant.md).
   double servo_bandwidth = 40.0;  ///< Hz, computed-torque servo: Kp = ω², Kd = 2ω, ω = 2π·f
   int servo_substeps = 4;         ///< MuJoCo steps per period for the physics servos
@@ -66,8 +80,8 @@ struct Scenario {
   std::vector<double> jerk_limit;          ///< rad/s³, default kDefaultJerkLimit
   static constexpr double kDefaultAccelerationLimit = 5e4;
   static constexpr double kDefaultJerkLimit = 1e8;
-  double armature = 0.1;       ///< kg·m² (or kg) rotor inertia added to every joint (pd servo)
-  double watchdog = 0.05;      ///< s without a valid command before the plant holds
+  double armature = 0.1;          ///< kg·m² (or kg) rotor inertia added to every joint (pd servo)
+  double watchdog = 0.05;         ///< s without a valid command before the plant holds
   double lockstep_timeout = 2.0;  ///< s the lockstep plant waits for a command before failing
   std::string lcm_url = "udpm://239.255.76.67:7667?ttl=0";
   std::string channel_prefix = "augtask/";
@@ -75,6 +89,9 @@ struct Scenario {
   /// relative to the scenario file's folder; empty: none. Read by plant and controller only.
   std::string auth_key_file;
   CameraSpec camera;
+  /// reference_stream: task rows whose desired values come live from reference_t messages.
+  ReferenceStreamSpec reference_stream;
+  ScenarioBounds bounds;  ///< bounds: generic limits checked by augtask-report
 
   /// Number of ticks in the run: round(duration / period).
   long num_ticks() const;

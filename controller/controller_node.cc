@@ -37,7 +37,8 @@ ControllerNode::ControllerNode(const Scenario& s, const ControllerOptions& o, Co
       rows_(solver_.num_rows()),
       result_(solver_.MakeResult()),
       auth_(o.auth_key_file.empty() ? MessageAuth() : MessageAuth::FromKeyFile(o.auth_key_file)),
-      controller_id_(DrawControllerId()) {
+      controller_id_(DrawControllerId()),
+      stream_(s.reference_stream, auth_) {
   silence_ns_ = static_cast<int64_t>(o.plant_silence * 1e9);
   ticks_to_run_ = o.duration > 0 ? std::lround(o.duration / s.solver.period) : -1;
   ticks_per_second_ = std::lround(1.0 / s.solver.period);
@@ -191,6 +192,7 @@ void ControllerNode::Initialise(const augtask_msgs::joint_state_t& st) noexcept 
   for (int i = 0; i < n_; ++i) q_[i] = st.position[i];
   solver_.Reset(q_, true, &x0_);
   reference_.SetInitialValues(x0_);
+  stream_.Reset(x0_, st.session_id);
 }
 
 void ControllerNode::FillCommandHeader(const augtask_msgs::joint_state_t& st) noexcept {
@@ -216,6 +218,7 @@ void ControllerNode::SendHold(const augtask_msgs::joint_state_t& st) noexcept {
 void ControllerNode::TickAndPublish(const augtask_msgs::joint_state_t& st, long k) noexcept {
   for (int i = 0; i < n_; ++i) q_[i] = st.position[i];
   reference_.Sample(static_cast<double>(k) * s_.solver.period, &sample_);
+  stream_.Apply(io_->NowNs(), s_.solver.period, &sample_);
   const int64_t t0 = io_->NowNs();
   const TickStatus status = solver_.Tick(q_, sample_, &result_);
   const int64_t compute_ns = io_->NowNs() - t0;
@@ -333,6 +336,16 @@ std::string ControllerNode::SummaryJson() const {
   j["affinity_ok"] = rt_.affinity.ok ? 1 : 0;
   j["rt_setup"] = rt_.Summary();
   j["loop_log_dropped"] = log_.dropped();
+  if (stream_.enabled()) {  // the live reference_t rows (scenario reference_stream)
+    j["reference_accepted"] = stream_.accepted();
+    j["reference_rejected"] = stream_.rejected();
+    for (int r = 1; r < kNumReferenceRejects; ++r) {
+      const auto reason = static_cast<ReferenceReject>(r);
+      j[std::string("reference_rejected_") + ToString(reason)] = stream_.rejected(reason);
+    }
+    j["reference_stale_episodes"] = stream_.stale_episodes();
+    j["reference_limited_ticks"] = stream_.limited_ticks();
+  }
   return DumpJsonLine(j);
 }
 
@@ -355,6 +368,12 @@ void ControllerNode::WriteSummary() {
         c_.states_rejected, c_.states_skipped, c_.seq_gaps, max_e_pos_, max_e_rot_, max_e_c_,
         compute_.PercentileNs(0.5) / 1e3, compute_.PercentileNs(0.999) / 1e3,
         compute_.max_ns() / 1e3);
+  }
+  if (!o_.quiet && stream_.enabled()) {
+    std::printf("  reference stream: %" PRId64 " accepted, %" PRId64 " rejected, stale %" PRId64
+                " times, rate-limited on %" PRId64 " ticks\n",
+                stream_.accepted(), stream_.rejected(), stream_.stale_episodes(),
+                stream_.limited_ticks());
   }
   if (!o_.summary_json.empty()) {
     std::ofstream out(o_.summary_json);

@@ -8,6 +8,7 @@
 #include "config/scenario.h"
 #include "controller/augmented_task_solver.h"
 #include "controller/progress_window.h"
+#include "controller/reference_stream.h"
 #include "controller/seq_follower.h"
 #include "transport/loop_log.h"
 #include "transport/message_auth.h"
@@ -91,8 +92,10 @@ enum class ControllerStep : int8_t {
 /// dropped and counted), and positions must be within the joint limits (+0.1). Every command
 /// carries the controller id drawn at start; when the states name another controller as the one
 /// in control, it sends nothing and, after kOtherControllerStates such states in a row, gives
-/// up (kRefused). With a key, states without the right tag are dropped and counted (commands
-/// are signed by the ControllerIo). After `duration` it commands a hold (kFinished).
+/// up (kRefused). Rows the scenario streams (reference_stream) follow the newest valid
+/// reference_t given to HandleReference(), rate-limited, held when the stream goes stale. With a
+/// key, states without the right tag are dropped and counted (commands are signed by the
+/// ControllerIo). After `duration` it commands a hold (kFinished).
 ///
 /// Every method but the constructor and the summary ones is noexcept and allocates nothing.
 class ControllerNode {
@@ -114,6 +117,14 @@ class ControllerNode {
   /// Receive: one joint_state_t as it came off the wire (encoded; signed with a key). Checks it
   /// (decode, tag, CheckState, session, seq, limits) and keeps the newest valid one.
   void HandleState(const void* data, uint32_t size) noexcept;
+
+  /// Receive: one reference_t (the scenario's reference_stream), checked and kept by the
+  /// ReferenceStream (tag, source, rows, bounds, seq); the next ticks use the newest valid one.
+  void HandleReference(const void* data, uint32_t size) noexcept {
+    stream_.Offer(data, size, io_->NowNs());
+  }
+  /// Whether the scenario streams some rows (the process then subscribes to reference_t).
+  bool streams_reference() const noexcept { return stream_.enabled(); }
 
   /// The bound plant silent for plant_silence: stop commanding, re-initialise on the next
   /// plant's first state. Call after every wait (with or without a message).
@@ -168,6 +179,7 @@ class ControllerNode {
   RunRecord record_;
   MessageAuth auth_;                          ///< the shared key, or none
   const int64_t controller_id_;               ///< drawn at start, carried in every command
+  ReferenceStream stream_;                    ///< the live reference_t rows (reference_stream)
   SeqFollower seq_;                           ///< the bound plant's sequence as it produces it
   ProgressWindow progress_;                   ///< the ticks of the current second (progress line)
   uint8_t verify_buffer_[kVerifyBytes] = {};  ///< a state copied to check its tag

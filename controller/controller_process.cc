@@ -56,6 +56,9 @@ class ControllerProcess {
         node_(s, o, &io_) {
     io_.set_auth(node_.auth());
     bus_.Subscribe(channels_.state, &ControllerProcess::OnStateThunk, this);
+    if (node_.streams_reference()) {
+      bus_.Subscribe(o.channel_prefix + "reference", &ControllerProcess::OnReferenceThunk, this);
+    }
   }
 
   int Run(const RtReport& rt) {
@@ -98,6 +101,11 @@ class ControllerProcess {
  private:
   static void OnStateThunk(const lcm_recv_buf_t* rbuf, const char*, void* user) {
     static_cast<ControllerProcess*>(user)->node_.HandleState(rbuf->data, rbuf->data_size);
+  }
+
+  // A live reference (reference_t): checked and kept by the node. noexcept, no allocation.
+  static void OnReferenceThunk(const lcm_recv_buf_t* rbuf, const char*, void* user) {
+    static_cast<ControllerProcess*>(user)->node_.HandleReference(rbuf->data, rbuf->data_size);
   }
 
   const Scenario& s_;

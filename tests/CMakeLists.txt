@@ -48,6 +48,16 @@ target_link_libraries(scenario_test PRIVATE augtask_config)
 augtask_test(scenario_solver_check_test config/scenario_solver_check_test.cc)
 target_link_libraries(scenario_solver_check_test PRIVATE augtask_config)
 
+augtask_test(reference_stream_test controller/reference_stream_test.cc)
+target_link_libraries(reference_stream_test PRIVATE augtask_controller_node)
+if(NOT AUGTASK_SANITIZE)  # the malloc interposer and ASan both replace malloc
+  target_link_libraries(reference_stream_test PRIVATE augtask_malloc_counter)
+  target_compile_definitions(reference_stream_test PRIVATE AUGTASK_MALLOC_COUNTER)
+endif()
+
+augtask_test(scenario_stream_bounds_test config/scenario_stream_bounds_test.cc)
+target_link_libraries(scenario_stream_bounds_test PRIVATE augtask_analysis)
+
 augtask_test(scenario_reference_test config/scenario_reference_test.cc)
 target_link_libraries(scenario_reference_test PRIVATE augtask_config)
 
@@ -93,7 +103,8 @@ target_link_libraries(command_limiter_test PRIVATE augtask_plant)
 # that uses Eigen in this binary must agree on it), and links the malloc interposer.
 if(NOT AUGTASK_SANITIZE)  # the malloc interposer and ASan both replace malloc
 augtask_test(tick_alloc_test controller/tick_alloc_test.cc
-             ${AUGTASK_CORE_SOURCES} ${AUGTASK_CONFIG_SOURCES} ${AUGTASK_ANALYSIS_SOURCES})
+             ${AUGTASK_CORE_SOURCES} ${AUGTASK_CONFIG_SOURCES} ${AUGTASK_ANALYSIS_SOURCES}
+             ${CMAKE_SOURCE_DIR}/controller/reference_stream.cc)
 target_compile_definitions(tick_alloc_test PRIVATE EIGEN_RUNTIME_NO_MALLOC)
 target_link_libraries(tick_alloc_test PRIVATE augtask_malloc_counter augtask_transport Eigen3::Eigen
                       ${urdfdom_LIBRARIES} yaml-cpp nlohmann_json::nlohmann_json)
