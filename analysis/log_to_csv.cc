@@ -8,7 +8,7 @@
 #include <stdexcept>
 
 #include "analysis/output_file.h"
-#include "controller/augmented_task_solver.h"
+#include "core/augmented_task_solver.h"
 #include "transport/event_log.h"
 #include "transport/lcm_bus.h"
 #include "transport/messages.h"

@@ -9,7 +9,7 @@
 #include <memory>
 #include <stdexcept>
 
-#include "controller/augmented_task_solver.h"
+#include "core/augmented_task_solver.h"
 
 namespace augtask {
 

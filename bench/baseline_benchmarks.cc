@@ -20,7 +20,7 @@
 #include <vector>
 
 #include "bench/tick_bench.h"
-#include "controller/wdls.h"
+#include "core/wdls.h"
 
 namespace augtask {
 namespace bench {

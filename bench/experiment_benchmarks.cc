@@ -22,7 +22,7 @@
 #include <vector>
 
 #include "bench/tick_bench.h"
-#include "controller/sigma_estimator.h"
+#include "core/sigma_estimator.h"
 
 namespace augtask {
 namespace bench {

@@ -26,7 +26,7 @@
 
 #include "config/scenario.h"
 #include "controller/ideal_run.h"
-#include "controller/kinematic_chain.h"
+#include "core/kinematic_chain.h"
 #include "plant/joint_servo.h"
 #include "plant/servo_gains.h"
 #include "sim/mujoco_model.h"

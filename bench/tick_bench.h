@@ -15,8 +15,8 @@
 #include <string>
 #include <vector>
 
-#include "controller/augmented_task_solver.h"
-#include "controller/reference.h"
+#include "core/augmented_task_solver.h"
+#include "core/reference.h"
 
 namespace augtask {
 namespace bench {

@@ -11,8 +11,8 @@
 #include <string>
 
 #include "bench/tick_bench.h"
-#include "controller/sigma_estimator.h"
-#include "controller/wdls.h"
+#include "core/sigma_estimator.h"
+#include "core/wdls.h"
 
 namespace augtask {
 namespace bench {

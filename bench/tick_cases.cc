@@ -6,8 +6,8 @@
 
 #include "bench/tick_bench.h"
 #include "config/scenario.h"
-#include "controller/kinematic_chain.h"
-#include "controller/task.h"
+#include "core/kinematic_chain.h"
+#include "core/task.h"
 
 namespace augtask {
 namespace bench {

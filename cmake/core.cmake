@@ -1,6 +1,6 @@
 # augtask::core, the paper's math (chain from URDF, task, sigma estimator, schedules, WDLS, the
 # tick). Needs only Eigen and urdfdom; installed with its headers (cmake/install.cmake).
-set(core_dir ${CMAKE_SOURCE_DIR}/controller)
+set(core_dir ${CMAKE_SOURCE_DIR}/core)
 set(AUGTASK_CORE_SOURCES
   ${core_dir}/kinematic_chain.cc
   ${core_dir}/task.cc
@@ -11,7 +11,7 @@ set(AUGTASK_CORE_SOURCES
   ${core_dir}/reference.cc
   ${core_dir}/solver_params.cc
   ${core_dir}/augmented_task_solver.cc
-  CACHE INTERNAL "controller core sources")
+  CACHE INTERNAL "core sources")
 set(AUGTASK_CORE_HEADERS
   ${core_dir}/notation.h
   ${core_dir}/kinematic_chain.h
@@ -23,13 +23,13 @@ set(AUGTASK_CORE_HEADERS
   ${core_dir}/reference.h
   ${core_dir}/solver_params.h
   ${core_dir}/augmented_task_solver.h
-  CACHE INTERNAL "controller core public headers")
+  CACHE INTERNAL "core public headers")
 
 add_library(augtask_core ${AUGTASK_CORE_SOURCES})
 add_library(augtask::core ALIAS augtask_core)
 set_target_properties(augtask_core PROPERTIES EXPORT_NAME core POSITION_INDEPENDENT_CODE ON)
 # Installed layout: include/augtask/augtask.h (the one header users include) and the core's own
-# headers under include/augtask/controller/ (they include each other as "controller/x.h").
+# headers under include/augtask/core/ (they include each other as "core/x.h").
 target_include_directories(augtask_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}>
   $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include>

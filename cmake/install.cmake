@@ -6,7 +6,7 @@ include(CMakePackageConfigHelpers)
 install(TARGETS augtask_core EXPORT augtaskTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(FILES ${AUGTASK_CORE_HEADERS} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/augtask/controller)
+install(FILES ${AUGTASK_CORE_HEADERS} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/augtask/core)
 install(FILES ${CMAKE_SOURCE_DIR}/include/augtask/augtask.h
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/augtask)
 

@@ -1,5 +1,5 @@
 # Configuration layer: the scenario (loading, validation, its JSON dump) and the processes'
-# shared flags. It includes the core's data headers only (controller/solver_params.h, task.h,
+# shared flags. It includes the core's data headers only (core/solver_params.h, task.h,
 # reference.h, kinematic_chain.h), never the solver (tests/layout checks it).
 set(AUGTASK_CONFIG_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/scenario.cc

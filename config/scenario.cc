@@ -14,7 +14,7 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "controller/kinematic_chain.h"
+#include "core/kinematic_chain.h"
 
 namespace augtask {
 namespace {

@@ -4,9 +4,9 @@
 #include <vector>
 
 #include "config/reference_stream_spec.h"
-#include "controller/reference.h"
-#include "controller/solver_params.h"
-#include "controller/task.h"
+#include "core/reference.h"
+#include "core/solver_params.h"
+#include "core/task.h"
 
 namespace augtask {
 
@@ -100,7 +100,7 @@ struct Scenario {
   /// The trajectory specs alone, in row order.
   std::vector<TrajectorySpec> TrajectorySpecs() const;
   /// What the solver is built from (the core's MakeSolver(SolverSetup), in
-  /// controller/augmented_task_solver.h: the configuration does not include the solver).
+  /// core/augmented_task_solver.h: the configuration does not include the solver).
   SolverSetup solver_setup() const;
 };
 

@@ -4,7 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "controller/kinematic_chain.h"
+#include "core/kinematic_chain.h"
 
 namespace augtask {
 namespace {

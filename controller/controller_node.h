@@ -6,7 +6,7 @@
 
 #include "analysis/run_record.h"
 #include "config/scenario.h"
-#include "controller/augmented_task_solver.h"
+#include "core/augmented_task_solver.h"
 #include "controller/progress_window.h"
 #include "controller/reference_stream.h"
 #include "controller/seq_follower.h"

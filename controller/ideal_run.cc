@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "controller/augmented_task_solver.h"
+#include "core/augmented_task_solver.h"
 
 namespace augtask {
 

@@ -4,7 +4,7 @@
 #include <cstdint>
 
 #include "config/reference_stream_spec.h"
-#include "controller/reference.h"
+#include "core/reference.h"
 #include "transport/message_auth.h"
 #include "transport/messages.h"
 

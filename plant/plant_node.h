@@ -5,7 +5,7 @@
 #include <string>
 
 #include "config/scenario.h"
-#include "controller/kinematic_chain.h"
+#include "core/kinematic_chain.h"
 #include "sim/mujoco_model.h"
 #include "transport/loop_log.h"
 #include "transport/message_auth.h"

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "config/scenario.h"
-#include "controller/kinematic_chain.h"
+#include "core/kinematic_chain.h"
 #include "plant/joint_servo.h"
 
 namespace augtask {

@@ -9,7 +9,7 @@
 #include <ctime>
 #include <stdexcept>
 
-#include "controller/kinematic_chain.h"
+#include "core/kinematic_chain.h"
 
 namespace augtask {
 namespace {

@@ -8,21 +8,21 @@
 ///
 /// Two ways in:
 ///   - the whole tick from a URDF chain: KinematicChain::FromUrdfFile, AugmentedTask,
-///     AugmentedTaskSolver::Reset / Tick (controller/augmented_task_solver.h);
+///     AugmentedTaskSolver::Reset / Tick (core/augmented_task_solver.h);
 ///   - your own Jacobian: SigmaEstimator (σ̂), CalcSchedule (λ, w) and WdlsSolver::Solve
-///     (eq. 12) on any rows×n J (controller/sigma_estimator.h, controller/schedule.h,
-///     controller/wdls.h).
+///     (eq. 12) on any rows×n J (core/sigma_estimator.h, core/schedule.h,
+///     core/wdls.h).
 /// The solver's parameters as plain data (SolverParams, SolverSetup for MakeSolver) are in
-/// controller/solver_params.h.
+/// core/solver_params.h.
 /// Every call on the real-time path is noexcept and allocates nothing; construction allocates.
-/// Frames, units and the 6-vector order are in controller/notation.h.
+/// Frames, units and the 6-vector order are in core/notation.h.
 
-#include "controller/augmented_task_solver.h"
-#include "controller/kinematic_chain.h"
-#include "controller/notation.h"
-#include "controller/reference.h"
-#include "controller/schedule.h"
-#include "controller/sigma_estimator.h"
-#include "controller/solver_params.h"
-#include "controller/task.h"
-#include "controller/wdls.h"
+#include "core/augmented_task_solver.h"
+#include "core/kinematic_chain.h"
+#include "core/notation.h"
+#include "core/reference.h"
+#include "core/schedule.h"
+#include "core/sigma_estimator.h"
+#include "core/solver_params.h"
+#include "core/task.h"
+#include "core/wdls.h"

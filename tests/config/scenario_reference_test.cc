@@ -8,7 +8,7 @@
 #include <string>
 
 #include "config/scenario.h"
-#include "controller/reference.h"
+#include "core/reference.h"
 
 namespace augtask {
 namespace {

@@ -9,7 +9,7 @@
 #include <string>
 
 #include "config/scenario.h"
-#include "controller/augmented_task_solver.h"
+#include "core/augmented_task_solver.h"
 
 namespace augtask {
 namespace {

@@ -1,4 +1,4 @@
-#include "controller/kinematic_chain.h"
+#include "core/kinematic_chain.h"
 
 #include <cmath>
 #include <fstream>

@@ -1,4 +1,4 @@
-#include "controller/reference.h"
+#include "core/reference.h"
 
 #include <gtest/gtest.h>
 

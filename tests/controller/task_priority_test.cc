@@ -1,5 +1,5 @@
 // The task-priority solution of eq. (6) with damped pseudo-inverses.
-#include "controller/task_priority.h"
+#include "core/task_priority.h"
 
 #include <gtest/gtest.h>
 

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "config/scenario.h"
-#include "controller/augmented_task_solver.h"
+#include "core/augmented_task_solver.h"
 #include "controller/reference_stream.h"
 #include "tests/common/malloc_counter.h"
 #include "transport/loop_log.h"

@@ -1,4 +1,4 @@
-#include "controller/wdls.h"
+#include "core/wdls.h"
 
 #include <cmath>
 #include <random>

@@ -3,19 +3,19 @@
 
 Layers, lowest first (a file may include files of its own layer and of the layers below):
 
-  core       the math: controller/ files that cmake/core.cmake lists, include/augtask/
+  core       the math: core/ (the files cmake/core.cmake lists), include/augtask/
   lcmtypes   the message types (lcmtypes/, the generated <augtask_msgs/...>)
   transport  transport/
   sim        sim/
   config     config/
   analysis   analysis/
-  processes  controller/ (the rest), plant/, render/, tools/: one folder does not include
+  processes  controller/, plant/, render/, tools/: one folder does not include
              another's files (only the layers below)
   outside    tests/, bench/, fuzz/, examples/, python/: may include anything; nothing above
              may include them
 
 And one rule more (issue 14): the configuration holds the solver's plain data
-(controller/solver_params.h and the headers it needs), never the solver. Every core header that
+(core/solver_params.h and the headers it needs), never the solver. Every core header that
 config/ reaches, directly or through other core headers, must be one of CONFIG_CORE_HEADERS.
 
 Every included project file must exist and every source file must sit in a layer: a new
@@ -35,13 +35,14 @@ LAYER_ORDER = ["core", "lcmtypes", "transport", "sim", "config", "analysis", "pr
                "outside"]
 RANK = {name: i for i, name in enumerate(LAYER_ORDER)}
 FOLDER_LAYER = {
+    "core": "core",  # the math (cmake/core.cmake lists its files)
     "include": "core",
     "lcmtypes": "lcmtypes",
     "transport": "transport",
     "sim": "sim",
     "config": "config",
     "analysis": "analysis",
-    "controller": "processes",  # except the core's files (cmake/core.cmake)
+    "controller": "processes",
     "plant": "processes",
     "render": "processes",
     "tools": "processes",
@@ -54,12 +55,12 @@ FOLDER_LAYER = {
 # The core headers the configuration may reach: plain data and the chain (joint names and limits
 # that the scenario is checked against), not the solver or its parts.
 CONFIG_CORE_HEADERS = {
-    "controller/notation.h",
-    "controller/schedule.h",
-    "controller/solver_params.h",
-    "controller/task.h",
-    "controller/reference.h",
-    "controller/kinematic_chain.h",
+    "core/notation.h",
+    "core/schedule.h",
+    "core/solver_params.h",
+    "core/task.h",
+    "core/reference.h",
+    "core/kinematic_chain.h",
 }
 SOURCE_EXTENSIONS = (".h", ".hpp", ".cc", ".cpp", ".inc")
 SKIP_DIRS = {"models", "scenarios", "docs", "scripts", "cmake", "out"}
@@ -67,12 +68,12 @@ INCLUDE_RE = re.compile(r'^\s*#\s*include\s*([<"])([^>"]+)[>"]')
 
 
 def core_files(root):
-    """The core's sources and headers, as cmake/core.cmake lists them (controller/NAME)."""
+    """The core's sources and headers, as cmake/core.cmake lists them (core/NAME)."""
     text = open(os.path.join(root, "cmake", "core.cmake"), encoding="utf-8").read()
     names = re.findall(r"\$\{core_dir\}/([\w.]+\.(?:h|cc))", text)
     if not names:
         raise SystemExit(f"{root}/cmake/core.cmake: no ${{core_dir}}/FILE entries found")
-    return {"controller/" + n for n in names}
+    return {"core/" + n for n in names}
 
 
 def source_files(root):
@@ -179,12 +180,12 @@ def self_test():
     """A small tree with one violation of each kind; every one must be reported."""
     tree = {
         "cmake/core.cmake": "set(x ${core_dir}/solver.h ${core_dir}/task.h)\n",
-        "controller/solver.h": '#include "controller/task.h"\n',
-        "controller/task.h": "#include <vector>\n",
-        "controller/node.cc": '#include "controller/solver.h"\n#include "config/scenario.h"\n',
-        "config/scenario.h": '#include "controller/task.h"\n',
-        "config/bad.h": '#include "controller/solver.h"\n',
-        "config/sneaky.h": '#include "config/scenario.h"\n#include "controller/reference.h"\n',
+        "core/solver.h": '#include "core/task.h"\n',
+        "core/task.h": "#include <vector>\n",
+        "controller/node.cc": '#include "core/solver.h"\n#include "config/scenario.h"\n',
+        "config/scenario.h": '#include "core/task.h"\n',
+        "config/bad.h": '#include "core/solver.h"\n',
+        "config/sneaky.h": '#include "config/scenario.h"\n#include "core/reference.h"\n',
         "transport/bus.h": '#include "analysis/report.h"\n#include "augtask_msgs/m.hpp"\n',
         "analysis/report.h": '#include "config/scenario.h"\n#include "tests/helper.h"\n',
         "plant/node.cc": '#include "controller/node.h"\n',
@@ -194,11 +195,11 @@ def self_test():
         "sim/model.cc": '#include "sim/gone.h"\n',
     }
     tree["cmake/core.cmake"] = "set(x ${core_dir}/solver.h ${core_dir}/task.h ${core_dir}/reference.h)\n"
-    tree["controller/reference.h"] = '#include "controller/solver.h"\n'
+    tree["core/reference.h"] = '#include "core/solver.h"\n'
     expected = [
-        "config/bad.h: reaches controller/solver.h",
-        "config/sneaky.h: reaches controller/solver.h (through controller/reference.h -> "
-        "controller/solver.h)",
+        "config/bad.h: reaches core/solver.h",
+        "config/sneaky.h: reaches core/solver.h (through core/reference.h -> "
+        "core/solver.h)",
         "transport/bus.h:1: #include \"analysis/report.h\": upward, from transport to analysis",
         "analysis/report.h:2: #include \"tests/helper.h\": upward, from analysis to outside",
         "plant/node.cc:1: #include \"controller/node.h\": sideways",

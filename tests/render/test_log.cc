@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "controller/kinematic_chain.h"
+#include "core/kinematic_chain.h"
 
 namespace augtask {
 namespace {

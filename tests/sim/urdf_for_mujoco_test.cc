@@ -9,7 +9,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "controller/kinematic_chain.h"
+#include "core/kinematic_chain.h"
 #include "sim/mujoco_model.h"
 
 namespace augtask {

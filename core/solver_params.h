@@ -4,11 +4,11 @@
 #include <string>
 #include <vector>
 
-#include "controller/schedule.h"
-#include "controller/task.h"
+#include "core/schedule.h"
+#include "core/task.h"
 
 // The solver's configuration as plain data: what a scenario (config/) holds and checks without
-// including the solver itself (controller/augmented_task_solver.h).
+// including the solver itself (core/augmented_task_solver.h).
 
 namespace augtask {
 

@@ -1,4 +1,4 @@
-#include "controller/task_priority.h"
+#include "core/task_priority.h"
 
 #include <stdexcept>
 #include <string>

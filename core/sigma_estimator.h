@@ -3,7 +3,7 @@
 #include <cmath>
 #include <limits>
 
-#include "controller/notation.h"
+#include "core/notation.h"
 
 namespace augtask {
 

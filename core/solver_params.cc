@@ -1,8 +1,8 @@
-#include "controller/solver_params.h"
+#include "core/solver_params.h"
 
 #include <stdexcept>
 
-#include "controller/task_priority.h"
+#include "core/task_priority.h"
 
 namespace augtask {
 

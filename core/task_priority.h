@@ -2,7 +2,7 @@
 
 #include <Eigen/Cholesky>
 
-#include "controller/notation.h"
+#include "core/notation.h"
 
 namespace augtask {
 

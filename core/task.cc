@@ -1,4 +1,4 @@
-#include "controller/task.h"
+#include "core/task.h"
 
 #include <cmath>
 #include <stdexcept>

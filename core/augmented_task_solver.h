@@ -5,13 +5,13 @@
 #include <string>
 #include <vector>
 
-#include "controller/kinematic_chain.h"
-#include "controller/reference.h"
-#include "controller/sigma_estimator.h"
-#include "controller/solver_params.h"
-#include "controller/task.h"
-#include "controller/task_priority.h"
-#include "controller/wdls.h"
+#include "core/kinematic_chain.h"
+#include "core/reference.h"
+#include "core/sigma_estimator.h"
+#include "core/solver_params.h"
+#include "core/task.h"
+#include "core/task_priority.h"
+#include "core/wdls.h"
 
 namespace augtask {
 

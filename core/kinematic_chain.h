@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "controller/notation.h"
+#include "core/notation.h"
 
 namespace augtask {
 

@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-#include "controller/notation.h"
+#include "core/notation.h"
 
 #include <Eigen/Geometry>
 

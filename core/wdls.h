@@ -1,7 +1,7 @@
 #pragma once
 
-#include "controller/notation.h"
-#include "controller/schedule.h"
+#include "core/notation.h"
+#include "core/schedule.h"
 
 #include <Eigen/Cholesky>
 

@@ -1,4 +1,4 @@
-#include "controller/sigma_estimator.h"
+#include "core/sigma_estimator.h"
 
 #include <cmath>
 #include <limits>

@@ -1,4 +1,4 @@
-#include "controller/augmented_task_solver.h"
+#include "core/augmented_task_solver.h"
 
 #include <cmath>
 #include <limits>

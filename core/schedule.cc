@@ -1,4 +1,4 @@
-#include "controller/schedule.h"
+#include "core/schedule.h"
 
 #include <cmath>
 
