@@ -42,7 +42,7 @@ PlantNode::PlantNode(const Scenario& s, const PlantOptions& o, PlantIo* io)
       watchdog_ticks_(std::max<int64_t>(1, std::llround(o.watchdog / s.solver.period))),
       auth_(o.auth_key_file.empty() ? MessageAuth() : MessageAuth::FromKeyFile(o.auth_key_file)),
       last_late_arrival_seq_(std::numeric_limits<int64_t>::min() / 2) {
-  model_ = LoadMujocoModel(s.urdf_path);
+  model_ = LoadMujocoModel(s.urdf_path, {}, chain_.joint_names());  // other branches fixed
   data_ = MakeMujocoData(model_.get());
   const std::vector<int> qpos = JointQposAddresses(model_.get(), chain_.joint_names(), s.urdf_path);
   std::vector<int> dof;

@@ -70,10 +70,11 @@ SceneRenderer::SceneRenderer(const Scenario& scenario, int width, int height, in
       height_(height),
       gl_(width, height) {
   // Model, joint map and end-effector body from the same URDF as the controller's chain.
-  model_ = LoadMujocoModel(urdf_path_);
-  data_ = MakeMujocoData(model_.get());
+  // Joints off the chain are held fixed, as in the plant.
   const KinematicChain chain =
       KinematicChain::FromUrdfFile(urdf_path_, scenario.base_link, scenario.tip_link);
+  model_ = LoadMujocoModel(urdf_path_, {}, chain.joint_names());
+  data_ = MakeMujocoData(model_.get());
   qpos_address_ = JointQposAddresses(model_.get(), chain.joint_names(), urdf_path_);
   ee_body_ = BodyId(model_.get(), scenario.tip_link, urdf_path_);
   for (size_t i = 0; i < scenario.tasks.size(); ++i) {
@@ -140,9 +141,9 @@ SceneRenderer::SceneRenderer(const Scenario& scenario, int width, int height, in
 }
 
 void SceneRenderer::CheckModel(const Scenario& scenario) {
-  const MjModelPtr model = LoadMujocoModel(scenario.urdf_path);
   const KinematicChain chain =
       KinematicChain::FromUrdfFile(scenario.urdf_path, scenario.base_link, scenario.tip_link);
+  const MjModelPtr model = LoadMujocoModel(scenario.urdf_path, {}, chain.joint_names());
   JointQposAddresses(model.get(), chain.joint_names(), scenario.urdf_path);
   BodyId(model.get(), scenario.tip_link, scenario.urdf_path);
 }

@@ -62,7 +62,8 @@ void InstallMujocoMessageHandlers() {
 }
 
 MjModelPtr LoadMujocoModel(const std::string& urdf_path,
-                           const std::vector<std::string>& package_path) {
+                           const std::vector<std::string>& package_path,
+                           const std::vector<std::string>& chain_joints) {
   InstallMujocoMessageHandlers();
   struct stat info {};
   if (stat(urdf_path.c_str(), &info) == 0 && S_ISDIR(info.st_mode)) {
@@ -83,7 +84,15 @@ MjModelPtr LoadMujocoModel(const std::string& urdf_path,
   }
   // A URDF as published: made ready for MuJoCo in memory (urdf_for_mujoco.h) and loaded from a
   // virtual file system holding it and its meshes.
-  const MujocoUrdf prepared = PrepareUrdfForMujoco(urdf_path, PackageSearchPath(package_path));
+  const MujocoUrdf prepared =
+      PrepareUrdfForMujoco(urdf_path, PackageSearchPath(package_path), chain_joints);
+  if (!prepared.frozen_joints.empty()) {
+    std::string names;
+    for (const std::string& j : prepared.frozen_joints) names += (names.empty() ? "" : ", ") + j;
+    std::fprintf(stderr,
+                 "augtask: note: %s: %zu joint(s) off the base-to-tip chain held fixed: %s\n",
+                 urdf_path.c_str(), prepared.frozen_joints.size(), names.c_str());
+  }
   if (!prepared.missing_meshes.empty()) {
     // One warning, naming the first few (a published arm has two meshes per link).
     std::string names;

@@ -33,11 +33,15 @@ void InstallMujocoMessageHandlers();
 /// made ready for MuJoCo in memory (PrepareUrdfForMujoco: fusestatic off so the fixed tip frame
 /// survives, visuals kept, package:// meshes resolved through `package_path` and the
 /// AUGTASK_PACKAGE_PATH / ROS_PACKAGE_PATH variables, missing meshes drawn as capsules with one
-/// warning on stderr naming them). Any other file (MJCF) is loaded as it is.
+/// warning on stderr naming them). With `chain_joints` (the base-to-tip chain's joint names),
+/// every other movable joint is made fixed: a branch off the chain (a gripper's fingers, a second
+/// arm) is held in its zero position, one note on stderr naming it. Any other file (MJCF) is
+/// loaded as it is.
 /// @throws std::runtime_error "PATH: PROBLEM" if the file is missing or malformed, holds what
 ///   cannot be simulated (floating or mimic joints), or MuJoCo rejects it.
 MjModelPtr LoadMujocoModel(const std::string& urdf_path,
-                           const std::vector<std::string>& package_path = {});
+                           const std::vector<std::string>& package_path = {},
+                           const std::vector<std::string>& chain_joints = {});
 
 /// Allocates an mjData for `m` (precondition: m != nullptr).
 /// @throws std::runtime_error if MuJoCo cannot allocate it.

@@ -139,7 +139,8 @@ void PrependPackagePath(const std::vector<std::string>& dirs) {
 }
 
 MujocoUrdf PrepareUrdfForMujoco(const std::string& urdf_path,
-                                const std::vector<std::string>& package_path) {
+                                const std::vector<std::string>& package_path,
+                                const std::vector<std::string>& chain_joints) {
   auto fail = [&](const std::string& problem) -> void {
     throw std::runtime_error(urdf_path + ": " + problem);
   };
@@ -170,6 +171,19 @@ MujocoUrdf PrepareUrdfForMujoco(const std::string& urdf_path,
     }
   }
 
+  // Branches off the chain: their movable joints become fixed (held at zero).
+  MujocoUrdf out;
+  if (!chain_joints.empty()) {
+    for (XMLElement* j = robot->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint")) {
+      const std::string type = j->Attribute("type") ? j->Attribute("type") : "";
+      const std::string name = j->Attribute("name") ? j->Attribute("name") : "?";
+      if (type != "revolute" && type != "continuous" && type != "prismatic") continue;
+      if (std::find(chain_joints.begin(), chain_joints.end(), name) != chain_joints.end()) continue;
+      j->SetAttribute("type", "fixed");
+      out.frozen_joints.push_back(name);
+    }
+  }
+
   // The <mujoco> extension: keep the URDF's compiler settings, add what the chain needs.
   XMLElement* mujoco = robot->FirstChildElement("mujoco");
   if (mujoco == nullptr) {
@@ -194,7 +208,6 @@ MujocoUrdf PrepareUrdfForMujoco(const std::string& urdf_path,
   compiler->DeleteAttribute("meshdir");
 
   // Meshes: resolve each; a missing one goes, and its link is drawn as capsules.
-  MujocoUrdf out;
   const std::string urdf_dir = DirName(urdf_path);
   std::map<std::string, std::string> vfs_name_of;  // file on disk -> its name in the VFS
   std::set<std::string> links_to_draw;

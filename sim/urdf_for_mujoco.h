@@ -13,6 +13,7 @@ struct MujocoUrdf {
   std::vector<std::pair<std::string, std::string>> meshes;
   std::vector<std::string> missing_meshes;  ///< mesh references that were not found or cannot
                                             ///< be read by MuJoCo 2.2 (drawn as capsules)
+  std::vector<std::string> frozen_joints;   ///< movable joints off the chain, made fixed
 };
 
 /// Where `package://NAME/...` mesh references are looked for: the directories of `extra` (e.g.
@@ -34,10 +35,13 @@ void PrependPackagePath(const std::vector<std::string>& dirs);
 ///     a mesh that is missing, or in a format MuJoCo 2.2 does not read (it reads STL, OBJ, MSH),
 ///     is removed and its link drawn as capsules (a cylinder with a sphere at each end) from the
 ///     link's origin to each child joint's origin;
+///   - with `chain_joints` non-empty, every revolute, continuous or prismatic joint not named
+///     there (a branch off the base-to-tip chain) is made fixed: held at its zero position;
 ///   - what cannot be simulated is an error: a floating or planar joint, a mimic joint.
 /// The plant drives the joints with qfrc_applied, so no actuators are added.
 /// @throws std::runtime_error "PATH: PROBLEM" for an unreadable or malformed file, or the above.
 MujocoUrdf PrepareUrdfForMujoco(const std::string& urdf_path,
-                                const std::vector<std::string>& package_path);
+                                const std::vector<std::string>& package_path,
+                                const std::vector<std::string>& chain_joints = {});
 
 }  // namespace augtask

@@ -121,8 +121,20 @@ TEST(UrdfForMujoco, PrismaticContinuousUnlimitedBranchingAndFixedTipAreHandled) 
   EXPECT_EQ(chain.joint_type(0), JointType::kPrismatic);
   EXPECT_FALSE(std::isfinite(chain.limits(1).upper)) << "continuous: no position limits";
   MjModelPtr m = LoadMujocoModel(urdf);
-  EXPECT_EQ(m->njnt, 4) << "the finger joint is in the model (frozen by the plant)";
+  EXPECT_EQ(m->njnt, 4) << "without a chain, the finger joint is in the model";
   ExpectSameKinematics(urdf, "world_base", "tip");
+  // With the chain (as the plant and the renderer load it), the branch is held fixed: its body
+  // stays, its joint goes, the chain's joints are untouched.
+  const MujocoUrdf prepared = PrepareUrdfForMujoco(urdf, {}, chain.joint_names());
+  EXPECT_EQ(prepared.frozen_joints, std::vector<std::string>{"finger_joint"});
+  MjModelPtr frozen = LoadMujocoModel(urdf, {}, chain.joint_names());
+  EXPECT_EQ(frozen->njnt, 3);
+  EXPECT_EQ(frozen->nbody, m->nbody);
+  EXPECT_EQ(mj_name2id(frozen.get(), mjOBJ_JOINT, "finger_joint"), -1);
+  EXPECT_GE(mj_name2id(frozen.get(), mjOBJ_BODY, "finger"), 0);
+  for (const std::string& name : chain.joint_names()) {
+    EXPECT_GE(mj_name2id(frozen.get(), mjOBJ_JOINT, name.c_str()), 0) << name;
+  }
 }
 
 TEST(UrdfForMujoco, WhatCannotBeSimulatedIsAClearLoadError) {
