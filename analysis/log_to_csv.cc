@@ -123,9 +123,7 @@ LogContents ReadRunLog(const Scenario& s, const std::string& prefix, const std::
   }
 
   // Pair statuses with states; a status whose state was not logged is skipped.
-  Jacobian6 J_WE(6, n);
   MatrixJ J(rows, n);
-  Eigen::Isometry3d X_WE;
   bool first = true;
   int64_t seq0 = 0;
   int64_t previous = -1;
@@ -146,8 +144,7 @@ LogContents ReadRunLog(const Scenario& s, const std::string& prefix, const std::
       r.x_actual[i] = st.x_actual[i];
       r.error[i] = st.error[i];
     }
-    solver.chain().CalcPoseAndJacobian(r.q, &X_WE, &J_WE);
-    solver.task().CalcJacobian(J_WE, &J);
+    solver.CalcTaskJacobian(r.q, &J);
     r.sigma_hat = st.sigma_hat;
     r.sigma_exact = CalcExactSigmaMin(J);
     r.lambda = st.damping;

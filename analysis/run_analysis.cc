@@ -31,17 +31,14 @@ std::vector<TickAnalysis> AnalyzeRun(const Scenario& s, const std::vector<RunRec
   VectorX gain(rows);
   for (int i = 0; i < rows; ++i) gain[i] = s.solver.gain[static_cast<std::size_t>(i)];
 
-  Jacobian6 J_WE(6, n);
   MatrixJ J(rows, n);
-  Eigen::Isometry3d X_WE;
   out.reserve(records.size());
   for (std::size_t k = 0; k < records.size(); ++k) {
     const RunRecord& r = records[k];
     TickAnalysis a;
     a.t = r.t;
     a.damped = r.lambda > 0.0;
-    solver.chain().CalcPoseAndJacobian(r.q, &X_WE, &J_WE);
-    solver.task().CalcJacobian(J_WE, &J);
+    solver.CalcTaskJacobian(r.q, &J);
     const Eigen::MatrixXd Jd = J;
     Eigen::JacobiSVD<Eigen::MatrixXd> svd_J(Jd, Eigen::ComputeThinU);
     double best = -1.0;

@@ -1,6 +1,7 @@
 #include "config/scenario.h"
 
 #include <sys/stat.h>
+#include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <cerrno>
@@ -11,8 +12,6 @@
 #include <set>
 #include <sstream>
 #include <stdexcept>
-
-#include <yaml-cpp/yaml.h>
 
 #include "core/kinematic_chain.h"
 
@@ -181,8 +180,8 @@ void Require(bool ok, MapReader& map, const std::string& key, const std::string&
 struct RowGroup {
   std::string kind;  // "", "circle" or "rotation"
   bool primary = false;
-  std::string key;   // the reference's key path, for messages
-  std::vector<std::string> plane;     // circle: the two rows' components, e.g. [x, z]
+  std::string key;                 // the reference's key path, for messages
+  std::vector<std::string> plane;  // circle: the two rows' components, e.g. [x, z]
   double radius = 0.0, period = 1.0, phase = 0.0;
   std::vector<double> centre_offset;  // circle: from the start point (empty: start on the circle)
   std::vector<double> axis;           // rotation: unit axis in W (normalised here)
@@ -227,8 +226,8 @@ TrajectorySpec ReadReference(MapReader map, RowGroup* group) {
     spec.times = map.Numbers("times");
     spec.values = map.Numbers("values");
     if (spec.times.size() != spec.values.size()) {
-      map.Fail(map.Key("values"), "must have as many entries as times (" +
-                                      std::to_string(spec.times.size()) + ")");
+      map.Fail(map.Key("values"),
+               "must have as many entries as times (" + std::to_string(spec.times.size()) + ")");
     }
     if (spec.times.size() > static_cast<std::size_t>(kMaxWaypoints)) {
       map.Fail(map.Key("times"), "must have at most " + std::to_string(kMaxWaypoints) + " entries");
@@ -238,8 +237,7 @@ TrajectorySpec ReadReference(MapReader map, RowGroup* group) {
               map, "times[" + std::to_string(k) + "]",
               "must be > 0, later than the one before and <= 86400 s", spec.times[k]);
       Require(std::abs(spec.values[k]) <= kMaxReferenceOffset, map,
-              "values[" + std::to_string(k) + "]", "must be in [-10, 10] m or rad",
-              spec.values[k]);
+              "values[" + std::to_string(k) + "]", "must be in [-10, 10] m or rad", spec.values[k]);
     }
     if (spec.times.empty()) map.Fail(map.Key("times"), "must have at least one entry");
   } else if (type == "circle" || type == "rotation") {
@@ -248,7 +246,8 @@ TrajectorySpec ReadReference(MapReader map, RowGroup* group) {
     group->primary = map.Has(type == "circle" ? "radius" : "axis");
     if (group->primary && type == "circle") {
       const YAML::Node plane = map.Get("plane");
-      if (!plane.IsSequence() || plane.size() != 2 || !plane[0].IsScalar() || !plane[1].IsScalar()) {
+      if (!plane.IsSequence() || plane.size() != 2 || !plane[0].IsScalar() ||
+          !plane[1].IsScalar()) {
         map.Fail(map.Key("plane"), "must name two task rows, e.g. [x, z]", plane);
       }
       group->plane = {plane[0].as<std::string>(), plane[1].as<std::string>()};
@@ -329,16 +328,19 @@ void ExpandRowGroups(const std::string& file, std::vector<ScenarioTask>* tasks,
       }
       for (int r : {a, b}) {
         if (r != static_cast<int>(i) && groups[r].kind != "circle") {
-          fail(g, "row '" + (*tasks)[r].row.name + "' is on this circle: its reference must be "
-                  "{type: circle}");
+          fail(g, "row '" + (*tasks)[r].row.name +
+                      "' is on this circle: its reference must be "
+                      "{type: circle}");
         }
         if (filled[r]) fail(g, "row '" + (*tasks)[r].row.name + "' is on two circles or rotations");
         filled[r] = true;
       }
       // Point at t: centre + radius (cos(ωt + φ), sin(ωt + φ)); by default the centre is where
       // the circle passes through the start point at t = 0.
-      const double ca = g.centre_offset.empty() ? -g.radius * std::cos(g.phase) : g.centre_offset[0];
-      const double cb = g.centre_offset.empty() ? -g.radius * std::sin(g.phase) : g.centre_offset[1];
+      const double ca =
+          g.centre_offset.empty() ? -g.radius * std::cos(g.phase) : g.centre_offset[0];
+      const double cb =
+          g.centre_offset.empty() ? -g.radius * std::sin(g.phase) : g.centre_offset[1];
       for (int k = 0; k < 2; ++k) {
         TrajectorySpec& spec = (*tasks)[k == 0 ? a : b].reference;
         spec.type = TrajectoryType::kSine;
@@ -359,10 +361,12 @@ void ExpandRowGroups(const std::string& file, std::vector<ScenarioTask>* tasks,
           continue;
         }
         if (r != static_cast<int>(i) && groups[r].kind != "rotation") {
-          fail(g, std::string("row '") + names[c] + "' turns with this rotation: its reference "
-                  "must be {type: rotation}");
+          fail(g, std::string("row '") + names[c] +
+                      "' turns with this rotation: its reference "
+                      "must be {type: rotation}");
         }
-        if (filled[r]) fail(g, std::string("row '") + names[c] + "' is on two circles or rotations");
+        if (filled[r])
+          fail(g, std::string("row '") + names[c] + "' is on two circles or rotations");
         filled[r] = true;
         TrajectorySpec& spec = (*tasks)[r].reference;
         spec.type = TrajectoryType::kLine;
@@ -493,7 +497,9 @@ void ReadSolverVariant(MapReader& solver, Scenario* s) {
 KinematicChain CheckedChain(const Scenario& s) {
   KinematicChain chain = KinematicChain::FromUrdfFile(s.urdf_path, s.base_link, s.tip_link);
   try {
-    CheckSolverParams(s.solver, AugmentedTask(s.TaskRows(), chain.num_joints()));
+    AugmentedTask task(s.TaskRows(), chain.num_joints());
+    task.BindLinks(chain);
+    CheckSolverParams(s.solver, task);
   } catch (const std::invalid_argument& e) {
     throw std::runtime_error(s.file + ": " + e.what());
   }
@@ -638,7 +644,8 @@ Scenario LoadScenario(const std::string& path) {
 Scenario ReadScenarioFile(const std::string& path) {
   struct stat info {};
   if (stat(path.c_str(), &info) != 0) throw std::runtime_error(path + ": no such scenario file");
-  if (S_ISDIR(info.st_mode)) throw std::runtime_error(path + ": is a directory, not a scenario file");
+  if (S_ISDIR(info.st_mode))
+    throw std::runtime_error(path + ": is a directory, not a scenario file");
   std::ifstream file(path);
   if (!file) throw std::runtime_error(path + ": cannot open the scenario file for reading");
   YAML::Node root;
@@ -669,7 +676,8 @@ Scenario ReadScenarioFile(const std::string& path) {
   // Robot: URDF path relative to the scenario file.
   MapReader robot = top.Map("robot");
   s.urdf_path = robot.String("urdf");
-  if (!s.urdf_path.empty() && s.urdf_path[0] != '/') s.urdf_path = DirName(path) + "/" + s.urdf_path;
+  if (!s.urdf_path.empty() && s.urdf_path[0] != '/')
+    s.urdf_path = DirName(path) + "/" + s.urdf_path;
   s.base_link = robot.String("base_link");
   s.tip_link = robot.String("tip_link");
   robot.CheckNoUnknownKeys();
@@ -678,7 +686,8 @@ Scenario ReadScenarioFile(const std::string& path) {
 
   // Tasks.
   const YAML::Node tasks = top.Get("tasks");
-  if (!tasks.IsSequence() || tasks.size() == 0) top.Fail("tasks", "must be a non-empty list", tasks);
+  if (!tasks.IsSequence() || tasks.size() == 0)
+    top.Fail("tasks", "must be a non-empty list", tasks);
   std::vector<RowGroup> groups;  // per row: its part in a circle or rotation, if any
   for (std::size_t i = 0; i < tasks.size(); ++i) {
     MapReader t(tasks[i], path, "tasks[" + std::to_string(i) + "]");
@@ -696,6 +705,17 @@ Scenario ReadScenarioFile(const std::string& path) {
     } catch (const std::invalid_argument& e) {
       t.Fail(t.Key("component"), e.what());
     }
+    if (t.Has("link")) {
+      // A point on another link of the chain (its frame's origin): x, y or z in W.
+      task.row.link = t.String("link");
+      if (task.row.component != TaskComponent::kPositionX &&
+          task.row.component != TaskComponent::kPositionY &&
+          task.row.component != TaskComponent::kPositionZ) {
+        t.Fail(t.Key("link"),
+               "a row on another link must be x, y or z (component '" + component + "')");
+      }
+      task.row.name = task.row.link + "." + component;
+    }
     groups.emplace_back();
     task.reference = ReadReference(t.Map("reference"), &groups.back());
     t.Number("gain", 0.0);  // read (and checked) with the solver section below
@@ -707,8 +727,8 @@ Scenario ReadScenarioFile(const std::string& path) {
     try {
       ValidateTrajectorySpec(s.tasks[i].reference);
     } catch (const std::invalid_argument& e) {
-      throw std::runtime_error(path + ": key 'tasks[" + std::to_string(i) + "].reference': " +
-                               e.what());
+      throw std::runtime_error(path + ": key 'tasks[" + std::to_string(i) +
+                               "].reference': " + e.what());
     }
   }
 
@@ -854,9 +874,9 @@ Scenario ReadScenarioFile(const std::string& path) {
     if (s.initial_q[i] < lim.lower || s.initial_q[i] > lim.upper) {
       std::ostringstream v;
       v << s.initial_q[i];
-      top.Fail("initial_q[" + std::to_string(i) + "]",
-               "outside the joint limits of " + chain.joint_names()[i] +
-                   " (value '" + v.str() + "')");
+      top.Fail(
+          "initial_q[" + std::to_string(i) + "]",
+          "outside the joint limits of " + chain.joint_names()[i] + " (value '" + v.str() + "')");
     }
   }
   CheckServoLimits(top, chain, &s);

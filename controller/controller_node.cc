@@ -289,12 +289,9 @@ void ControllerNode::TickAndPublish(const augtask_msgs::joint_state_t& st, long 
 void ControllerNode::WriteCsv() {
   if (o_.csv.empty()) return;
   // Exact sigma_n per record (diagnostics), off the real-time path.
-  Jacobian6 J_WE(6, n_);
   MatrixJ J(rows_, n_);
-  Eigen::Isometry3d X_WE;
   for (RunRecord& r : records_) {
-    solver_.chain().CalcPoseAndJacobian(r.q, &X_WE, &J_WE);
-    solver_.task().CalcJacobian(J_WE, &J);
+    solver_.CalcTaskJacobian(r.q, &J);
     r.sigma_exact = CalcExactSigmaMin(J);
   }
   try {

@@ -15,9 +15,9 @@ AugmentedTaskSolver::AugmentedTaskSolver(KinematicChain chain, AugmentedTask tas
       wdls_(task_.num_rows(), chain_.num_joints()) {
   if (task_.num_joints() != chain_.num_joints()) {
     throw std::invalid_argument("the task is for " + std::to_string(task_.num_joints()) +
-                                " joints but the chain has " +
-                                std::to_string(chain_.num_joints()));
+                                " joints but the chain has " + std::to_string(chain_.num_joints()));
   }
+  task_.BindLinks(chain_);
   CheckSolverParams(params_, task_);
   gain_.setZero(task_.num_rows());
   for (int i = 0; i < task_.num_rows(); ++i) gain_[i] = params_.gain[static_cast<std::size_t>(i)];
@@ -54,18 +54,19 @@ TickResult AugmentedTaskSolver::MakeResult() const {
 void AugmentedTaskSolver::Reset(const Eigen::Ref<const VectorQ>& q, bool set_orientation_origin,
                                 VectorX* x0) noexcept {
   Eigen::Isometry3d X_WE;
-  chain_.CalcPoseAndJacobian(q, &X_WE, &J_WE_);
+  chain_.CalcPoseAndJacobian(q, &X_WE, &J_WE_, &frames_);
   const Eigen::Quaterniond q_WE(X_WE.linear());
   if (set_orientation_origin) q_W0_ = q_WE;
   task_.CalcJacobian(J_WE_, &J_);
-  estimator_.Reset(J_);
-  w_previous_ = 1.0;
   x0->resize(num_rows());
   task_.CalcValues(X_WE, q_WE, q_W0_, q, x0);
+  task_.CalcLinkRows(chain_, frames_, &J_, x0);
+  estimator_.Reset(J_);
+  w_previous_ = 1.0;
 }
 
-TickStatus AugmentedTaskSolver::Tick(const Eigen::Ref<const VectorQ>& q,
-                                     const ReferenceSample& ref, TickResult* out) noexcept {
+TickStatus AugmentedTaskSolver::Tick(const Eigen::Ref<const VectorQ>& q, const ReferenceSample& ref,
+                                     TickResult* out) noexcept {
   // Reject non-finite input: nothing moves.
   if (!q.allFinite() || !ref.value.allFinite() || !ref.rate.allFinite()) {
     out->dq.setZero();
@@ -75,13 +76,15 @@ TickStatus AugmentedTaskSolver::Tick(const Eigen::Ref<const VectorQ>& q,
 
   // Forward kinematics, geometric Jacobian and augmented Jacobian J = [J_E; J_C].
   Eigen::Isometry3d X_WE;
-  chain_.CalcPoseAndJacobian(q, &X_WE, &J_WE_);
+  chain_.CalcPoseAndJacobian(q, &X_WE, &J_WE_, &frames_);
   task_.CalcJacobian(J_WE_, &J_);
 
   // Task values and errors; orientation error e_R = log(R_WD R_WEᵀ), R_WD = exp(r_d) R_W0,
-  // computed with unit quaternions (one matrix → quaternion conversion per tick).
+  // computed with unit quaternions (one matrix → quaternion conversion per tick). Rows on other
+  // links (a point on the elbow, say) from the same pass's frames.
   const Eigen::Quaterniond q_WE(X_WE.linear());
   task_.CalcValues(X_WE, q_WE, q_W0_, q, &out->x_actual);
+  task_.CalcLinkRows(chain_, frames_, &J_, &out->x_actual);
   out->x_desired = ref.value;
   task_.CalcErrors(q_WE, q_W0_, ref.value, out->x_actual, &out->error);
 
@@ -132,6 +135,17 @@ TickStatus AugmentedTaskSolver::Tick(const Eigen::Ref<const VectorQ>& q,
   }
   out->status = schedule.lambda > 0.0 ? TickStatus::kDegraded : TickStatus::kOk;
   return out->status;
+}
+
+void AugmentedTaskSolver::CalcTaskJacobian(const Eigen::Ref<const VectorQ>& q, MatrixJ* J) const {
+  Eigen::Isometry3d X_WE;
+  Jacobian6 J_WE(6, num_joints());
+  ChainFrames frames;
+  chain_.CalcPoseAndJacobian(q, &X_WE, &J_WE, &frames);
+  J->resize(num_rows(), num_joints());
+  task_.CalcJacobian(J_WE, J);
+  VectorX x(num_rows());
+  task_.CalcLinkRows(chain_, frames, J, &x);
 }
 
 AugmentedTaskSolver MakeSolver(const SolverSetup& setup) {

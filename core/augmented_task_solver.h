@@ -24,10 +24,10 @@ enum class TickStatus : int8_t {
 
 /// Everything the tick computes, sized at construction.
 struct TickResult {
-  VectorQ dq;         ///< δq, joint increment for this tick (rad or m)
-  VectorX x_desired;  ///< x_d per task row
-  VectorX x_actual;   ///< x per task row (orientation rows: see AugmentedTask)
-  VectorX error;      ///< e per task row (orientation rows: components of log(R_WD R_WEᵀ))
+  VectorQ dq;              ///< δq, joint increment for this tick (rad or m)
+  VectorX x_desired;       ///< x_d per task row
+  VectorX x_actual;        ///< x per task row (orientation rows: see AugmentedTask)
+  VectorX error;           ///< e per task row (orientation rows: components of log(R_WD R_WEᵀ))
   double sigma_hat = 0.0;  ///< σ̂_n, estimate of the smallest singular value of J (unweighted)
   double lambda = 0.0;     ///< damping factor λ, eq. (19)
   double w = 1.0;          ///< constraint weight w, eq. (20)
@@ -70,8 +70,7 @@ class AugmentedTaskSolver {
   /// Starts (or restarts) at configuration q: exact SVD for the σ̂ estimator and, if
   /// `set_orientation_origin`, R_W0 ← R_WE(q). Writes the task values at q into `x0`
   /// (size rows) so that a Reference can start there. Allocates nothing.
-  void Reset(const Eigen::Ref<const VectorQ>& q, bool set_orientation_origin,
-             VectorX* x0) noexcept;
+  void Reset(const Eigen::Ref<const VectorQ>& q, bool set_orientation_origin, VectorX* x0) noexcept;
 
   /// The tick. From joint positions q (size n) and a reference sample, computes δq and the
   /// diagnostics into `out` (sized by MakeResult()). noexcept, allocation-free, same work for
@@ -85,6 +84,10 @@ class AugmentedTaskSolver {
   /// The augmented Jacobian of the last Tick or Reset (rows×n).
   const MatrixJ& jacobian() const { return J_; }
 
+  /// The augmented Jacobian J at q (rows×n, resized here), rows on other links included,
+  /// without touching the solver's state: for analysis off the tick.
+  void CalcTaskJacobian(const Eigen::Ref<const VectorQ>& q, MatrixJ* J) const;
+
  private:
   KinematicChain chain_;
   AugmentedTask task_;
@@ -94,6 +97,7 @@ class AugmentedTaskSolver {
   std::optional<TaskPrioritySolver> task_priority_;  // only for SolverVariant::kTaskPriority
   Eigen::Quaterniond q_W0_ = Eigen::Quaterniond::Identity();  // R_W0, the orientation origin
   Jacobian6 J_WE_;
+  ChainFrames frames_;  // the forward pass's joint frames (rows on other links)
   MatrixJ J_;
   VectorX gain_;  // K per row
   VectorX dx_;

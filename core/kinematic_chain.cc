@@ -1,14 +1,13 @@
 #include "core/kinematic_chain.h"
 
 #include <sys/stat.h>
+#include <urdf_parser/urdf_parser.h>
 
 #include <cmath>
 #include <fstream>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
-
-#include <urdf_parser/urdf_parser.h>
 
 namespace augtask {
 namespace {
@@ -20,8 +19,7 @@ namespace {
 Eigen::Isometry3d ToIsometry(const urdf::Pose& pose) {
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   X.translation() = Eigen::Vector3d(pose.position.x, pose.position.y, pose.position.z);
-  const Eigen::Quaterniond quat(pose.rotation.w, pose.rotation.x, pose.rotation.y,
-                                pose.rotation.z);
+  const Eigen::Quaterniond quat(pose.rotation.w, pose.rotation.x, pose.rotation.y, pose.rotation.z);
   X.linear() = quat.normalized().toRotationMatrix();
   return X;
 }
@@ -69,12 +67,14 @@ KinematicChain KinematicChain::FromUrdfString(const std::string& urdf_xml,
   }
 
   KinematicChain chain;
+  chain.links_.push_back({base_link, ChainLink{}});
   Eigen::Isometry3d X_pending = Eigen::Isometry3d::Identity();  // fixed offsets since last joint
   for (auto it = path.rbegin(); it != path.rend(); ++it) {
     const urdf::Joint& joint = **it;
     const Eigen::Isometry3d X_origin = ToIsometry(joint.parent_to_joint_origin_transform);
     if (joint.type == urdf::Joint::FIXED) {
       X_pending = X_pending * X_origin;
+      chain.links_.push_back({joint.child_link_name, ChainLink{chain.n_ - 1, X_pending}});
       continue;
     }
     const bool revolute =
@@ -108,10 +108,12 @@ KinematicChain KinematicChain::FromUrdfString(const std::string& urdf_xml,
     }
     chain.joint_names_.push_back(joint.name);
     X_pending = Eigen::Isometry3d::Identity();
+    chain.links_.push_back({joint.child_link_name, ChainLink{chain.n_, X_pending}});
     ++chain.n_;
   }
-  if (chain.n_ == 0) Fail(source_name, "the chain from '" + base_link + "' to '" + tip_link +
-                                           "' has no movable joint");
+  if (chain.n_ == 0)
+    Fail(source_name,
+         "the chain from '" + base_link + "' to '" + tip_link + "' has no movable joint");
   chain.X_LE_ = X_pending;
   return chain;
 }
@@ -142,12 +144,41 @@ void KinematicChain::CalcPose(const Eigen::Ref<const VectorQ>& q,
   *X_WE = X_WL * X_LE_;
 }
 
+ChainLink KinematicChain::FindLink(const std::string& name) const {
+  for (const auto& [link, where] : links_) {
+    if (link == name) return where;
+  }
+  std::string names;
+  for (const auto& entry : links_) names += (names.empty() ? "" : ", ") + entry.first;
+  throw std::invalid_argument("link '" + name + "' is not on the chain (" + names + ")");
+}
+
 void KinematicChain::CalcPoseAndJacobian(const Eigen::Ref<const VectorQ>& q,
-                                         Eigen::Isometry3d* X_WE,
-                                         Jacobian6* J_WE) const noexcept {
-  // Forward pass: joint axes z_Wi and joint origins p_WJi in W.
-  std::array<Eigen::Vector3d, kMaxJoints> z_W;
-  std::array<Eigen::Vector3d, kMaxJoints> p_WJ;
+                                         Eigen::Isometry3d* X_WE, Jacobian6* J_WE) const noexcept {
+  ChainFrames frames;
+  CalcPoseAndJacobian(q, X_WE, J_WE, &frames);
+}
+
+void KinematicChain::CalcPointJacobianRow(
+    const ChainFrames& f, int k, const Eigen::Vector3d& p_W, int axis,
+    Eigen::Ref<Eigen::RowVectorXd, 0, Eigen::InnerStride<>> row) const noexcept {
+  for (int i = 0; i < n_; ++i) {
+    if (i > k) {
+      row[i] = 0.0;
+    } else if (segments_[i].type == JointType::kRevolute) {
+      row[i] = f.z_W[i].cross(p_W - f.p_WJ[i])[axis];
+    } else {
+      row[i] = f.z_W[i][axis];
+    }
+  }
+}
+
+void KinematicChain::CalcPoseAndJacobian(const Eigen::Ref<const VectorQ>& q,
+                                         Eigen::Isometry3d* X_WE, Jacobian6* J_WE,
+                                         ChainFrames* frames) const noexcept {
+  // Forward pass: joint axes z_Wi and joint origins p_WJi in W, child frames X_WLi.
+  std::array<Eigen::Vector3d, kMaxJoints>& z_W = frames->z_W;
+  std::array<Eigen::Vector3d, kMaxJoints>& p_WJ = frames->p_WJ;
   Eigen::Isometry3d X_WL = Eigen::Isometry3d::Identity();
   for (int i = 0; i < n_; ++i) {
     const Segment& s = segments_[i];
@@ -155,6 +186,7 @@ void KinematicChain::CalcPoseAndJacobian(const Eigen::Ref<const VectorQ>& q,
     z_W[i] = X_WL.linear() * s.axis_J;
     p_WJ[i] = X_WL.translation();
     ApplyJointMotion(s, q[i], &X_WL);
+    frames->X_WL[i] = X_WL;
   }
   *X_WE = X_WL * X_LE_;
 

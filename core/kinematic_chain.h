@@ -18,6 +18,22 @@ struct JointLimits {
   double velocity = 0.0;  ///< rad/s or m/s; +infinity when the URDF gives none
 };
 
+/// Where a link of the chain sits: its frame moves with movable joint `joint` (0-based) and is
+/// X_JL from that joint's child frame (links behind fixed joints). joint = -1: fixed to the base.
+struct ChainLink {
+  int joint = -1;
+  Eigen::Isometry3d X_JL = Eigen::Isometry3d::Identity();
+};
+
+/// What one forward pass computes besides the tip pose: per movable joint i, its axis z_W[i]
+/// and origin p_WJ[i] in W (before its motion) and its child frame X_WL[i] (after it). Fixed
+/// size; filled by KinematicChain::CalcPoseAndJacobian.
+struct ChainFrames {
+  std::array<Eigen::Vector3d, kMaxJoints> z_W;
+  std::array<Eigen::Vector3d, kMaxJoints> p_WJ;
+  std::array<Eigen::Isometry3d, kMaxJoints> X_WL;
+};
+
 /// The serial chain between a base link and a tip link of a URDF, with forward kinematics and
 /// the geometric Jacobian in the base (world) frame W.
 ///
@@ -36,8 +52,7 @@ class KinematicChain {
 
   /// As FromUrdfFile, from the XML text; `source_name` names it in error messages.
   static KinematicChain FromUrdfString(const std::string& urdf_xml, const std::string& base_link,
-                                       const std::string& tip_link,
-                                       const std::string& source_name);
+                                       const std::string& tip_link, const std::string& source_name);
 
   /// Number of movable joints n.
   int num_joints() const { return n_; }
@@ -47,6 +62,10 @@ class KinematicChain {
   const JointLimits& limits(int i) const { return limits_[i]; }
   /// Type of movable joint i.
   JointType joint_type(int i) const { return segments_[i].type; }
+
+  /// The link `name` on the base-to-tip path (the base itself and links before the first movable
+  /// joint have joint = -1). @throws std::invalid_argument if the link is not on the path.
+  ChainLink FindLink(const std::string& name) const;
 
   /// Forward kinematics: pose X_WE of the tip frame in the base frame.
   /// @param q  joint positions, size n (rad or m).
@@ -58,6 +77,16 @@ class KinematicChain {
   /// @param J_WE  output, must already be 6×n (it is not resized here).
   void CalcPoseAndJacobian(const Eigen::Ref<const VectorQ>& q, Eigen::Isometry3d* X_WE,
                            Jacobian6* J_WE) const noexcept;
+  /// The same, keeping the pass's joint frames (for points on other links: CalcPointJacobian).
+  void CalcPoseAndJacobian(const Eigen::Ref<const VectorQ>& q, Eigen::Isometry3d* X_WE,
+                           Jacobian6* J_WE, ChainFrames* frames) const noexcept;
+
+  /// Row `axis` (0 x, 1 y, 2 z) of the position Jacobian of the point p_W that moves with
+  /// movable joint k, from a pass's frames: column i ≤ k is z_i × (p_W − p_WJi) (revolute) or
+  /// z_i (prismatic), columns after k are 0. `row` has n entries. No allocation.
+  void CalcPointJacobianRow(
+      const ChainFrames& frames, int k, const Eigen::Vector3d& p_W, int axis,
+      Eigen::Ref<Eigen::RowVectorXd, 0, Eigen::InnerStride<>> row) const noexcept;
 
  private:
   struct Segment {
@@ -77,6 +106,7 @@ class KinematicChain {
   std::array<JointLimits, kMaxJoints> limits_{};
   Eigen::Isometry3d X_LE_ = Eigen::Isometry3d::Identity();  // last joint's child → tip
   std::vector<std::string> joint_names_;
+  std::vector<std::pair<std::string, ChainLink>> links_;  // every link on the path, base first
 };
 
 }  // namespace augtask

@@ -32,7 +32,6 @@ Eigen::Quaterniond ExpRotation(const Eigen::Vector3d& r) noexcept {
 
 }  // namespace
 
-
 TaskRow ParseTaskRow(const std::string& component, TaskPriority priority) {
   TaskRow row;
   row.priority = priority;
@@ -80,10 +79,42 @@ AugmentedTask::AugmentedTask(std::vector<TaskRow> rows, int num_joints)
                                   std::to_string(r.joint + 1) + " but the chain has " +
                                   std::to_string(num_joints) + " joints");
     }
-    if (r.component >= TaskComponent::kOrientationX && r.component <= TaskComponent::kOrientationZ) {
+    if (r.component >= TaskComponent::kOrientationX &&
+        r.component <= TaskComponent::kOrientationZ) {
       has_orientation_ = true;
     }
     constraint_mask_[i] = r.priority == TaskPriority::kConstraint ? 1.0 : 0.0;
+  }
+}
+
+void AugmentedTask::BindLinks(const KinematicChain& chain) {
+  has_link_rows_ = false;
+  for (TaskRow& r : rows_) {
+    if (r.link.empty()) continue;
+    if (r.component != TaskComponent::kPositionX && r.component != TaskComponent::kPositionY &&
+        r.component != TaskComponent::kPositionZ) {
+      throw std::invalid_argument("task row '" + r.name +
+                                  "': a row on another link must be x, y or z (a position)");
+    }
+    r.link_frame = chain.FindLink(r.link);
+    if (r.link_frame.joint < 0) {
+      throw std::invalid_argument("task row '" + r.name + "': link '" + r.link +
+                                  "' does not move with any joint of the chain");
+    }
+    has_link_rows_ = true;
+  }
+}
+
+void AugmentedTask::CalcLinkRows(const KinematicChain& chain, const ChainFrames& frames, MatrixJ* J,
+                                 VectorX* x) const noexcept {
+  if (!has_link_rows_) return;
+  for (int i = 0; i < num_rows(); ++i) {
+    const TaskRow& r = rows_[i];
+    if (r.link.empty()) continue;
+    const Eigen::Vector3d p_W = frames.X_WL[r.link_frame.joint] * r.link_frame.X_JL.translation();
+    const int axis = static_cast<int>(r.component);
+    chain.CalcPointJacobianRow(frames, r.link_frame.joint, p_W, axis, J->row(i));
+    (*x)[i] = p_W[axis];
   }
 }
 
@@ -129,7 +160,8 @@ void AugmentedTask::CalcErrors(const Eigen::Quaterniond& q_WE, const Eigen::Quat
   if (!has_orientation_) return;
   Eigen::Vector3d r_d = Eigen::Vector3d::Zero();
   for (int i = 0; i < num_rows(); ++i) {
-    if (IsOrientation(rows_[i].component)) r_d[static_cast<int>(rows_[i].component) - 3] = x_desired[i];
+    if (IsOrientation(rows_[i].component))
+      r_d[static_cast<int>(rows_[i].component) - 3] = x_desired[i];
   }
   const Eigen::Vector3d e_R = LogRotation(ExpRotation(r_d) * q_W0 * q_WE.conjugate());
   for (int i = 0; i < num_rows(); ++i) {

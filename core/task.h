@@ -1,11 +1,11 @@
 #pragma once
 
+#include <Eigen/Geometry>
 #include <string>
 #include <vector>
 
+#include "core/kinematic_chain.h"
 #include "core/notation.h"
-
-#include <Eigen/Geometry>
 
 namespace augtask {
 
@@ -28,7 +28,13 @@ struct TaskRow {
   TaskComponent component = TaskComponent::kPositionX;
   TaskPriority priority = TaskPriority::kEndEffector;
   int joint = -1;    ///< joint index (0-based) for kJoint rows, else -1
-  std::string name;  ///< "x", "y", "z", "rx", "ry", "rz" or "q<j+1>" (1-based, as the paper)
+  std::string name;  ///< "x", "y", "z", "rx", "ry", "rz" or "q<j+1>" (1-based, as the paper);
+                     ///< "LINK.x" etc. for a point on another link
+  /// Position rows only: the link of the chain whose frame origin is the point (e.g. the elbow's
+  /// link, a classic constraint row of a seven-joint arm); empty: the tip. Bound to the chain
+  /// by AugmentedTask::BindLinks.
+  std::string link;
+  ChainLink link_frame;  ///< where `link` sits on the chain (set by BindLinks)
 };
 
 /// Parses a component name: x y z rx ry rz, or q1..q16 (1-based joint, as in the paper).
@@ -57,8 +63,21 @@ class AugmentedTask {
   const VectorX& constraint_mask() const { return constraint_mask_; }
   bool has_orientation_rows() const { return has_orientation_; }
 
-  /// Augmented Jacobian rows×n from the geometric Jacobian J_WE (6×n). Allocates nothing.
+  /// Resolves the rows on other links (TaskRow::link) against `chain`.
+  /// @throws std::invalid_argument naming the row: the link is not on the chain, does not move
+  ///   with any of its joints, or the row is not a position row (x, y, z).
+  void BindLinks(const KinematicChain& chain);
+  bool has_link_rows() const { return has_link_rows_; }
+
+  /// Augmented Jacobian rows×n from the geometric Jacobian J_WE (6×n). Rows on other links
+  /// are left for CalcLinkRows. Allocates nothing.
   void CalcJacobian(const Jacobian6& J_WE, MatrixJ* J) const noexcept;
+
+  /// The rows on other links (after BindLinks): their Jacobian rows into J and their values
+  /// (the link point's position component) into x, from the forward pass's frames. Allocates
+  /// nothing; does nothing without such rows.
+  void CalcLinkRows(const KinematicChain& chain, const ChainFrames& frames, MatrixJ* J,
+                    VectorX* x) const noexcept;
 
   /// Task values x (size rows) at pose X_WE, whose rotation is the unit quaternion q_WE, and
   /// joints q: p_WE components, joint values, and for orientation rows r = log(R_WE R_W0ᵀ) with
@@ -83,6 +102,7 @@ class AugmentedTask {
   int num_joints_;
   VectorX constraint_mask_;
   bool has_orientation_ = false;
+  bool has_link_rows_ = false;
 };
 
 }  // namespace augtask

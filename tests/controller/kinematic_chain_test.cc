@@ -1,12 +1,12 @@
 #include "core/kinematic_chain.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <fstream>
 #include <random>
 #include <stdexcept>
 #include <string>
-
-#include <gtest/gtest.h>
 
 namespace augtask {
 namespace {
@@ -79,8 +79,7 @@ Eigen::Isometry3d DhPuma7(const VectorQ& q) {
   const double d[7] = {0, 0, 1.0, 0, 1.0, 0, 0.3};
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   for (int i = 0; i < 7; ++i) {
-    X = X * Eigen::AngleAxisd(q[i], Eigen::Vector3d::UnitZ()) *
-        Eigen::Translation3d(0, 0, d[i]) *
+    X = X * Eigen::AngleAxisd(q[i], Eigen::Vector3d::UnitZ()) * Eigen::Translation3d(0, 0, d[i]) *
         Eigen::AngleAxisd(alpha_deg[i] * M_PI / 180.0, Eigen::Vector3d::UnitX());
   }
   return X;
@@ -125,20 +124,22 @@ TEST(Planar2Model, LimitsComeFromTheUrdf) {
 // A file of this test's own (ctest runs the tests of one binary in parallel processes).
 std::string WriteTemp(const std::string& name, const std::string& text) {
   const std::string path = ::testing::TempDir() +
-                           ::testing::UnitTest::GetInstance()->current_test_info()->name() +
-                           "_" + name;
+                           ::testing::UnitTest::GetInstance()->current_test_info()->name() + "_" +
+                           name;
   std::ofstream(path) << text;
   return path;
 }
 
 std::string Link(const std::string& name) {
-  return "<link name='" + name + "'><inertial><mass value='1'/>"
+  return "<link name='" + name +
+         "'><inertial><mass value='1'/>"
          "<inertia ixx='1' ixy='0' ixz='0' iyy='1' iyz='0' izz='1'/></inertial></link>";
 }
 std::string Joint(const std::string& name, const std::string& type, const std::string& parent,
                   const std::string& child) {
   return "<joint name='" + name + "' type='" + type + "'><parent link='" + parent +
-         "'/><child link='" + child + "'/><axis xyz='0 0 1'/>"
+         "'/><child link='" + child +
+         "'/><axis xyz='0 0 1'/>"
          "<limit lower='-1' upper='1' effort='1' velocity='1'/></joint>";
 }
 
@@ -154,8 +155,8 @@ void ExpectLoadError(const std::string& path, const std::string& base, const std
   }
 }
 
-const std::string kTwoLinks = "<robot name='r'>" + Link("a") + Link("b") +
-                              Joint("j", "revolute", "a", "b") + "</robot>";
+const std::string kTwoLinks =
+    "<robot name='r'>" + Link("a") + Link("b") + Joint("j", "revolute", "a", "b") + "</robot>";
 
 TEST(KinematicChainErrors, MissingFileNamesTheFile) {
   ExpectLoadError("/nonexistent/robot.urdf", "a", "b", "cannot open");
@@ -170,7 +171,9 @@ TEST(KinematicChainErrors, UnparseableXml) {
                   "could not parse");
 }
 
-TEST(KinematicChainErrors, EmptyFile) { ExpectLoadError(WriteTemp("empty.urdf", ""), "a", "b", "empty"); }
+TEST(KinematicChainErrors, EmptyFile) {
+  ExpectLoadError(WriteTemp("empty.urdf", ""), "a", "b", "empty");
+}
 
 TEST(KinematicChainErrors, MissingBaseLink) {
   ExpectLoadError(WriteTemp("two.urdf", kTwoLinks), "nope", "b", "base link 'nope' not found");
@@ -197,9 +200,9 @@ TEST(KinematicChainErrors, UnsupportedJointType) {
 TEST(KinematicChainErrors, MoreJointsThanCapacity) {
   std::string text = "<robot name='r'>" + Link("l0");
   for (int i = 1; i <= kMaxJoints + 1; ++i) {
-    text += Link("l" + std::to_string(i)) +
-            Joint("j" + std::to_string(i), "revolute", "l" + std::to_string(i - 1),
-                  "l" + std::to_string(i));
+    text +=
+        Link("l" + std::to_string(i)) + Joint("j" + std::to_string(i), "revolute",
+                                              "l" + std::to_string(i - 1), "l" + std::to_string(i));
   }
   text += "</robot>";
   ExpectLoadError(WriteTemp("long.urdf", text), "l0", "l" + std::to_string(kMaxJoints + 1),
@@ -207,11 +210,11 @@ TEST(KinematicChainErrors, MoreJointsThanCapacity) {
 }
 
 TEST(KinematicChain, FixedAndPrismaticJointsAreSupported) {
-  const std::string text =
-      "<robot name='r'>" + Link("a") + Link("b") + Link("c") + Link("d") +
-      "<joint name='f' type='fixed'><parent link='a'/><child link='b'/>"
-      "<origin xyz='0 0 0.5'/></joint>" +
-      Joint("p", "prismatic", "b", "c") + Joint("r", "continuous", "c", "d") + "</robot>";
+  const std::string text = "<robot name='r'>" + Link("a") + Link("b") + Link("c") + Link("d") +
+                           "<joint name='f' type='fixed'><parent link='a'/><child link='b'/>"
+                           "<origin xyz='0 0 0.5'/></joint>" +
+                           Joint("p", "prismatic", "b", "c") + Joint("r", "continuous", "c", "d") +
+                           "</robot>";
   const KinematicChain chain =
       KinematicChain::FromUrdfFile(WriteTemp("mixed.urdf", text), "a", "d");
   ASSERT_EQ(chain.num_joints(), 2);
@@ -225,6 +228,59 @@ TEST(KinematicChain, FixedAndPrismaticJointsAreSupported) {
   EXPECT_NEAR(X.translation().z(), 0.75, 1e-15);
   EXPECT_NEAR(J(2, 0), 1.0, 1e-15);  // prismatic along z
   EXPECT_NEAR(J(5, 1), 1.0, 1e-15);  // revolute about z
+}
+
+}  // namespace
+}  // namespace augtask
+
+namespace augtask {
+namespace {
+
+// A point on another link of the chain (a task row on the elbow, say): its position is the
+// forward kinematics of the chain cut at that link, and its Jacobian row matches central finite
+// differences of that position; joints after the link do not move it.
+TEST(ChainLinkPoints, PositionAndJacobianRowOfEveryLinkOnThePath) {
+  const std::string urdf = std::string(AUGTASK_SOURCE_DIR) + "/examples/own_robot/arm7.urdf";
+  const KinematicChain chain = KinematicChain::FromUrdfFile(urdf, "base_link", "tool0");
+  std::mt19937 rng(7);
+  for (const char* link : {"link2", "link4", "link6", "flange"}) {
+    SCOPED_TRACE(link);
+    const ChainLink where = chain.FindLink(link);
+    ASSERT_GE(where.joint, 0);
+    const KinematicChain cut = KinematicChain::FromUrdfFile(urdf, "base_link", link);
+    for (int trial = 0; trial < 5; ++trial) {
+      const VectorQ q = RandomQ(chain, &rng);
+      Eigen::Isometry3d X_WE;
+      Jacobian6 J_WE(6, chain.num_joints());
+      ChainFrames frames;
+      chain.CalcPoseAndJacobian(q, &X_WE, &J_WE, &frames);
+      const Eigen::Vector3d p_W = frames.X_WL[where.joint] * where.X_JL.translation();
+      Eigen::Isometry3d X_WL;
+      cut.CalcPose(q.head(cut.num_joints()), &X_WL);
+      EXPECT_LT((p_W - X_WL.translation()).norm(), 1e-12);
+      for (int axis = 0; axis < 3; ++axis) {
+        Eigen::RowVectorXd row(chain.num_joints());
+        chain.CalcPointJacobianRow(frames, where.joint, p_W, axis, row);
+        for (int j = 0; j < chain.num_joints(); ++j) {
+          const double h = 1e-6;
+          VectorQ qp = q, qm = q;
+          qp[j] += h;
+          qm[j] -= h;
+          Eigen::Isometry3d Xp, Xm;
+          if (j < cut.num_joints()) {
+            cut.CalcPose(qp.head(cut.num_joints()), &Xp);
+            cut.CalcPose(qm.head(cut.num_joints()), &Xm);
+          } else {
+            Xp = Xm = X_WL;
+          }
+          const double fd = (Xp.translation()[axis] - Xm.translation()[axis]) / (2 * h);
+          EXPECT_NEAR(row[j], fd, 1e-8) << "axis " << axis << ", joint " << j;
+        }
+      }
+    }
+  }
+  EXPECT_EQ(chain.FindLink("base_link").joint, -1);
+  EXPECT_THROW(chain.FindLink("no_such_link"), std::invalid_argument);
 }
 
 }  // namespace

@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "config/scenario.h"
-#include "core/augmented_task_solver.h"
 #include "controller/reference_stream.h"
+#include "core/augmented_task_solver.h"
 #include "tests/common/malloc_counter.h"
 #include "transport/loop_log.h"
 #include "transport/message_auth.h"
@@ -25,7 +25,11 @@ class TickAlloc : public ::testing::TestWithParam<AllocCase> {};
 
 TEST_P(TickAlloc, TenThousandTicksAllocateNothing) {
   const auto& [name, variant, sigma_of] = GetParam();
-  Scenario s = LoadScenario(std::string(AUGTASK_SOURCE_DIR) + "/scenarios/" + name + ".yaml");
+  // A name with a folder is a path from the source tree (a test scenario), else scenarios/NAME.
+  const std::string file = name.find('/') != std::string::npos
+                               ? std::string(AUGTASK_SOURCE_DIR) + "/" + name + ".yaml"
+                               : std::string(AUGTASK_SOURCE_DIR) + "/scenarios/" + name + ".yaml";
+  Scenario s = LoadScenario(file);
   s.solver.variant = variant;
   s.solver.sigma_of = sigma_of;
   AugmentedTaskSolver solver = MakeSolver(s.solver_setup());
@@ -64,13 +68,16 @@ TEST_P(TickAlloc, TenThousandTicksAllocateNothing) {
 
 INSTANTIATE_TEST_SUITE_P(
     Paper, TickAlloc,
-    ::testing::Combine(::testing::Values("planar2_line", "puma7_artificial", "puma7_kinematic"),
+    ::testing::Combine(::testing::Values("planar2_line", "puma7_artificial", "puma7_kinematic",
+                                         // a constraint row on another link (the elbow)
+                                         "tests/data/scenarios/arm7_elbow_y"),
                        ::testing::Values(SolverVariant::kWdls, SolverVariant::kDls,
                                          SolverVariant::kTaskPriority, SolverVariant::kPinv),
                        ::testing::Values(SigmaOf::kJ, SigmaOf::kWeightedJ)),
     [](const ::testing::TestParamInfo<AllocCase>& param) {
-      return std::get<0>(param.param) + "_" + ToString(std::get<1>(param.param)) + "_sigma_of_" +
-             ToString(std::get<2>(param.param));
+      const std::string& name = std::get<0>(param.param);
+      return name.substr(name.rfind('/') + 1) + "_" + ToString(std::get<1>(param.param)) +
+             "_sigma_of_" + ToString(std::get<2>(param.param));
     });
 
 // A live reference (controller/reference_stream.h) in the loop: receiving a message (valid or

@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
-# Smoke test of the timing-jitter suite: scripts/jitter --quick --duration 3 --slices 3 (three interleaved
-# rounds of 1 s per case, about 16 s) runs end to end; report.json holds every figure; the
-# counters add up (ticks = on time + missed + holding, every histogram's total equals its sample
-# count, periods elapsed = ticks + skipped); and, as a mechanism check, the loop's miss rate is at
-# most 3x the baseline's >= 1 ms rate + 1%. Three interleaved slices, not one: the machine's
-# stalls come in bursts (one 1 s slice measured 2.4% misses against a baseline 0.40% in the
-# second before it, in CI on 2026-12-15), and interleaving spreads a burst over the cases.
+# Smoke test of the timing-jitter suite: scripts/jitter --quick --duration 6 --slices 3 (three
+# interleaved rounds of 2 s per case, about 25 s) runs end to end; report.json holds every
+# figure; the counters add up (ticks = on time + missed + holding, every histogram's total equals
+# its sample count, periods elapsed = ticks + skipped); and, as a mechanism check, the loop's miss
+# rate is at most 3x the baseline's >= 1 ms rate + 1%. Three interleaved slices of 2 s, not one
+# of 1 s: the machine's stalls come in bursts (one 1 s slice measured 2.4% misses against a
+# baseline 0.40% in the second before it, in CI on 2026-12-15; 3 x 1 s slices beside a build
+# 0%, 1.8% and 3.2%), and more ticks, interleaved, spread a burst over the cases.
 # usage: jitter_smoke_test.sh PORT   (the loop uses PORT, the loaded case PORT+1)
 set -euo pipefail
 SRC=${AUGTASK_SOURCE_DIR:?}
@@ -21,7 +22,7 @@ command -v cyclictest >/dev/null || { echo "SKIP: cyclictest (rt-tests) is not i
 [ "$(id -u)" -eq 0 ] || { echo "SKIP: needs root for SCHED_FIFO and mlockall"; exit 77; }
 
 start=$(date +%s.%N)
-"$SRC/scripts/jitter" --quick --duration 3 --slices 3 --out "$work/jitter" --lcm-port "$port" || fail "scripts/jitter failed"
+"$SRC/scripts/jitter" --quick --duration 6 --slices 3 --out "$work/jitter" --lcm-port "$port" || fail "scripts/jitter failed"
 wall=$(echo "$(date +%s.%N) - $start" | bc)
 echo "jitter_smoke: suite took ${wall} s"
 
@@ -88,8 +89,8 @@ for case, sl in [(c, n) for c in ("loop", "loaded") for n in (1, 2, 3)]:
     check(jr.hist_total(h["period"]) == p["ticks"], f"{case}: period histogram total != ticks")
     check(jr.hist_total(h.get("rtt", {})) == p["rtt_samples"], f"{case}: rtt total != samples")
     check(jr.hist_total(ch["compute"]) == ctl["ticks"], f"{case}: compute total != ticks")
-    check(p["ticks"] >= 900, f"{case}: only {p['ticks']} ticks in a 1 s slice")
-    check(p["ticks_on_time"] + p["deadline_misses"] >= 800, f"{case}: the loop hardly engaged")
+    check(p["ticks"] >= 1800, f"{case}: only {p['ticks']} ticks in a 2 s slice")
+    check(p["ticks_on_time"] + p["deadline_misses"] >= 1600, f"{case}: the loop hardly engaged")
 for case in ("loop", "loaded"):
     ps = [json.load(open(os.path.join(root, f"slice{n}", case, "plant.json"))) for n in (1, 2, 3)]
     r = rep[case]
@@ -105,7 +106,7 @@ for case in ("loop", "loaded"):
 for k in ("cpu0", "cpu1"):
     t = rep["baseline"]["threads"][k]
     check(t["samples"] == t["cycles"], f"baseline {k}: histogram total != cycles")
-    check(t["samples"] >= 2700, f"baseline {k}: only {t['samples']} cycles in 3 x 1 s")
+    check(t["samples"] >= 5400, f"baseline {k}: only {t['samples']} cycles in 3 x 2 s")
 
 # Mechanism check: the loop misses no more often than the machine stalls, within reason.
 base = rep["baseline"]["combined"]["ge_1ms_rate"]
