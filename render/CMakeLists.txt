@@ -5,6 +5,8 @@ pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng)
 add_library(augtask_render
   osmesa_context.cc
   scene_renderer.cc
+  mujoco_builtins.cc
+  overlay_painter.cc
   png_writer.cc
   video_writer.cc
   frame_output.cc

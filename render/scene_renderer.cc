@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "core/kinematic_chain.h"
+#include "render/mujoco_builtins.h"
 
 namespace augtask {
 namespace {
@@ -63,11 +64,13 @@ double GeomLowestZ(const mjModel* m, const mjData* d, int i) {
 
 }  // namespace
 
-SceneRenderer::SceneRenderer(const Scenario& scenario, int width, int height, int multisamples)
+SceneRenderer::SceneRenderer(const Scenario& scenario, int width, int height, int multisamples,
+                             Style style)
     : scenario_name_(scenario.name),
       urdf_path_(scenario.urdf_path),
       width_(width),
       height_(height),
+      style_(style),
       gl_(width, height) {
   // Model, joint map and end-effector body from the same URDF as the controller's chain.
   // Joints off the chain are held fixed, as in the plant.
@@ -96,7 +99,6 @@ SceneRenderer::SceneRenderer(const Scenario& scenario, int width, int height, in
   floor_z_ = lowest - 0.002 * extent;
   grid_spacing_ = extent > 2.0 ? 0.5 : 0.25;
   floor_half_size_ = grid_spacing_ * std::ceil(1.5 * extent / grid_spacing_);
-  trail_width_px_ = std::max(2.0, height_ / 120.0);
   epsilon_ = scenario.solver.schedule.epsilon;
 
   // Camera: the scenario's, else MuJoCo's default free camera from the model's extent.
@@ -136,6 +138,16 @@ SceneRenderer::SceneRenderer(const Scenario& scenario, int width, int height, in
     mjv_freeScene(&scene_);
     throw std::runtime_error("MuJoCo: no off-screen framebuffer of " + std::to_string(width_) +
                              "x" + std::to_string(height_) + " in the OSMesa context");
+  }
+  if (style_ == Style::kBatched) {
+    UseFlatBuiltins(model_.get(), context_);
+    try {
+      overlay_ = std::make_unique<OverlayPainter>(context_);
+    } catch (...) {
+      mjr_freeContext(&context_);
+      mjv_freeScene(&scene_);
+      throw;
+    }
   }
   bottom_up_.resize(static_cast<size_t>(width_) * static_cast<size_t>(height_) * 3);
 }
@@ -179,6 +191,7 @@ void SceneRenderer::AddFloor() {
   const mjtNum plane_size[3] = {floor_half_size_, floor_half_size_, grid_spacing_};
   const mjtNum plane_pos[3] = {0, 0, floor_z_};
   AddGeom(&scene_, mjGEOM_PLANE, plane_size, plane_pos, kFloorRgba);
+  if (style_ == Style::kBatched) return;  // the grid is drawn by DrawLines
   const double z = floor_z_ + 0.001;
   const int n = static_cast<int>(std::lround(floor_half_size_ / grid_spacing_));
   for (int i = -n; i <= n; ++i) {
@@ -187,8 +200,8 @@ void SceneRenderer::AddFloor() {
     const double bx[3] = {floor_half_size_, c, z};
     const double ay[3] = {c, -floor_half_size_, z};
     const double by[3] = {c, floor_half_size_, z};
-    AddConnector(&scene_, mjGEOM_LINE, 2.0, ax, bx, kGridRgba);
-    AddConnector(&scene_, mjGEOM_LINE, 2.0, ay, by, kGridRgba);
+    AddConnector(&scene_, mjGEOM_LINE, 0.0, ax, bx, kGridRgba);
+    AddConnector(&scene_, mjGEOM_LINE, 0.0, ay, by, kGridRgba);
   }
 }
 
@@ -207,28 +220,149 @@ void SceneRenderer::AddMarkers(const FrameInput& in) {
     AddGeom(&scene_, mjGEOM_SPHERE, size, p_WD, kDesiredRgba);
   }
 
-  // Trail: segments between observed points up to this frame's time, fading with age.
-  const TrailPoint* previous = nullptr;
+  // Trail: segments between observed points up to this frame's time, fading with age; the
+  // last one reaches the end-effector of this frame (points are kTrailSpacing apart).
+  segments_.clear();
   if (!parts_.trail) return;
+  const TrailPoint* previous = nullptr;
+  auto add = [&](const std::array<double, 3>& a, const std::array<double, 3>& b, float alpha) {
+    if (style_ == Style::kMujoco) {
+      const float rgba[4] = {kTrailRgb[0], kTrailRgb[1], kTrailRgb[2], alpha};
+      AddConnector(&scene_, mjGEOM_LINE, 0.0, a.data(), b.data(), rgba);
+      return;
+    }
+    Segment s{};
+    for (int k = 0; k < 3; ++k) {
+      s.a[k] = static_cast<float>(a[k]);
+      s.b[k] = static_cast<float>(b[k]);
+    }
+    s.alpha = alpha;
+    segments_.push_back(s);
+  };
   for (const TrailPoint& point : trail_) {
     if (point.t > in.t) break;
     const double age = in.t - point.t;
     if (age <= kTrailWindow && previous != nullptr) {
-      const float alpha = static_cast<float>(0.9 * (1.0 - age / kTrailWindow));
-      const float rgba[4] = {kTrailRgb[0], kTrailRgb[1], kTrailRgb[2], alpha};
-      AddConnector(&scene_, mjGEOM_LINE, trail_width_px_, previous->p_WE.data(), point.p_WE.data(),
-                   rgba);
+      add(previous->p_WE, point.p_WE, static_cast<float>(0.9 * (1.0 - age / kTrailWindow)));
     }
     previous = &point;
   }
-  // The last segment reaches the end-effector of this frame (points are kTrailSpacing apart).
-  if (previous != nullptr && in.t - previous->t <= kTrailWindow) {
-    const float rgba[4] = {kTrailRgb[0], kTrailRgb[1], kTrailRgb[2], 0.9f};
-    AddConnector(&scene_, mjGEOM_LINE, trail_width_px_, previous->p_WE.data(), p_WE.data(), rgba);
-  }
+  if (previous != nullptr && in.t - previous->t <= kTrailWindow) add(previous->p_WE, p_WE, 0.9f);
 }
 
-void SceneRenderer::DrawOverlay(const FrameInput& in) {
+void SceneRenderer::LoadCameraMatrices() {
+  // MuJoCo 2.2's setView for a mono camera: glFrustum matching the viewport's aspect, then
+  // mjr_lookAt from the averaged scene camera.
+  const mjvGLCamera cam = mjv_averageCamera(scene_.camera, scene_.camera + 1);
+  const float halfwidth = 0.5f * static_cast<float>(width_) / static_cast<float>(height_) *
+                          (cam.frustum_top - cam.frustum_bottom);
+  glViewport(0, 0, width_, height_);
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  glFrustum(cam.frustum_center - halfwidth, cam.frustum_center + halfwidth, cam.frustum_bottom,
+            cam.frustum_top, cam.frustum_near, cam.frustum_far);
+  auto normalize = [](float* v) {
+    const float n = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    if (n > 1e-12f) {
+      v[0] /= n;
+      v[1] /= n;
+      v[2] /= n;
+    }
+  };
+  auto cross = [](float* r, const float* a, const float* b) {
+    r[0] = a[1] * b[2] - a[2] * b[1];
+    r[1] = a[2] * b[0] - a[0] * b[2];
+    r[2] = a[0] * b[1] - a[1] * b[0];
+  };
+  float f[3] = {cam.forward[0], cam.forward[1], cam.forward[2]};
+  float s[3], u[3];
+  normalize(f);
+  cross(s, f, cam.up);
+  normalize(s);
+  cross(u, s, f);
+  normalize(u);
+  auto dot = [](const float* a, const float* b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; };
+  const float view[16] = {s[0],
+                          u[0],
+                          -f[0],
+                          0,
+                          s[1],
+                          u[1],
+                          -f[1],
+                          0,
+                          s[2],
+                          u[2],
+                          -f[2],
+                          0,
+                          -dot(s, cam.pos),
+                          -dot(u, cam.pos),
+                          dot(f, cam.pos),
+                          1};
+  glMatrixMode(GL_MODELVIEW);
+  glLoadMatrixf(view);
+}
+
+void SceneRenderer::DrawLines() {
+  // Into the buffers mjr_render just drew (depth kept), lit by nothing, as MuJoCo draws an
+  // mjGEOM_LINE: 3 × vis.global.linewidth pixels wide.
+  LoadCameraMatrices();
+  glDisable(GL_LIGHTING);
+  glDisable(GL_TEXTURE_2D);
+  glDisable(GL_FOG);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LEQUAL);
+  glLineWidth(3.0f * context_.lineWidth);
+  if (parts_.floor) {
+    glDisable(GL_BLEND);
+    glDepthMask(GL_TRUE);
+    glColor4fv(kGridRgba);
+    glBegin(GL_LINES);
+    const double z = floor_z_ + 0.001;  // 1 mm above the plane (no z-fighting)
+    const int n = static_cast<int>(std::lround(floor_half_size_ / grid_spacing_));
+    for (int i = -n; i <= n; ++i) {
+      const double c = i * grid_spacing_;
+      glVertex3d(-floor_half_size_, c, z);
+      glVertex3d(floor_half_size_, c, z);
+      glVertex3d(c, -floor_half_size_, z);
+      glVertex3d(c, floor_half_size_, z);
+    }
+    glEnd();
+  }
+  if (!segments_.empty()) {
+    // As MuJoCo draws transparent geoms: sorted by distance to the camera (of the centre,
+    // less half the length), blended without writing depth, front to back, then back to front.
+    const mjvGLCamera cam = mjv_averageCamera(scene_.camera, scene_.camera + 1);
+    for (Segment& g : segments_) {
+      float mid[3], half = 0.0f, d = 0.0f;
+      for (int k = 0; k < 3; ++k) {
+        mid[k] = 0.5f * (g.a[k] + g.b[k]) - cam.pos[k];
+        half += 0.25f * (g.b[k] - g.a[k]) * (g.b[k] - g.a[k]);
+        d += mid[k] * mid[k];
+      }
+      g.camera_distance = std::sqrt(d) - std::sqrt(half);
+    }
+    std::stable_sort(segments_.begin(), segments_.end(), [](const Segment& x, const Segment& y) {
+      return x.camera_distance < y.camera_distance;
+    });
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    glDepthMask(GL_FALSE);
+    glBegin(GL_LINES);
+    auto emit = [](const Segment& g) {
+      glColor4f(kTrailRgb[0], kTrailRgb[1], kTrailRgb[2], g.alpha);
+      glVertex3fv(g.a);
+      glVertex3fv(g.b);
+    };
+    for (const Segment& g : segments_) emit(g);
+    for (auto it = segments_.rbegin(); it != segments_.rend(); ++it) emit(*it);
+    glEnd();
+    glDepthMask(GL_TRUE);
+    glDisable(GL_BLEND);
+  }
+  glLineWidth(context_.lineWidth);
+}
+
+void SceneRenderer::DrawOverlay(const FrameInput& in, unsigned char* rgb) {
   const mjrRect viewport = {0, 0, width_, height_};
   // Top left: sim time and the controller's schedule (ASCII: MuJoCo's font has no Greek).
   char values[256];
@@ -239,12 +373,18 @@ void SceneRenderer::DrawOverlay(const FrameInput& in) {
   } else {
     std::snprintf(values, sizeof(values), "%.3f s\n-\n%.5f\n-\n-\n-", in.t, epsilon_);
   }
-  mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport,
-              "sim time\nsigma_hat\nepsilon\nlambda\nw\nstatus", values, &context_);
+  const char* labels = "sim time\nsigma_hat\nepsilon\nlambda\nw\nstatus";
+  const char* legend = "green: desired end-effector\nyellow: end-effector path (2 s)";
   // Top right: the scenario; bottom left: the legend.
+  if (rgb != nullptr) {  // kBatched: painted into the read-back image
+    overlay_->Paint(mjGRID_TOPLEFT, labels, values, rgb, width_, height_);
+    overlay_->Paint(mjGRID_TOPRIGHT, scenario_name_.c_str(), nullptr, rgb, width_, height_);
+    overlay_->Paint(mjGRID_BOTTOMLEFT, legend, nullptr, rgb, width_, height_);
+    return;
+  }
+  mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, labels, values, &context_);
   mjr_overlay(mjFONT_NORMAL, mjGRID_TOPRIGHT, viewport, scenario_name_.c_str(), nullptr, &context_);
-  mjr_overlay(mjFONT_NORMAL, mjGRID_BOTTOMLEFT, viewport,
-              "green: desired end-effector\nyellow: end-effector path (2 s)", nullptr, &context_);
+  mjr_overlay(mjFONT_NORMAL, mjGRID_BOTTOMLEFT, viewport, legend, nullptr, &context_);
 }
 
 namespace {
@@ -268,11 +408,13 @@ void SceneRenderer::Render(const FrameInput& in, std::vector<unsigned char>* rgb
   AddMarkers(in);
   const double t1 = StageClock(profile_);
 
-  // Render into MuJoCo's off-screen buffer, overlay the text, read back (bottom row first).
+  // Render into MuJoCo's off-screen buffer, add the lines (kBatched) or lines and text
+  // (kMujoco), read back (bottom row first), flip, paint the text (kBatched).
   const mjrRect viewport = {0, 0, width_, height_};
   mjr_setBuffer(mjFB_OFFSCREEN, &context_);
   mjr_render(viewport, &scene_, &context_);
-  if (parts_.overlay) DrawOverlay(in);
+  if (style_ == Style::kBatched) DrawLines();
+  if (parts_.overlay && style_ == Style::kMujoco) DrawOverlay(in, nullptr);
   if (profile_) glFinish();
   const double t2 = StageClock(profile_);
   mjr_readPixels(bottom_up_.data(), nullptr, viewport, &context_);
@@ -284,6 +426,7 @@ void SceneRenderer::Render(const FrameInput& in, std::vector<unsigned char>* rgb
     std::memcpy(rgb->data() + static_cast<size_t>(r) * row_bytes,
                 bottom_up_.data() + static_cast<size_t>(height_ - 1 - r) * row_bytes, row_bytes);
   }
+  if (parts_.overlay && style_ == Style::kBatched) DrawOverlay(in, rgb->data());
   const double t3 = StageClock(profile_);
   stage_times_.scene += t1 - t0;
   stage_times_.draw += t2 - t1;

@@ -4,11 +4,13 @@
 
 #include <array>
 #include <deque>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "config/scenario.h"
 #include "render/osmesa_context.h"
+#include "render/overlay_painter.h"
 #include "sim/mujoco_model.h"
 
 namespace augtask {
@@ -43,9 +45,19 @@ class SceneRenderer {
   /// camera framing the model (centre and extent of the model). `multisamples` is the MSAA
   /// sample count of the off-screen buffer (0: none; 4 looks smooth but costs ~2.4x in
   /// llvmpipe at 640x480).
+  ///
+  /// How it draws (render/README.md has the costs): MuJoCo's mjr_render draws the robot, the
+  /// ground plane and the target sphere, with its cylinder and box display lists replaced by
+  /// one-ring ones (mujoco_builtins.h); the grid and the trail are drawn after it into the
+  /// same buffers as one batch of lines each; the text is painted on the read-back image
+  /// (overlay_painter.h). `style` kMujoco draws all of it with MuJoCo as before (its lists,
+  /// one mjGEOM_LINE per grid line and trail segment, mjr_overlay): the reference the tests
+  /// and the bench compare against.
   /// @throws std::runtime_error naming the URDF if MuJoCo rejects it or lacks a chain joint or
   ///   the tip body; naming OSMesa if no GL context can be made; for a non-positive size.
-  SceneRenderer(const Scenario& scenario, int width, int height, int multisamples = 4);
+  enum class Style { kBatched, kMujoco };
+  SceneRenderer(const Scenario& scenario, int width, int height, int multisamples = 4,
+                Style style = Style::kBatched);
   ~SceneRenderer();
 
   /// The constructor's model checks without a GL context (for a process that forks renderers).
@@ -73,8 +85,8 @@ class SceneRenderer {
   /// it).
   struct StageTimes {
     double scene = 0.0;  ///< kinematics, mjv_updateScene, floor, markers, trail
-    double draw = 0.0;   ///< mjr_render + overlay (+ glFinish while profiling)
-    double read = 0.0;   ///< multisample resolve + glReadPixels + flip to top row first
+    double draw = 0.0;   ///< mjr_render + lines (kMujoco: + overlay) (+ glFinish while profiling)
+    double read = 0.0;   ///< multisample resolve + glReadPixels + flip (kBatched: + text)
     long frames = 0;
   };
   const StageTimes& stage_times() const { return stage_times_; }
@@ -101,7 +113,9 @@ class SceneRenderer {
   void SetJointPositions(const std::vector<double>& q);
   void AddFloor();
   void AddMarkers(const FrameInput& in);
-  void DrawOverlay(const FrameInput& in);
+  void DrawOverlay(const FrameInput& in, unsigned char* rgb);
+  void DrawLines();
+  void LoadCameraMatrices();
 
   std::string scenario_name_;
   std::string urdf_path_;
@@ -115,14 +129,21 @@ class SceneRenderer {
   double floor_z_ = 0.0;
   double floor_half_size_ = 2.0;
   double grid_spacing_ = 0.5;
-  double epsilon_ = 0.0;         // the scenario's ε, on the overlay
-  double trail_width_px_ = 4.0;  // line width of the trail (pixels), from the image height
+  double epsilon_ = 0.0;  // the scenario's ε, on the overlay
+  Style style_;
   std::deque<TrailPoint> trail_;
   OsMesaContext gl_;
   mjvScene scene_;
   mjrContext context_;
   mjvCamera camera_;
   mjvOption option_;
+  std::unique_ptr<OverlayPainter> overlay_;  // kBatched: the text, painted after the read
+  struct Segment {
+    float a[3], b[3];
+    float alpha;
+    float camera_distance;
+  };
+  std::vector<Segment> segments_;         // kBatched: this frame's trail
   std::vector<unsigned char> bottom_up_;  // glReadPixels order
   StageTimes stage_times_;
   Parts parts_;
