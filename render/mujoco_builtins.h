@@ -14,9 +14,10 @@ namespace augtask {
 /// This replaces the cylinder (closed and open) and box lists of `con` with the same
 /// surfaces in one ring: the same vertices on every silhouette (numslices around), the
 /// same normals, the same winding; only the interpolation of the specular highlight along a
-/// side changes (MuJoCo's local-viewer lighting is per vertex). Measured on puma7 frames:
-/// 0.3% of pixels differ, by at most 6 levels of 255 but for single edge pixels (test
-/// FlatBuiltinsDrawTheSamePicture). Spheres and capsule ends keep MuJoCo's lists.
+/// side changes (MuJoCo's local-viewer lighting is per vertex). Measured on frames of a
+/// synthetic puma7 run at 640x480: 0.01-0.4% of pixels differ, by at most 6 levels of 255 but
+/// for single edge pixels (tests SceneRendererStyles.*). Spheres and capsule ends keep
+/// MuJoCo's lists.
 ///
 /// The list numbers are MuJoCo 2.2's own (render_context.h: mjrCYLINDER = 3,
 /// mjrCYLINDEROPEN = 4, mjrBOX = 6 of mjrNUM = 8); with any other version, or a context whose

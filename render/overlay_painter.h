@@ -19,7 +19,8 @@ namespace augtask {
 /// box's blend (colour (0, 0, 0, 0.5) over each of the 256 levels) in the same GL; Paint()
 /// then lays out the boxes and lines exactly as mjr_overlay does (MuJoCo 2.2's
 /// draw_overlay: 5-pixel padding, raster position (3, H - row) in the box, characters
-/// advancing by their width). Test OverlayPainterMatchesMjrOverlay compares both on frames.
+/// advancing by their width). Test Multisamples/OverlayPainterTest.* compares both, byte
+/// for byte, for six overlays in every corner, with and without multisampling.
 class OverlayPainter {
  public:
   /// Captures the font and the blend with `con`'s off-screen buffer (its content is lost).

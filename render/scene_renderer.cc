@@ -282,22 +282,12 @@ void SceneRenderer::LoadCameraMatrices() {
   cross(u, s, f);
   normalize(u);
   auto dot = [](const float* a, const float* b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; };
-  const float view[16] = {s[0],
-                          u[0],
-                          -f[0],
-                          0,
-                          s[1],
-                          u[1],
-                          -f[1],
-                          0,
-                          s[2],
-                          u[2],
-                          -f[2],
-                          0,
-                          -dot(s, cam.pos),
-                          -dot(u, cam.pos),
-                          dot(f, cam.pos),
-                          1};
+  // clang-format off
+  const float view[16] = {s[0], u[0], -f[0], 0,
+                          s[1], u[1], -f[1], 0,
+                          s[2], u[2], -f[2], 0,
+                          -dot(s, cam.pos), -dot(u, cam.pos), dot(f, cam.pos), 1};  // column-major
+  // clang-format on
   glMatrixMode(GL_MODELVIEW);
   glLoadMatrixf(view);
 }

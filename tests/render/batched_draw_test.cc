@@ -43,13 +43,16 @@ struct Overlay {
 };
 
 // Every overlay the renderer draws, plus the corners and texts it does not use: an empty
-// text, a trailing newline, two columns on the right.
-TEST(OverlayPainter, PaintsWhatMjrOverlayDrawsByteForByte) {
+// text, a trailing newline, two columns on the right; over a multisampled buffer (offline)
+// and a plain one (live).
+class OverlayPainterTest : public ::testing::TestWithParam<int> {};
+
+TEST_P(OverlayPainterTest, PaintsWhatMjrOverlayDrawsByteForByte) {
   constexpr int kWidth = 640;
   constexpr int kHeight = 480;
   OsMesaContext gl(kWidth, kHeight);
   MjModelPtr model = LoadMujocoModel(kPumaUrdf, {}, {});
-  model->vis.quality.offsamples = 4;  // as the renderer: text over a multisampled buffer
+  model->vis.quality.offsamples = GetParam();
   mjrContext con;
   mjr_defaultContext(&con);
   mjr_makeContext(model.get(), &con, mjFONTSCALE_150);
@@ -88,6 +91,8 @@ TEST(OverlayPainter, PaintsWhatMjrOverlayDrawsByteForByte) {
   }
   mjr_freeContext(&con);
 }
+
+INSTANTIATE_TEST_SUITE_P(Multisamples, OverlayPainterTest, ::testing::Values(4, 0));
 
 // Share of pixels whose largest channel difference exceeds `threshold`.
 double ShareDifferent(const std::vector<unsigned char>& a, const std::vector<unsigned char>& b,
