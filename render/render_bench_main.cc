@@ -29,6 +29,31 @@ std::vector<double> BenchQ(const augtask::Scenario& s, int i) {
   return q;
 }
 
+// Frame i of the bench (30 fps of sim time) for one renderer: the trail observes every state of
+// a 1 kHz run up to the frame, as offline; then the frame's input.
+class BenchFrames {
+ public:
+  BenchFrames(const augtask::Scenario& scenario, augtask::SceneRenderer* renderer)
+      : scenario_(scenario), renderer_(renderer) {
+    in.has_status = true;
+    in.x_desired.assign(scenario.tasks.size(), 0.0);
+  }
+  void Advance(int i) {
+    const double t = i / 30.0;
+    for (; tick_ <= static_cast<int>(std::lround(t * 1000)); ++tick_) {
+      renderer_->ObserveState(1e-3 * tick_, BenchQ(scenario_, tick_ / 33));
+    }
+    in.t = t;
+    in.q = BenchQ(scenario_, i);
+  }
+  augtask::FrameInput in;
+
+ private:
+  const augtask::Scenario& scenario_;
+  augtask::SceneRenderer* renderer_;
+  int tick_ = 0;
+};
+
 double CpuSeconds() {
   timespec ts{};
   clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
@@ -103,6 +128,12 @@ int main(int argc, char** argv) {
 
   const augtask::SceneRenderer::Style style = mujoco_draw ? augtask::SceneRenderer::Style::kMujoco
                                                           : augtask::SceneRenderer::Style::kBatched;
+  if (workers > 1 && (stages || !save_png.empty())) {
+    std::fprintf(stderr,
+                 "augtask-render-bench: --stages and --save-png measure one context: "
+                 "leave out --workers\n");
+    return 2;
+  }
   if (workers > 1) {
     // N processes, forked before any GL context, each rendering every N-th frame with its own
     // context: the offline path's parallelism. Phases start together (after each worker's
@@ -136,21 +167,13 @@ int main(int argc, char** argv) {
         augtask::SceneRenderer renderer(scenario, width, height, msaa, style);
         renderer.set_parts(parts);
         std::vector<unsigned char> rgb;
-        augtask::FrameInput in;
-        in.has_status = true;
-        in.x_desired.assign(scenario.tasks.size(), 0.0);
+        BenchFrames bench(scenario, &renderer);
         const std::string png = (std::filesystem::path(png_dir) /
                                  ("augtask_render_bench_" + std::to_string(w) + ".png"))
                                     .string();
-        int tick = 0;
         auto render = [&](int i) {
-          const double t = i / 30.0;
-          for (; tick <= static_cast<int>(std::lround(t * 1000)); ++tick) {
-            renderer.ObserveState(1e-3 * tick, BenchQ(scenario, tick / 33));
-          }
-          in.t = t;
-          in.q = BenchQ(scenario, i);
-          renderer.Render(in, &rgb);
+          bench.Advance(i);
+          renderer.Render(bench.in, &rgb);
         };
         for (int i = 0; i < 5; ++i) render(i);  // warm-up
         SendByte(pipes[w].to_parent[1]);
@@ -222,20 +245,10 @@ int main(int argc, char** argv) {
     augtask::SceneRenderer renderer(scenario, width, height, msaa, style);
     renderer.set_parts(parts);
     std::vector<unsigned char> rgb;
-    augtask::FrameInput in;
-    in.has_status = true;
-    in.x_desired.assign(scenario.tasks.size(), 0.0);
     const std::string png = (std::filesystem::path(png_dir) / "augtask_render_bench.png").string();
-    // The trail as offline: every state of a 1 kHz run (one per ms of sim time) is observed.
-    int tick = 0;
-    auto advance = [&](int i) {
-      const double t = i / 30.0;
-      for (; tick <= static_cast<int>(std::lround(t * 1000)); ++tick) {
-        renderer.ObserveState(1e-3 * tick, BenchQ(scenario, tick / 33));
-      }
-      in.t = t;
-      in.q = BenchQ(scenario, i);
-    };
+    BenchFrames bench(scenario, &renderer);
+    const augtask::FrameInput& in = bench.in;
+    auto advance = [&](int i) { bench.Advance(i); };
 
     // Warm up (shader compilation, texture upload), then time both variants.
     for (int i = 0; i < 5; ++i) {
