@@ -78,6 +78,9 @@ OverlayPainter::OverlayPainter(const mjrContext& con) {
         }
       }
     }
+    if (pass > 0 && placed.empty()) {
+      throw std::runtime_error("OverlayPainter: no character fits the off-screen buffer");
+    }
     mjr_readPixels(pixels.data(), nullptr, all, &con);
     if (pass == 0) {
       for (int i = 0; i < kRampSide * kRampSide; ++i) darken_[i] = at(i % kRampSide, i / kRampSide);
