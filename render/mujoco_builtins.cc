@@ -14,14 +14,19 @@ constexpr int kOpenCylinderList = 4;  // mjrCYLINDEROPEN: the side only
 constexpr int kBoxList = 6;           // mjrBOX: [-1, 1]^3
 constexpr int kNumBuiltinLists = 8;   // mjrNUM
 
+// MuJoCo's azimuth of slice j: computed in double (mjPI), stored as float, so that the ring
+// meets MuJoCo's own sphere lists at a capsule's seams vertex for vertex.
+float Azimuth(int j, int slices) {
+  return static_cast<float>((2.0f * mjPI * j) / static_cast<float>(slices));
+}
+
 // The side of the unit cylinder in one ring of `slices` quads: MuJoCo's cylinder() with
 // nStack = 1 (same vertex order, normals radial).
 void CylinderSide(int slices) {
-  constexpr float kPi = 3.14159265358979323846f;
   glBegin(GL_QUADS);
   for (int j = 0; j < slices; ++j) {
-    const float a1 = (2.0f * kPi * static_cast<float>(j + 0)) / static_cast<float>(slices);
-    const float a2 = (2.0f * kPi * static_cast<float>(j + 1)) / static_cast<float>(slices);
+    const float a1 = Azimuth(j, slices);
+    const float a2 = Azimuth(j + 1, slices);
     const float c1 = std::cos(a1), s1 = std::sin(a1), c2 = std::cos(a2), s2 = std::sin(a2);
     glNormal3f(c1, s1, 0);
     glVertex3f(c1, s1, -1);
@@ -38,13 +43,12 @@ void CylinderSide(int slices) {
 // A cap of the unit cylinder at z = sign as one fan of `slices` triangles: MuJoCo's disk()
 // with nStack = 1 (its pole triangles, same winding).
 void CylinderCap(int sign, int slices) {
-  constexpr float kPi = 3.14159265358979323846f;
   const float z = static_cast<float>(sign);
   glBegin(GL_TRIANGLES);
   glNormal3f(0, 0, z);
   for (int j = 0; j < slices; ++j) {
-    const float a1 = (2.0f * kPi * static_cast<float>(j + 0)) / static_cast<float>(slices);
-    const float a2 = (2.0f * kPi * static_cast<float>(j + 1)) / static_cast<float>(slices);
+    const float a1 = Azimuth(j, slices);
+    const float a2 = Azimuth(j + 1, slices);
     if (sign > 0) {
       glVertex3f(std::cos(a1), std::sin(a1), z);
       glVertex3f(std::cos(a2), std::sin(a2), z);

@@ -14,10 +14,15 @@ namespace augtask {
 /// This replaces the cylinder (closed and open) and box lists of `con` with the same
 /// surfaces in one ring: the same vertices on every silhouette (numslices around), the
 /// same normals, the same winding; only the interpolation of the specular highlight along a
-/// side changes (MuJoCo's local-viewer lighting is per vertex). Measured on frames of a
-/// synthetic puma7 run at 640x480: 0.01-0.4% of pixels differ, by at most 6 levels of 255 but
-/// for single edge pixels (tests SceneRendererStyles.*). Spheres and capsule ends keep
-/// MuJoCo's lists.
+/// side changes (MuJoCo's local-viewer lighting is per vertex). In the frames of the tests
+/// SceneRendererStyles.* it changes no pixel that the tests can tell from the batched lines'
+/// edges; an offline comparison of puma7 frames with only this change (2026-12-15) found
+/// 0.01-0.4% of pixels differing, by at most 6 levels of 255 but for single edge pixels. The lists
+/// are MuJoCo's for every geom that calls them: cylinders, capsule sides (between MuJoCo's own
+/// half-sphere lists), boxes, arrows' shafts and the skybox (off here). Spheres and capsule ends
+/// keep MuJoCo's lists. The highlight argument holds for directional lights, the only light here
+/// (the headlight; the URDFs have none): point and spot lights would also lose attenuation detail
+/// along a side.
 ///
 /// The list numbers are MuJoCo 2.2's own (render_context.h: mjrCYLINDER = 3,
 /// mjrCYLINDEROPEN = 4, mjrBOX = 6 of mjrNUM = 8); with any other version, or a context whose

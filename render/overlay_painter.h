@@ -20,7 +20,10 @@ namespace augtask {
 /// then lays out the boxes and lines exactly as mjr_overlay does (MuJoCo 2.2's
 /// draw_overlay: 5-pixel padding, raster position (3, H - row) in the box, characters
 /// advancing by their width). Test Multisamples/OverlayPainterTest.* compares both, byte
-/// for byte, for six overlays in every corner, with and without multisampling.
+/// for byte, for six overlays in every corner, with and without multisampling. Over an
+/// antialiased edge of a multisampled frame MuJoCo blends the box per sample before the
+/// resolve and this after it: such pixels may differ by 1 level. Bytes outside printable
+/// ASCII advance by 0 here (MuJoCo reads past its width table for bytes >= 127).
 class OverlayPainter {
  public:
   /// Captures the font and the blend with `con`'s off-screen buffer (its content is lost).

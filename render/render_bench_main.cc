@@ -148,21 +148,40 @@ int main(int argc, char** argv) {
     const int share = (frames + workers - 1) / workers;
     std::vector<Pipes> pipes(workers);
     std::vector<pid_t> pids;
+    // Closing the write ends makes every worker still waiting for a go byte exit; then reap.
+    auto stop_workers = [&]() {
+      for (const Pipes& p : pipes) {
+        if (p.to_worker[1] >= 0) close(p.to_worker[1]);
+      }
+      for (const pid_t pid : pids) waitpid(pid, nullptr, 0);
+    };
     std::fflush(nullptr);
     for (int w = 0; w < workers; ++w) {
       if (pipe(pipes[w].to_parent) != 0 || pipe(pipes[w].to_worker) != 0) {
         std::perror("augtask-render-bench: pipe");
+        stop_workers();
         return 1;
       }
       const pid_t pid = fork();
       if (pid < 0) {
         std::perror("augtask-render-bench: fork");
+        stop_workers();
         return 1;
       }
       if (pid > 0) {
         pids.push_back(pid);
+        close(pipes[w].to_parent[1]);  // the worker's ends: EOF when it exits
+        close(pipes[w].to_worker[0]);
         continue;
       }
+      // The worker keeps its own two ends only (the parent's ends of earlier workers too would
+      // keep their pipes open after the parent closes them).
+      for (int other = 0; other < w; ++other) {
+        close(pipes[other].to_parent[0]);
+        close(pipes[other].to_worker[1]);
+      }
+      close(pipes[w].to_parent[0]);
+      close(pipes[w].to_worker[1]);
       try {
         augtask::SceneRenderer renderer(scenario, width, height, msaa, style);
         renderer.set_parts(parts);
@@ -195,10 +214,6 @@ int main(int argc, char** argv) {
       }
       _exit(0);
     }
-    for (int w = 0; w < workers; ++w) {
-      close(pipes[w].to_parent[1]);
-      close(pipes[w].to_worker[0]);
-    }
     bool ok = true;
     auto read_all = [&](bool with_cpu, double* cpu_sum) {
       for (int w = 0; w < workers; ++w) {
@@ -219,6 +234,10 @@ int main(int argc, char** argv) {
       for (int w = 0; w < workers; ++w) SendByte(pipes[w].to_worker[1]);
       read_all(true, &cpu[phase]);
       wall[phase] = Seconds(start);
+    }
+    for (Pipes& p : pipes) {  // workers still waiting for a go byte (after a failure) exit
+      close(p.to_worker[1]);
+      p.to_worker[1] = -1;
     }
     for (const pid_t pid : pids) {
       int status = 0;

@@ -27,9 +27,9 @@ int main(int argc, char** argv) {
   app.add_option("--height", o.height, "image height (pixels)")->check(CLI::Range(16, 8192));
   app.add_option("--fps", o.fps, "frames per second of sim time")->check(CLI::Range(1, 1000));
   auto* msaa = app.add_option("--msaa", o.msaa,
-                               "multisamples per pixel (default: 4 offline, 0 live, where 4x "
-                               "would cost ~2.4x in llvmpipe and drop frames)")
-                    ->check(CLI::Range(0, 16));
+                              "multisamples per pixel (default: 4 offline, 0 live, where 4x "
+                              "would cost ~2.4x in llvmpipe and drop frames)")
+                   ->check(CLI::Range(0, 16));
   app.add_option("--workers", o.workers,
                  "offline: worker processes rendering frame slots in turn (default: one per CPU; "
                  "the frames are byte-identical for any number)")

@@ -18,7 +18,9 @@ namespace {
 constexpr int kMaxSceneGeoms = 4000;
 constexpr float kFloorRgba[4] = {0.78f, 0.80f, 0.82f, 1.0f};
 constexpr float kGridRgba[4] = {0.30f, 0.32f, 0.35f, 1.0f};
-constexpr float kDesiredRgba[4] = {0.10f, 0.85f, 0.20f, 0.75f};
+// Opaque: the lines are drawn after mjr_render, and a transparent sphere writes no depth (the
+// grid behind it would be drawn over it). MuJoCo drew it at 0.75 twice (94% cover).
+constexpr float kDesiredRgba[4] = {0.10f, 0.85f, 0.20f, 1.0f};
 constexpr float kTrailRgb[3] = {1.0f, 0.85f, 0.10f};
 
 // Next free geom of the scene, initialised; nullptr when the scene is full.
@@ -100,6 +102,7 @@ SceneRenderer::SceneRenderer(const Scenario& scenario, int width, int height, in
   grid_spacing_ = extent > 2.0 ? 0.5 : 0.25;
   floor_half_size_ = grid_spacing_ * std::ceil(1.5 * extent / grid_spacing_);
   epsilon_ = scenario.solver.schedule.epsilon;
+  mujoco_trail_width_ = std::max(2.0, height_ / 120.0);
 
   // Camera: the scenario's, else MuJoCo's default free camera from the model's extent.
   mjv_defaultCamera(&camera_);
@@ -122,6 +125,7 @@ SceneRenderer::SceneRenderer(const Scenario& scenario, int width, int height, in
   model_->vis.quality.offsamples = std::max(0, multisamples);
   model_->vis.global.offwidth = std::max(model_->vis.global.offwidth, width_);
   model_->vis.global.offheight = std::max(model_->vis.global.offheight, height_);
+  bottom_up_.resize(static_cast<size_t>(width_) * static_cast<size_t>(height_) * 3);
   mjv_defaultScene(&scene_);
   mjv_makeScene(model_.get(), &scene_, kMaxSceneGeoms);
   // Nothing here casts shadows, reflects or has a skybox (URDF: no lights, materials or
@@ -149,7 +153,6 @@ SceneRenderer::SceneRenderer(const Scenario& scenario, int width, int height, in
       throw;
     }
   }
-  bottom_up_.resize(static_cast<size_t>(width_) * static_cast<size_t>(height_) * 3);
 }
 
 void SceneRenderer::CheckModel(const Scenario& scenario) {
@@ -200,8 +203,8 @@ void SceneRenderer::AddFloor() {
     const double bx[3] = {floor_half_size_, c, z};
     const double ay[3] = {c, -floor_half_size_, z};
     const double by[3] = {c, floor_half_size_, z};
-    AddConnector(&scene_, mjGEOM_LINE, 0.0, ax, bx, kGridRgba);
-    AddConnector(&scene_, mjGEOM_LINE, 0.0, ay, by, kGridRgba);
+    AddConnector(&scene_, mjGEOM_LINE, 2.0, ax, bx, kGridRgba);
+    AddConnector(&scene_, mjGEOM_LINE, 2.0, ay, by, kGridRgba);
   }
 }
 
@@ -228,7 +231,7 @@ void SceneRenderer::AddMarkers(const FrameInput& in) {
   auto add = [&](const std::array<double, 3>& a, const std::array<double, 3>& b, float alpha) {
     if (style_ == Style::kMujoco) {
       const float rgba[4] = {kTrailRgb[0], kTrailRgb[1], kTrailRgb[2], alpha};
-      AddConnector(&scene_, mjGEOM_LINE, 0.0, a.data(), b.data(), rgba);
+      AddConnector(&scene_, mjGEOM_LINE, mujoco_trail_width_, a.data(), b.data(), rgba);
       return;
     }
     Segment s{};
@@ -252,7 +255,8 @@ void SceneRenderer::AddMarkers(const FrameInput& in) {
 
 void SceneRenderer::LoadCameraMatrices() {
   // MuJoCo 2.2's setView for a mono camera: glFrustum matching the viewport's aspect, then
-  // mjr_lookAt from the averaged scene camera.
+  // mjr_lookAt from the averaged scene camera (the scene is mono and has no model transform:
+  // scene_.stereo and scene_.enabletransform are never set here).
   const mjvGLCamera cam = mjv_averageCamera(scene_.camera, scene_.camera + 1);
   const float halfwidth = 0.5f * static_cast<float>(width_) / static_cast<float>(height_) *
                           (cam.frustum_top - cam.frustum_bottom);
@@ -319,17 +323,15 @@ void SceneRenderer::DrawLines() {
     glEnd();
   }
   if (!segments_.empty()) {
-    // As MuJoCo draws transparent geoms: sorted by distance to the camera (of the centre,
-    // less half the length), blended without writing depth, front to back, then back to front.
+    // As MuJoCo draws transparent geoms: sorted by distance to the camera, blended without
+    // writing depth, front to back, then back to front. MuJoCo's key for a line is the
+    // distance of its start less its bound, which for these lines was the same for all (the
+    // connector width, 4 > any segment's length): the distance of the start orders them.
     const mjvGLCamera cam = mjv_averageCamera(scene_.camera, scene_.camera + 1);
     for (Segment& g : segments_) {
-      float mid[3], half = 0.0f, d = 0.0f;
-      for (int k = 0; k < 3; ++k) {
-        mid[k] = 0.5f * (g.a[k] + g.b[k]) - cam.pos[k];
-        half += 0.25f * (g.b[k] - g.a[k]) * (g.b[k] - g.a[k]);
-        d += mid[k] * mid[k];
-      }
-      g.camera_distance = std::sqrt(d) - std::sqrt(half);
+      float d = 0.0f;
+      for (int k = 0; k < 3; ++k) d += (g.a[k] - cam.pos[k]) * (g.a[k] - cam.pos[k]);
+      g.camera_distance = std::sqrt(d);
     }
     std::stable_sort(segments_.begin(), segments_.end(), [](const Segment& x, const Segment& y) {
       return x.camera_distance < y.camera_distance;

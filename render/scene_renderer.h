@@ -131,6 +131,8 @@ class SceneRenderer {
   double grid_spacing_ = 0.5;
   double epsilon_ = 0.0;  // the scenario's ε, on the overlay
   Style style_;
+  double mujoco_trail_width_ = 4.0;  // kMujoco: the trail's connector width, as before (MuJoCo
+                                     // draws lines 3 px wide; it enters its transparent sort)
   std::deque<TrailPoint> trail_;
   OsMesaContext gl_;
   mjvScene scene_;

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -109,9 +110,11 @@ double ShareDifferent(const std::vector<unsigned char>& a, const std::vector<uns
 // Renders `frames` frames 0.5 s apart of a motion of every joint, with the trail, in both styles,
 // and checks that the pictures agree: the default style moves no silhouette and no line, it
 // changes how the highlight is interpolated along a side and where a line's edge samples fall.
-// Measured on puma7 at 640x480 (2026-12-15): 0.6% of pixels differ at all, none by more than
-// 18 levels on a frame of the bench; the bounds below leave room for other poses but fail for
-// a moved or missing part (the arm alone is ~3% of the picture, a grid line ~0.2%).
+// Every other frame has the target sphere on the end-effector (over the grid and the trail's
+// newest segment, which are drawn after it). Measured at 640x480 (2026-12-15): 0.16-0.29% of
+// pixels differ at all, none by more than 24 levels; the bounds leave room for other poses but
+// fail for a moved or missing part (without the trail: 0.07-0.24% by more than 64 levels from
+// t = 1 s; the arm alone is ~3% of the picture, a grid line ~0.2%).
 void ExpectSamePicture(const Scenario& scenario, int frames) {
   constexpr int kWidth = 640;
   constexpr int kHeight = 480;
@@ -135,6 +138,17 @@ void ExpectSamePicture(const Scenario& scenario, int frames) {
     if (ms % 500 != 0 || ms == 0) continue;
     in.t = 1e-3 * ms;
     in.q = q_at(in.t);
+    if (ms % 1000 == 0) {  // the target on the end-effector
+      const std::array<double, 3> p = reference.CalcEndEffectorPosition(in.q);
+      for (size_t i = 0; i < scenario.tasks.size(); ++i) {
+        const TaskComponent c = scenario.tasks[i].row.component;
+        if (c == TaskComponent::kPositionX) in.x_desired[i] = p[0];
+        if (c == TaskComponent::kPositionY) in.x_desired[i] = p[1];
+        if (c == TaskComponent::kPositionZ) in.x_desired[i] = p[2];
+      }
+    } else {
+      in.x_desired.assign(scenario.tasks.size(), 0.3);
+    }
     batched.Render(in, &a);
     reference.Render(in, &b);
     const double any = ShareDifferent(a, b, 0);
@@ -143,8 +157,8 @@ void ExpectSamePicture(const Scenario& scenario, int frames) {
     std::printf("%s t=%.1f s: pixels differing %.3f%%, by > 24 levels %.4f%%, by > 64 %.4f%%\n",
                 scenario.urdf_path.c_str(), in.t, 100 * any, 100 * visible, 100 * strong);
     EXPECT_LT(any, 0.02);
-    EXPECT_LT(visible, 0.002);
-    EXPECT_LT(strong, 0.0005);
+    EXPECT_LT(visible, 0.001);
+    EXPECT_LT(strong, 0.0002);
   }
 }
 
