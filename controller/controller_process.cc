@@ -1,8 +1,6 @@
 #include "controller/controller_process.h"
 
-#include <signal.h>
 
-#include <atomic>
 #include <cinttypes>
 #include <cstdio>
 #include <memory>
@@ -10,38 +8,30 @@
 
 #include "transport/lcm_bus.h"
 #include "transport/message_auth.h"
+#include "transport/stop_signal.h"
 #include "transport/timing_stats.h"
 
 namespace augtask {
 namespace {
 
-std::atomic<bool> g_stop{false};
-std::atomic<int> g_signal{0};  // the signal that stopped the run (exit 128 + it)
-void OnSignal(int signal_number) {
-  g_signal = signal_number;
-  g_stop = true;
-}
-
 // The node's clock and publisher in the process: CLOCK_MONOTONIC and LCM (commands signed with
 // the key).
 class LcmControllerIo final : public ControllerIo {
  public:
-  LcmControllerIo(LcmBus& bus, const Channels& channels) : bus_(bus), channels_(channels) {}
-  void set_auth(const MessageAuth& auth) { auth_ = auth; }
+  LcmControllerIo(LcmBus& bus, const Channels& channels) : publisher_(bus), channels_(channels) {}
+  void set_auth(const MessageAuth& auth) { publisher_.set_auth(auth); }
 
   int64_t NowNs() noexcept override { return MonotonicNs(); }
   void PublishCommand(const augtask_msgs::joint_command_t& msg) noexcept override {
-    PublishAuthenticated(bus_, channels_.command, msg, buffer_, kMaxMessageBytes, auth_);
+    publisher_.Signed(channels_.command, msg);
   }
   void PublishStatus(const augtask_msgs::controller_status_t& msg) noexcept override {
-    bus_.Publish(channels_.controller_status, msg, buffer_, kMaxMessageBytes);
+    publisher_.Unsigned(channels_.controller_status, msg);
   }
 
  private:
-  LcmBus& bus_;
+  LoopPublisher publisher_;
   const Channels& channels_;
-  MessageAuth auth_;
-  uint8_t buffer_[kMaxMessageBytes] = {};
 };
 
 // The process: LCM, the loop's waiting, the exit code.
@@ -77,7 +67,7 @@ class ControllerProcess {
                                  : "no authentication key");
       std::fflush(stdout);
     }
-    while (!g_stop) {
+    while (!StopRequested()) {
       const bool got = bus_.WaitAndDrain(50);
       node_.CheckPlantSilence();
       if (!got) continue;
@@ -95,7 +85,7 @@ class ControllerProcess {
     if (node_.other_controller_id() != 0) return 3;
     // Interrupted before the end of a finite run: 130 (SIGINT) or 143 (SIGTERM), as a shell;
     // with --forever a signal is the normal end.
-    return g_stop && !node_.finished() && o_.duration > 0 ? 128 + g_signal : 0;
+    return StopRequested() && !node_.finished() && o_.duration > 0 ? 128 + StopSignal() : 0;
   }
 
  private:
@@ -119,8 +109,7 @@ class ControllerProcess {
 }  // namespace
 
 int RunController(const Scenario& scenario, const ControllerOptions& options) {
-  signal(SIGINT, OnSignal);
-  signal(SIGTERM, OnSignal);
+  InstallStopHandlers();
   // Real-time set-up first: LCM's receive thread, started below, inherits the scheduling
   // policy and CPU affinity.
   const RtReport rt = ApplyRtSettings(options.rt);

@@ -1,11 +1,9 @@
 #include "plant/plant_process.h"
 
 #include <poll.h>
-#include <signal.h>
 #include <time.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cinttypes>
 #include <cstdio>
 #include <memory>
@@ -14,6 +12,7 @@
 
 #include "transport/lcm_bus.h"
 #include "transport/message_auth.h"
+#include "transport/stop_signal.h"
 #include "transport/timing_stats.h"
 
 namespace augtask {
@@ -24,32 +23,23 @@ namespace {
 constexpr int kBatchAfterMessages = 4;
 constexpr int64_t kBatchSleepNs = 100000;  // 0.1 ms: 10% of the period, far below the deadline
 
-std::atomic<bool> g_stop{false};
-std::atomic<int> g_signal{0};  // the signal that stopped the run (exit 128 + it)
-void OnSignal(int signal_number) {
-  g_signal = signal_number;
-  g_stop = true;
-}
-
 // The node's clock and publisher in the process: CLOCK_MONOTONIC and LCM (signed with the key).
 class LcmPlantIo final : public PlantIo {
  public:
-  LcmPlantIo(LcmBus& bus, const Channels& channels) : bus_(bus), channels_(channels) {}
-  void set_auth(const MessageAuth& auth) { auth_ = auth; }
+  LcmPlantIo(LcmBus& bus, const Channels& channels) : publisher_(bus), channels_(channels) {}
+  void set_auth(const MessageAuth& auth) { publisher_.set_auth(auth); }
 
   int64_t NowNs() noexcept override { return MonotonicNs(); }
   void PublishState(const augtask_msgs::joint_state_t& msg) noexcept override {
-    PublishAuthenticated(bus_, channels_.state, msg, buffer_, kMaxMessageBytes, auth_);
+    publisher_.Signed(channels_.state, msg);
   }
   void PublishStatus(const augtask_msgs::plant_status_t& msg) noexcept override {
-    bus_.Publish(channels_.plant_status, msg, buffer_, kMaxMessageBytes);
+    publisher_.Unsigned(channels_.plant_status, msg);
   }
 
  private:
-  LcmBus& bus_;
+  LoopPublisher publisher_;
   const Channels& channels_;
-  MessageAuth auth_;
-  uint8_t buffer_[kMaxMessageBytes] = {};
 };
 
 // The process: LCM, the loop's waiting and pacing, the exit code.
@@ -88,14 +78,14 @@ class PlantProcess {
     int64_t next_ns = MonotonicNs();
     int64_t last_wake_ns = next_ns;
     int64_t last_status_ns = next_ns;
-    while (!g_stop) {
+    while (!StopRequested()) {
       // Publish state k, then wait for the command answering it.
       const int64_t seq = node_.seq();
       node_.PublishState();
       if (seq >= last_seq && o_.timing == TimingMode::kRealtime) break;
       if (o_.timing == TimingMode::kLockstep) {
         if (!WaitForAnswer(seq == 0 ? 10 * o_.lockstep_timeout : o_.lockstep_timeout)) {
-          if (g_stop) break;  // interrupted, not a timeout
+          if (StopRequested()) break;  // interrupted, not a timeout
           std::fprintf(stderr,
                        "augtask-plant: lockstep timeout: no command answering state %" PRId64
                        " within %.1f s (is augtask-controller running on %s, prefix %s?)\n",
@@ -120,7 +110,9 @@ class PlantProcess {
       node_.Advance();
     }
     // Interrupted before the end of a finite run: 130 (SIGINT) or 143 (SIGTERM), as a shell.
-    if (g_stop && code == 0 && o_.duration > 0 && node_.seq() < last_seq) code = 128 + g_signal;
+    if (StopRequested() && code == 0 && o_.duration > 0 && node_.seq() < last_seq) {
+      code = 128 + StopSignal();
+    }
     node_.PublishStatus();
     node_.FlushLog();
     node_.WriteSummary(code);
@@ -171,7 +163,7 @@ class PlantProcess {
     const int64_t start = MonotonicNs();
     const int64_t timeout_ns = static_cast<int64_t>(timeout_s * 1e9);
     int64_t last_send = start;
-    while (!node_.answered() && !g_stop) {
+    while (!node_.answered() && !StopRequested()) {
       const int64_t now = MonotonicNs();
       if (now - start > timeout_ns) return false;
       if (now - last_send > 200000000) {  // re-send the state: it may have been lost at start
@@ -194,8 +186,7 @@ class PlantProcess {
 }  // namespace
 
 int RunPlant(const Scenario& scenario, const PlantOptions& options) {
-  signal(SIGINT, OnSignal);
-  signal(SIGTERM, OnSignal);
+  InstallStopHandlers();
   // Real-time set-up first: LCM's receive thread, started below, inherits the scheduling
   // policy and CPU affinity.
   const RtReport rt = ApplyRtSettings(options.rt);
