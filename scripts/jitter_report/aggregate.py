@@ -4,8 +4,8 @@ the report's figures, with the consistency checks of every slice."""
 import math
 import os
 
-from .histogram import (PERIOD_US, count_at_least, hist_total, merge_hists, percentile,
-                        stats)
+from .histogram import (LAST_BIN, PERIOD_US, count_at_least, hist_total, merge_hists,
+                        percentile, stats)
 from .inputs import InputError, read_cyclictest, read_hist_csv, read_json, read_render_log
 from .probes import describe_probe, read_probe, rt_probe_ok, self_reported_rt, threads_not_rt
 
@@ -126,6 +126,12 @@ def aggregate_loop(dirs, case, prio, cpu_plant, cpu_controller):
         # The counters add up; every histogram holds exactly its samples.
         ticks, skipped = p["ticks"], p["skipped_cycles"]
         period_sum_low = sum(b * n for b, n in period.items())  # lower edges: <= true sum
+        # A period past the last bin (a stall of 100 ms or more) is counted at its lower edge:
+        # the longest is known exactly (period_max_ns), so one such period is restored; with
+        # more, the sum's lower bound is unknown and only its upper bound is checked.
+        clipped = period.get(LAST_BIN, 0)
+        if clipped:
+            period_sum_low += max(0.0, p["period_max_ns"] / 1000.0 - LAST_BIN)
         expected_us = (ticks + skipped) * PERIOD_US
         last_wake_us = p["wakeup_max_ns"] / 1000.0
         checks.append({
@@ -141,7 +147,7 @@ def aggregate_loop(dirs, case, prio, cpu_plant, cpu_controller):
             # wake-up's latency; binning loses < 1 µs per period.
             "periods_elapsed_equal_ticks_plus_skipped":
                 period_sum_low <= expected_us + last_wake_us + 1
-                and period_sum_low + ticks >= expected_us,
+                and (clipped > 1 or period_sum_low + ticks >= expected_us),
             "misses_in_stall_at_most_misses":
                 0 <= p["deadline_misses_in_stall"] <= p["deadline_misses"],
             "miss_episodes_add_up":
