@@ -9,11 +9,15 @@
 #   - after the publisher stopped, the target held still to the end (a stale episode counted);
 #   - every kind of forged message was rejected, counted under its reason, and none moved the arm;
 #   - augtask-report found the scenario's bounds met (scripts/run exit 0).
+# A machine stall (the priority-99 probe of lib.sh sees a CPU stopped > 40 ms) stops the plant
+# and the controller while the publisher's curve runs on in wall time: the path may then leave
+# the curve by up to the curve's top speed times the stall, and that much is allowed (printed).
 # usage: reference_stream_test.sh PORT
 source "$(dirname "$0")/lib.sh"
 scenario=$SRC/examples/python/arm7_figure_eight.yaml
 url=$(url_for "$1")
 export PYTHONPATH="$BUILD/python:$BUILD/lcm"
+start_stall_probe
 "$SRC/scripts/run" "$scenario" --mode realtime --lcm-url "$url" --out "$work/run" --no-render --quiet \
   > "$work/run.out" 2>&1 &
 run=$!
@@ -69,21 +73,31 @@ forger=$!
 wait $forger || fail "forger: $(cat "$work/forger.log")"
 wait $publisher || fail "publisher: $(cat "$work/publisher.log")"
 rc=0; wait $run || rc=$?
+stop_stall_probe
 cat "$work/publisher.log" "$work/forger.log"
 [ $rc -eq 0 ] || fail "scripts/run exit $rc: $(tail -5 "$work/run.out")"
 cat "$work/run/report.md"
 grep -q "bounds.max_e_pos .* pass" "$work/run/report.md" || fail "no passing max_e_pos row in report.md"
 "$BUILD/tools/augtask-scenario" --json "$scenario" > "$work/scenario.json"
 $PY - "$work/scenario.json" "$work/run/run.csv" "$work/run/controller_summary.json" \
-  "$work/publisher.log" "$work/forger.log" <<'PY'
+  "$work/publisher.log" "$work/forger.log" "$work/stalls.hist" "$(dirname "$0")" <<'PY'
 import csv, json, math, re, sys
 import numpy as np
+sys.path.insert(0, sys.argv[7])
+from stalls import machine_stalls, describe
 s = json.load(open(sys.argv[1]))
 rows = list(csv.DictReader(open(sys.argv[2])))
 c = json.load(open(sys.argv[3]))
 pub = open(sys.argv[4]).read()
 forged = dict(kv.split("=") for kv in re.search(r"forged (.*)", open(sys.argv[5]).read()).group(1).split())
 A = 0.05  # figure_eight.py's default amplitude (m)
+period = float(re.search(r"period ([0-9.]+) s", pub).group(1))
+# The curve's top speed, at its crossing: |d/dt (A sin wt, A/2 sin 2wt)| <= A w sqrt(2).
+v_max = A * (2 * math.pi / period) * math.sqrt(2)
+stalls = machine_stalls(sys.argv[6])
+print(describe(stalls))
+longest_stall_s = max((m for n, m in zip(stalls["episodes"], stalls["max_us"]) if n > 0), default=0) / 1e6
+allowance = v_max * longest_stall_s
 bound = s["bounds"]["max_e_pos"]
 max_step = [r * s["solver"]["period"] for r in s["reference_stream"]["max_rate"]]
 t = np.array([float(r["t"]) for r in rows])
@@ -108,7 +122,11 @@ print(f"figure-eight: {len(t)} ticks; tool path within {worst:.3g} m of the curv
       f"of {published} published; rejected {c['reference_rejected']}: " +
       ", ".join(f"{k} {c['reference_rejected_' + k]}/{v}" for k, v in forged.items()) +
       f"; stale episodes {c['reference_stale_episodes']}; max |e_pos| {c['max_e_pos_m']:.3g} m")
-assert worst <= bound, f"the tool left the figure-eight by {worst} m > {bound} m"
+if allowance > 0:
+    print(f"machine stall of {longest_stall_s * 1e3:.1f} ms: the path may lag the curve by "
+          f"{v_max:.3f} m/s x {longest_stall_s * 1e3:.1f} ms = {allowance:.4f} m more")
+assert worst <= bound + allowance, \
+    f"the tool left the figure-eight by {worst} m > {bound} m + {allowance:.4f} m for machine stalls"
 assert width >= 1.95 * A and height >= 0.95 * A, "the path does not span the figure-eight"
 assert steps[0] <= max_step[0] * (1 + 1e-9) and steps[1] <= max_step[1] * (1 + 1e-9), "x_d jumped"
 assert held_s >= 2.0, f"x_d moved until {held_s:.2f} s before the end: no hold after the stream stopped"
