@@ -53,7 +53,9 @@ $PY - "$work" $stream <<'PY'
 import csv, json, sys
 w = sys.argv[1]
 p = json.load(open(f"{w}/plant.json"))
-assert p["ticks_on_time"] > 3000, "the loop did not run"
+assert p["ticks_on_time"] > 3000, "the loop did not run: " + ", ".join(f"{k} {p[k]}" for k in (
+    "ticks", "ticks_on_time", "deadline_misses", "ticks_holding", "skipped_cycles", "watchdog_trips",
+    "longest_miss_run", "period_max_ns", "wakeup_max_ns"))
 if sys.argv[2] == "1":
     c = json.load(open(f"{w}/controller.json"))
     print(f"controller: reference_t accepted {c['reference_accepted']}, rejected {c['reference_rejected']}")
