@@ -7,15 +7,22 @@ rows around their values at the start, with its rates, at --rate-hz messages per
 learns the plant run's session id from the plant's states and the rows' start values from the
 controller's status (x_desired before the stream takes over), so it needs no id of its own
 unless the scenario names one (reference_stream.publisher_id). Start it beside the pair
-(scripts/run in realtime mode); it waits for them.
+(scripts/run in realtime mode); it waits for them. With a shared key (--auth-key FILE, or the
+scenario's lcm.auth_key_file, as the pair uses) every message is signed as the C++ processes
+sign theirs (docs/security.md "The tag"): HMAC-SHA-512-256, i.e. HMAC-SHA-512 cut to 32 bytes,
+over the encoding with its last 32 bytes (the tag field) zeroed.
 
 usage: PYTHONPATH=build/python:build/lcm figure_eight.py SCENARIO.yaml [--build DIR]
-         [--lcm-url URL] [--amplitude M] [--period S] [--rate-hz HZ] [--duration S]
+         [--lcm-url URL] [--auth-key FILE] [--amplitude M] [--period S] [--rate-hz HZ]
+         [--duration S]
 """
 import argparse
+import hashlib
+import hmac
 import json
 import math
 import os
+import stat
 import subprocess
 import sys
 import time
@@ -29,6 +36,7 @@ def parse_args():
     p.add_argument("scenario")
     p.add_argument("--build", default=default_build, help="build folder (augtask-scenario)")
     p.add_argument("--lcm-url", help="default: the scenario's lcm.url")
+    p.add_argument("--auth-key", help="shared key file (default: the scenario's lcm.auth_key_file)")
     p.add_argument("--amplitude", type=float, default=0.05, help="A, m (half the width)")
     p.add_argument("--period", type=float, default=4.0, help="s per figure-eight")
     p.add_argument("--rate-hz", type=float, default=100.0, help="messages per second")
@@ -36,6 +44,35 @@ def parse_args():
                    help="s to publish, then stop (the controller holds); 0: until killed")
     p.add_argument("--wait", type=float, default=30.0, help="s to wait for the pair")
     return p.parse_args()
+
+
+TAG_BYTES = 32  # reference_t's auth_tag, the last field: the last 32 bytes of the encoding
+
+
+def load_key(path):
+    """The shared key, with the checks the C++ processes make (MessageAuth::FromKeyFile)."""
+    make = f"(make one with: head -c 32 /dev/urandom > {path}; chmod 600 {path})"
+    try:
+        st = os.stat(path)
+    except OSError as e:
+        sys.exit(f"figure_eight.py: error: {path}: auth key: {e.strerror} {make}")
+    if not stat.S_ISREG(st.st_mode):
+        sys.exit(f"figure_eight.py: error: {path}: auth key: not a regular file {make}")
+    if st.st_mode & 0o066:
+        sys.exit(f"figure_eight.py: error: {path}: auth key: permissions {st.st_mode & 0o777:04o} "
+                 f"let other users read or write it (a shared secret must not) {make}")
+    key = open(path, "rb").read()
+    if len(key) != 32:
+        sys.exit(f"figure_eight.py: error: {path}: auth key: {len(key)} bytes, not 32 {make}")
+    if not any(key):
+        sys.exit(f"figure_eight.py: error: {path}: auth key: all zero {make}")
+    return key
+
+
+def sign(encoded, key):
+    """The encoding with its tag field set: HMAC-SHA-512-256 with the tag zeroed (crypto_auth)."""
+    body = encoded[:-TAG_BYTES] + bytes(TAG_BYTES)
+    return body[:-TAG_BYTES] + hmac.new(key, body, hashlib.sha512).digest()[:TAG_BYTES]
 
 
 def main():
@@ -60,6 +97,8 @@ def main():
     for r, limit in enumerate(stream["max_offset"]):
         if a.amplitude > limit:
             sys.exit(f"figure_eight.py: amplitude {a.amplitude} above max_offset {limit}")
+    key_file = a.auth_key or s["lcm"]["auth_key_file"]
+    key = load_key(key_file) if key_file else None
     prefix = s["lcm"]["channel_prefix"]
     lc = lcm.LCM(a.lcm_url or s["lcm"]["url"])
     seen = {}
@@ -83,7 +122,8 @@ def main():
         lc.unsubscribe(sub)
     centre = seen["centre"]
     print(f"figure_eight.py: session {seen['session']}, rows {stream['rows']} around "
-          f"{centre}, A = {a.amplitude} m, period {a.period} s, {a.rate_hz} Hz", flush=True)
+          f"{centre}, A = {a.amplitude} m, period {a.period} s, {a.rate_hz} Hz, "
+          f"{'signed with ' + key_file if key else 'unsigned (no key)'}", flush=True)
 
     msg = reference_t()
     msg.publisher_id = stream["publisher_id"]
@@ -110,7 +150,8 @@ def main():
         msg.value[1] = centre[1] + 0.5 * a.amplitude * math.sin(2 * w * t)
         msg.rate[0] = a.amplitude * w * math.cos(w * t)
         msg.rate[1] = a.amplitude * w * math.cos(2 * w * t)
-        lc.publish(prefix + "reference", msg.encode())
+        encoded = msg.encode()
+        lc.publish(prefix + "reference", sign(encoded, key) if key else encoded)
         k += 1
     print(f"figure_eight.py: published {k} messages in {time.monotonic() - t0:.2f} s, longest "
           f"interval {1e3 * longest:.1f} ms; stopped")

@@ -33,6 +33,8 @@ if(NOT AUGTASK_SANITIZE)  # ASan replaces malloc itself
   augtask_process_test(rt_loops_allocate_nothing rt_alloc_test.sh 7719)
   augtask_process_test(rt_loops_allocate_nothing_with_auth rt_alloc_test.sh 7946 auth)
   augtask_process_test(rt_loops_allocate_nothing_with_reference_stream rt_alloc_test.sh 8112 stream)
+  augtask_process_test(rt_loops_allocate_nothing_with_signed_reference_stream rt_alloc_test.sh 8113
+                       stream auth)
   # The same with the computed-torque servo (its limiter, substeps, warnings check).
   augtask_process_test(rt_loops_allocate_nothing_computed_torque rt_alloc_test.sh 7960
                        computed_torque)

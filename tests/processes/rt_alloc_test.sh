@@ -11,7 +11,8 @@
 # the plant's --servo (default: the scenario's). With "stream", the run is the live-reference
 # example (examples/python/arm7_figure_eight.yaml) with figure_eight.py publishing reference_t
 # messages through the steady window, so the controller's reference callback and the stream's
-# part of the tick run on the loop too.
+# part of the tick run on the loop too; with "stream" and "auth", figure_eight.py signs them with
+# the same key (in Python: hmac + hashlib) and the controller must accept them all.
 source "$(dirname "$0")/lib.sh"
 auth=() servo_args=() stream=0
 scenario=$SRC/scenarios/puma7_kinematic.yaml
@@ -39,7 +40,7 @@ LD_PRELOAD=$trace AUGTASK_ALLOC_TRACE=$work/controller_alloc.csv \
 controller=$!
 if [ $stream -eq 1 ]; then
   PYTHONPATH="$BUILD/python:$BUILD/lcm" $PY "$SRC/examples/python/figure_eight.py" "$scenario" \
-    --build "$BUILD" --lcm-url "$url" --duration 3.5 > "$work/publisher.log" 2>&1 &
+    --build "$BUILD" --lcm-url "$url" --duration 3.5 "${auth[@]}" > "$work/publisher.log" 2>&1 &
 fi
 sleep 2
 kill -STOP $controller; sleep 0.12; kill -CONT $controller
@@ -60,6 +61,7 @@ if sys.argv[2] == "1":
     c = json.load(open(f"{w}/controller.json"))
     print(f"controller: reference_t accepted {c['reference_accepted']}, rejected {c['reference_rejected']}")
     assert c["reference_accepted"] >= 100, "the stream did not reach the controller"
+    assert c["reference_rejected_bad_tag"] == 0, "the controller refused the publisher's tags"
 print(f"plant: auth {p['auth']}, commands with a bad tag {p['rejected_bad_tag']}")
 bad = []
 for name in ("plant", "controller"):
