@@ -1,6 +1,5 @@
 #include "controller/controller_process.h"
 
-
 #include <cinttypes>
 #include <cstdio>
 #include <memory>

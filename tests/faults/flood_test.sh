@@ -13,8 +13,7 @@ sleep 3.2
 "$INJECT" --lcm-url "$url" --target command --kind stranger --count 40000 --rate 20000 --joints 7 \
   --sent-csv "$work/forged.csv" > "$work/inject.log"
 finish_run "$scenario"
-sanitized=0
-grep -q "^AUGTASK_SANITIZE:BOOL=ON" "$BUILD/CMakeCache.txt" && sanitized=1
+sanitized=$(sanitized_build)
 $PY - "$work" "$(dirname "$0")" "$sanitized" <<'PY'
 import csv, json, sys
 w = sys.argv[1]

@@ -55,8 +55,7 @@ label=after; memory
 wait $render || fail "the live renderer exited non-zero: $(tail -3 "$work/render.log")"
 finish_run "$scenario"
 cat "$work/attack.log"
-sanitized=0
-grep -q "^AUGTASK_SANITIZE:BOOL=ON" "$BUILD/CMakeCache.txt" && sanitized=1
+sanitized=$(sanitized_build)
 $PY - "$work" "$(dirname "$0")" "$plant_t0" "$attack_t0" "$attack_t1" "$sanitized" <<'PY'
 import csv, json, math, sys
 w = sys.argv[1]

@@ -10,6 +10,10 @@ work=$(mktemp -d /tmp/augtask-test.XXXXXX)
 trap 'kill $(jobs -p) 2>/dev/null || true; [ -n "${KEEP_WORK:-}" ] || rm -rf "$work"' EXIT
 url_for() { echo "udpm://239.255.76.67:$1?ttl=0"; }
 fail() { echo "FAIL: $*" >&2; exit 1; }
+# 1 if $BUILD is the ASan + UBSan build (scripts/test --sanitize), else 0.
+sanitized_build() {
+  if grep -q "^AUGTASK_SANITIZE:BOOL=ON" "$BUILD/CMakeCache.txt"; then echo 1; else echo 0; fi
+}
 # The machine's own stalls during the test (see stalls.py): a priority-99 cyclictest on every
 # CPU whose histogram ends at STALL_US, so that its overflows are the stalls longer than that.
 # --laptop leaves /dev/cpu_dma_latency alone: the machine measured is the one the test runs on.
