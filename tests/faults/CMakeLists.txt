@@ -1,10 +1,11 @@
 # Fault tests: real processes over real LCM, each on its own port; they measure timing, so
-# they run alone.
+# they run alone. Functional checks first; timing checks judged against the machine's own
+# baseline (tests/processes/timing.py): 77, skipped, when a noisy machine made one miss.
 function(augtask_fault_test name script)
   add_test(NAME ${name} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${script} ${ARGN})
   set_tests_properties(${name} PROPERTIES
     ENVIRONMENT "AUGTASK_SOURCE_DIR=${CMAKE_SOURCE_DIR};AUGTASK_BUILD=${CMAKE_BINARY_DIR}"
-    LABELS faults TIMEOUT 120 RUN_SERIAL TRUE)
+    LABELS faults TIMEOUT 120 RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
 endfunction()
 augtask_fault_test(fault_garbage_on_every_channel garbage_test.sh 7741)
 augtask_fault_test(fault_command_flood flood_test.sh 7742)

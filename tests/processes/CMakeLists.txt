@@ -1,10 +1,11 @@
 # Process tests: real augtask-plant and augtask-controller processes over real LCM. Each test
-# has its own LCM port (URL) so that ctest -j2 never cross-talks.
+# has its own LCM port (URL) so that ctest -j2 never cross-talks. A test whose timing checks
+# missed on a machine too noisy to hold its own baseline exits 77: skipped (timing.py).
 function(augtask_process_test name script)
   add_test(NAME ${name} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${script} ${ARGN})
   set_tests_properties(${name} PROPERTIES
     ENVIRONMENT "AUGTASK_SOURCE_DIR=${CMAKE_SOURCE_DIR};AUGTASK_BUILD=${CMAKE_BINARY_DIR}"
-    LABELS processes TIMEOUT 180)
+    LABELS processes TIMEOUT 180 SKIP_RETURN_CODE 77)
 endfunction()
 augtask_process_test(lockstep_planar2_line lockstep_test.sh planar2_line 7711)
 augtask_process_test(lockstep_puma7_artificial lockstep_test.sh puma7_artificial 7712)
@@ -29,6 +30,15 @@ set_tests_properties(reference_stream_figure_eight PROPERTIES RUN_SERIAL TRUE)
 # Generic scenario bounds through scripts/run and augtask-report: met (exit 0), exceeded (exit 4).
 augtask_process_test(report_bounds_can_fail report_bounds_test.sh 8111)
 set_tests_properties(realtime_puma7_pd watchdog_controller_killed PROPERTIES RUN_SERIAL TRUE)
+# The timing verdict itself (timing.py): a loop made late on purpose is skipped against a fake
+# noisy baseline and fails against a fake quiet one; neither may pass.
+add_test(NAME timing_verdict_skips_on_noisy_baseline
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/timing_verdict_test.sh skip 8114)
+add_test(NAME timing_verdict_fails_on_late_loop
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/timing_verdict_test.sh fail 8115)
+set_tests_properties(timing_verdict_skips_on_noisy_baseline timing_verdict_fails_on_late_loop
+  PROPERTIES ENVIRONMENT "AUGTASK_SOURCE_DIR=${CMAKE_SOURCE_DIR};AUGTASK_BUILD=${CMAKE_BINARY_DIR}"
+  LABELS processes TIMEOUT 120)
 if(NOT AUGTASK_SANITIZE)  # ASan replaces malloc itself
   augtask_process_test(rt_loops_allocate_nothing rt_alloc_test.sh 7719)
   augtask_process_test(rt_loops_allocate_nothing_with_auth rt_alloc_test.sh 7946 auth)

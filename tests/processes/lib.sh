@@ -29,3 +29,24 @@ stop_stall_probe() {
   wait $stall_probe 2>/dev/null || true
   [ -s "$work/stalls.hist" ] || fail "the stall probe wrote nothing: $(cat "$work/stall_probe.log")"
 }
+# Timing checks (timing.py): `from timing import TimingChecks` in a test's Python, judged against
+# the probe above; such a test ends with TimingChecks.finish() and is registered with
+# SKIP_RETURN_CODE 77.
+export PYTHONPATH="$SRC/tests/processes${PYTHONPATH:+:$PYTHONPATH}"
+# The loop made late on purpose, to show that a timing check still fails: with
+# AUGTASK_TEST_LATE_LOOP=1 in the environment, make_late_if_asked PID stops that process for
+# 4 ms every 20 ms (SIGSTOP/SIGCONT) until it exits, so about a fifth of its answers are late.
+make_late_if_asked() {  # pid
+  [ "${AUGTASK_TEST_LATE_LOOP:-0}" = 1 ] || return 0
+  echo "AUGTASK_TEST_LATE_LOOP=1: stopping pid $1 for 4 ms every 20 ms"
+  $PY - "$1" <<'PY' &
+import os, signal, sys, time
+pid = int(sys.argv[1])
+try:
+    while True:
+        os.kill(pid, signal.SIGSTOP); time.sleep(0.004)
+        os.kill(pid, signal.SIGCONT); time.sleep(0.016)
+except ProcessLookupError:
+    pass
+PY
+}
