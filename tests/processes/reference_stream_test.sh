@@ -2,13 +2,18 @@
 # A live reference (docs/scenario.md "Reference stream"): the worked example's arm in realtime
 # mode (scripts/run), its tool's x and z streamed by examples/python/figure_eight.py for 6 s,
 # while a forger sends garbage reference_t messages of every kind. Checks, from the run's CSV
-# and the controller's summary:
-#   - the tool drew the figure-eight: every point of its x-z path within bounds.max_e_pos of the
-#     published curve, and the path spans the figure (width 2A, height A);
+# and the controller's summary. Functional (plain asserts, first; they hold on a loaded machine):
+#   - the run completed (scripts/run exit 0, or 4 for a bound exceeded: judged below as timing);
+#   - the tool's path spans the figure-eight (width 2A, height A: the extremes are where the
+#     curve slows to a stop, so a loop that lags still reaches them);
 #   - the desired value never jumped (each tick's step <= max_rate * period);
 #   - after the publisher stopped, the target held still to the end (a stale episode counted);
-#   - every kind of forged message was rejected, counted under its reason, and none moved the arm;
-#   - augtask-report found the scenario's bounds met (scripts/run exit 0).
+#   - the controller took >= 90% of the publisher's messages;
+#   - every kind of forged message was rejected, counted under its reason, and none moved the arm.
+# Timing, judged against the machine's own baseline (lib.sh's stall probe over the run,
+# timing.py) and skipped (77) with it on a machine too noisy to hold it:
+#   - every point of the tool's x-z path within bounds.max_e_pos of the published curve;
+#   - augtask-report found the scenario's bounds met (scripts/run exit 0, passing rows).
 # A machine stall (the priority-99 probe of lib.sh sees a CPU stopped > 40 ms) stops the plant
 # and the controller while the publisher's curve runs on in wall time: the path may then leave
 # the curve by up to the curve's top speed times the stall, and that much is allowed (printed).
@@ -16,7 +21,7 @@
 source "$(dirname "$0")/lib.sh"
 scenario=$SRC/examples/python/arm7_figure_eight.yaml
 url=$(url_for "$1")
-export PYTHONPATH="$BUILD/python:$BUILD/lcm"
+export PYTHONPATH="$BUILD/python:$BUILD/lcm:$PYTHONPATH"  # (lib.sh put timing.py on it)
 start_stall_probe
 "$SRC/scripts/run" "$scenario" --mode realtime --lcm-url "$url" --out "$work/run" --no-render --quiet \
   > "$work/run.out" 2>&1 &
@@ -75,16 +80,16 @@ wait $publisher || fail "publisher: $(cat "$work/publisher.log")"
 rc=0; wait $run || rc=$?
 stop_stall_probe
 cat "$work/publisher.log" "$work/forger.log"
-[ $rc -eq 0 ] || fail "scripts/run exit $rc: $(tail -5 "$work/run.out")"
+# (4: a scenario bound was exceeded, a timing check below; anything else is a failed run.)
+[ $rc -eq 0 ] || [ $rc -eq 4 ] || fail "scripts/run exit $rc: $(tail -5 "$work/run.out")"
 cat "$work/run/report.md"
-grep -q "bounds.max_e_pos .* pass" "$work/run/report.md" || fail "no passing max_e_pos row in report.md"
 "$BUILD/tools/augtask-scenario" --json "$scenario" > "$work/scenario.json"
 $PY - "$work/scenario.json" "$work/run/run.csv" "$work/run/controller_summary.json" \
-  "$work/publisher.log" "$work/forger.log" "$work/stalls.hist" "$(dirname "$0")" <<'PY'
+  "$work/publisher.log" "$work/forger.log" "$work/stalls.hist" "$work/run/report.md" $rc <<'PY'
 import csv, json, math, re, sys
 import numpy as np
-sys.path.insert(0, sys.argv[7])
-from stalls import machine_stalls, describe
+from stalls import describe
+from timing import TimingChecks
 s = json.load(open(sys.argv[1]))
 rows = list(csv.DictReader(open(sys.argv[2])))
 c = json.load(open(sys.argv[3]))
@@ -94,7 +99,8 @@ A = 0.05  # figure_eight.py's default amplitude (m)
 period = float(re.search(r"period ([0-9.]+) s", pub).group(1))
 # The curve's top speed, at its crossing: |d/dt (A sin wt, A/2 sin 2wt)| <= A w sqrt(2).
 v_max = A * (2 * math.pi / period) * math.sqrt(2)
-stalls = machine_stalls(sys.argv[6])
+timing = TimingChecks(sys.argv[6])
+stalls = timing.stalls
 print(describe(stalls))
 longest_stall_s = max((m for n, m in zip(stalls["episodes"], stalls["max_us"]) if n > 0), default=0) / 1e6
 allowance = v_max * longest_stall_s
@@ -125,8 +131,7 @@ print(f"figure-eight: {len(t)} ticks; tool path within {worst:.3g} m of the curv
 if allowance > 0:
     print(f"machine stall of {longest_stall_s * 1e3:.1f} ms: the path may lag the curve by "
           f"{v_max:.3f} m/s x {longest_stall_s * 1e3:.1f} ms = {allowance:.4f} m more")
-assert worst <= bound + allowance, \
-    f"the tool left the figure-eight by {worst} m > {bound} m + {allowance:.4f} m for machine stalls"
+# Functional.
 assert width >= 1.95 * A and height >= 0.95 * A, "the path does not span the figure-eight"
 assert steps[0] <= max_step[0] * (1 + 1e-9) and steps[1] <= max_step[1] * (1 + 1e-9), "x_d jumped"
 assert held_s >= 2.0, f"x_d moved until {held_s:.2f} s before the end: no hold after the stream stopped"
@@ -135,5 +140,15 @@ assert c["reference_accepted"] >= 0.9 * published, "the controller took too few 
 for k, v in forged.items():
     n = c["reference_rejected_" + k]
     assert 1 <= n <= int(v), f"rejected {k}: {n} of {v} sent"
+# Timing.
+report = open(sys.argv[7]).read()
+timing.check(worst <= bound + allowance,
+             f"the tool left the figure-eight by {worst} m > {bound} m + {allowance:.4f} m for machine stalls")
+exceeded = [l for l in report.splitlines() if "FAIL (bound)" in l]
+timing.check(sys.argv[8] == "0" and not exceeded,
+             f"augtask-report: a scenario bound was exceeded (scripts/run exit {sys.argv[8]}): "
+             + " ".join(exceeded))
+timing.check(re.search(r"bounds.max_e_pos .* pass", report) is not None,
+             "no passing max_e_pos row in report.md")
+timing.finish()
 PY
-echo PASS
