@@ -50,3 +50,16 @@ except ProcessLookupError:
     pass
 PY
 }
+# Waits, on a machine of any speed, until FILE has COUNT (default 1) lines matching the grep
+# pattern PATTERN (a process's log: the loop logs flush every 20 ms); fails after SECONDS, or as
+# soon as PID (if given and not empty) has exited, naming WHAT.
+wait_for_line() {  # file pattern seconds what [pid] [count]
+  local deadline=$((SECONDS + $3)) n
+  while n=$(grep -c -- "$2" "$1" 2>/dev/null) || true; [ "${n:-0}" -lt "${6:-1}" ]; do
+    if [ -n "${5:-}" ] && ! kill -0 "$5" 2>/dev/null; then
+      fail "$4: the process exited first: $(tail -5 "$1" 2>/dev/null)"
+    fi
+    [ $SECONDS -lt $deadline ] || fail "$4: not within $3 s: $(tail -5 "$1" 2>/dev/null)"
+    sleep 0.01
+  done
+}
