@@ -2,6 +2,9 @@
 # Signals: a closed stdout (| head -1) does not kill any process (SIGPIPE is ignored, writes fail
 # with EPIPE), and SIGINT in the middle of a lockstep run makes plant and controller exit 130
 # with their summaries printed and written.
+# All checks are functional (exit codes, summaries); lockstep has no deadlines. The SIGINT comes
+# once the pair is in the middle of its run, as its log says (a bounded wait), not after a fixed
+# sleep that a slow machine could make fall into the plant's set-up.
 # usage: signals_test.sh PORT
 source "$(dirname "$0")/lib.sh"
 url=$(url_for "$1")
@@ -32,13 +35,13 @@ wait $c; rc=$?
 [ "$rc" -eq 0 ] || fail "controller > closed pipe exited $rc (141: killed by SIGPIPE)"
 echo "ok: SIGPIPE: controller into a closed pipe exit 0"
 
-# SIGINT in lockstep: a 1-hour run (lockstep runs ~40x faster than real time) interrupted after about a second (puma7_artificial: its
+# SIGINT in lockstep: a 1-hour run (lockstep runs ~40x faster than real time) interrupted once a second of it has run (puma7_artificial: its
 # reference is periodic, so it stays within reach for the whole hour).
 scenario=$SRC/scenarios/puma7_artificial.yaml
 controller --duration 3600 --summary-json "$work/controller.json" > "$work/controller.log" 2>&1 & c=$!
 sleep 0.5
 plant --duration 3600 --summary-json "$work/plant.json" > "$work/plant.log" 2>&1 & p=$!
-sleep 1.5
+wait_for_line "$work/controller.log" "t = 1 s" 60 "a second of the lockstep run" $p
 kill -INT $p; rc=0; wait $p || rc=$?
 [ "$rc" -eq 130 ] || fail "plant: SIGINT in lockstep exited $rc, not 130: $(tail -3 "$work/plant.log")"
 grep -q "summary" "$work/plant.log" || fail "plant printed no summary: $(cat "$work/plant.log")"
