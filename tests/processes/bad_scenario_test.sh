@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Bad scenario files: each binary exits non-zero with a message naming file, key and value,
 # before anything moves.
+# All checks are functional: refusals before anything runs (no timing checks, no stall probe).
 source "$(dirname "$0")/lib.sh"
 base=$SRC/scenarios/puma7_artificial.yaml
 check() {  # name, sed expression, expected text...

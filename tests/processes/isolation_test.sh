@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
 # Two scenario instances at once on different LCM URLs: neither sees the other's messages.
+# All checks are functional: lockstep has no deadlines (no timing checks, no stall probe).
 source "$(dirname "$0")/lib.sh"
 "$SRC/scripts/run" "$SRC/scenarios/planar2_line.yaml" --mode lockstep --lcm-url "$(url_for "$1")" \
   --out "$work/a" --no-render --quiet &

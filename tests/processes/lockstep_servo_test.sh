@@ -6,6 +6,7 @@
 # 1.5x the ideal run's, q3 <= 1e-3 rad in the kinematic case; the summary counts no torque
 # saturation, no limit and no MuJoCo warning. The paper-claims table (augtask-report, bounds set
 # at ~3x the ideal run's figures, docs/claims.md) is printed beside them for information.
+# All checks are functional: lockstep has no deadlines (no timing checks, no stall probe).
 # usage: lockstep_servo_test.sh SCENARIO PORT
 source "$(dirname "$0")/lib.sh"
 name=$1

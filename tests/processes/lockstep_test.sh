@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Lockstep: plant + controller as two processes over real LCM reproduce the in-process ideal
 # run (to 1e-9; in practice byte-identical) and meet every claim of the paper.
+# All checks are functional: lockstep has no deadlines (no timing checks, no stall probe).
 # usage: lockstep_test.sh SCENARIO PORT
 source "$(dirname "$0")/lib.sh"
 scenario=$SRC/scenarios/$1.yaml

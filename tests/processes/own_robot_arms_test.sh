@@ -13,6 +13,7 @@
 #   almost fixed by the pose, so sigma-hat falls below epsilon and the run is damped (measured:
 #   min sigma-hat 1.2e-11); the same task on examples/own_robot/arm7.urdf (a spherical wrist, no
 #   offset) is singular too. The test keeps the finding true.
+# All checks are functional: lockstep has no deadlines (no timing checks, no stall probe).
 # usage: own_robot_arms_test.sh PORT
 source "$(dirname "$0")/lib.sh"
 data=$SRC/tests/data/scenarios

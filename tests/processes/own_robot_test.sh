@@ -4,6 +4,7 @@
 # the plant and the renderer take the URDF as it is (the tool frame survives, missing meshes
 # are drawn as capsules with a warning), the lockstep run reproduces the in-process one, and the
 # tool tracks its circle to 1e-4 m / 1e-4 rad (measured: 1.5e-6 m, 6.4e-7 rad).
+# All checks are functional: lockstep has no deadlines (no timing checks, no stall probe).
 # usage: own_robot_test.sh PORT
 source "$(dirname "$0")/lib.sh"
 scenario=$SRC/examples/own_robot/arm7_circle.yaml

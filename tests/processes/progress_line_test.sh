@@ -4,6 +4,7 @@
 # constraint errors. A lockstep run of puma7_artificial (whose reference passes the singular
 # pose at whole seconds, where the old line printed sigma-hat 0.0000 every time); every line is
 # compared with the run CSV's rows of the same second.
+# All checks are functional: lockstep has no deadlines (no timing checks, no stall probe).
 source "$(dirname "$0")/lib.sh"
 scenario=$SRC/scenarios/puma7_artificial.yaml
 url=$(url_for "$1")

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
 # Lockstep is repeatable: two runs of the same scenario give byte-identical CSV.
+# All checks are functional: lockstep has no deadlines (no timing checks, no stall probe).
 source "$(dirname "$0")/lib.sh"
 scenario=$SRC/scenarios/planar2_line.yaml
 for i in 1 2; do

@@ -4,6 +4,7 @@
 # passing bound rows, the standard figures, and exits 0; the same run with max_e_pos and
 # max_joint_speed ten times below what it measured exits 4, and augtask-report on its CSV exits 4
 # with a FAIL (bound) row per exceeded bound.
+# All checks are functional: lockstep has no deadlines (no timing checks, no stall probe).
 # usage: report_bounds_test.sh PORT
 source "$(dirname "$0")/lib.sh"
 url=$(url_for "$1")

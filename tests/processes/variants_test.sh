@@ -3,6 +3,7 @@
 # velocity limits reproduce their in-process ideal run (to 1e-9; beyond the limits the plant
 # clamps, the ideal run does not), and none puts anything non-finite or out of limits on the
 # wire, not even the undamped pseudo-inverse at a singularity: the controller's guard holds.
+# All checks are functional: lockstep has no deadlines (no timing checks, no stall probe).
 # usage: variants_test.sh PORT
 source "$(dirname "$0")/lib.sh"
 port=$1
