@@ -30,3 +30,62 @@ to_csv() {  # scenario
     --states-csv "$work/states.csv" --commands-csv "$work/commands.csv" \
     --plant-status-csv "$work/plant_status.csv" > "$work/log2csv.log"
 }
+# Who controls the plant, from its log (start_plant does not pass --quiet): "granted" after
+# "control granted to controller ...", "released" after the watchdog's "control of controller
+# ... released (holding)", "none" before either. The loop's log reaches the file within its
+# printer's period.
+plant_control() {
+  local last
+  last=$(grep -oE "control granted|released \(holding\)" "$work/plant.log" 2>/dev/null | tail -1) || true
+  case "$last" in
+    "control granted") echo granted ;;
+    released*) echo released ;;
+    *) echo none ;;
+  esac
+}
+# Waits until plant_control says $1, up to $2 s (10 by default), else fails naming the wait: a
+# test acts once the pair is up (or the hold came), not after a sleep that assumes a fast machine.
+wait_for_plant_control() {  # granted|released [timeout_s]
+  local tries=$(( ${2:-10} * 20 ))
+  until [ "$(plant_control)" = "$1" ]; do
+    tries=$((tries - 1))
+    [ $tries -gt 0 ] || fail "control of the plant not $1 within ${2:-10} s: $(tail -3 "$work/plant.log")"
+    sleep 0.05
+  done
+}
+# One baseline for a test made of several runs, each with its own probe: the histograms summed
+# (per CPU), so that timing.py judges the whole test's noise; each run keeps its own for excuses.
+merge_stall_probes() {  # out in...
+  $PY - "$@" <<'PY'
+import sys
+out, ins = sys.argv[1], sys.argv[2:]
+rows, fields = {}, {}
+for path in ins:
+    for line in open(path):
+        if line.startswith("# ") and ":" in line:
+            name, _, values = line[2:].partition(":")
+            if values.split() and all(v.isdigit() for v in values.split()):
+                fields.setdefault(name, []).append([int(v) for v in values.split()])
+        elif line.strip() and not line.startswith("#"):
+            us, *counts = line.split()
+            acc = rows.setdefault(us, [0] * len(counts))
+            rows[us] = [a + int(c) for a, c in zip(acc, counts)]
+combine = {"Min Latencies": min, "Max Latencies": max}
+with open(out, "w") as f:
+    f.write("# Histogram\n")
+    for us in sorted(rows, key=int):
+        f.write(us + " " + "\t".join(f"{n:06d}" for n in rows[us]) + "\n")
+    for name in ("Total", "Min Latencies", "Avg Latencies", "Max Latencies", "Histogram Overflows"):
+        if name not in fields:
+            continue
+        per_cpu = zip(*fields[name])
+        if name == "Avg Latencies":  # weighted by each run's wake-ups
+            totals = list(zip(*fields["Total"]))
+            values = [sum(a * t for a, t in zip(avgs, tot)) // max(sum(tot), 1)
+                      for avgs, tot in zip(per_cpu, totals)]
+        else:
+            values = [combine.get(name, sum)(v) for v in per_cpu]
+        width = 9 if name == "Total" else 5
+        f.write(f"# {name}: " + " ".join(f"{v:0{width}d}" for v in values) + "\n")
+PY
+}
