@@ -2,19 +2,30 @@
 # The controller is SIGKILLed and restarted 10 times at random moments: every time the plant
 # holds within the watchdog time (+ one tick), the arm does not drift while holding (brakes),
 # and every resume starts smoothly (no step above 2e-3 rad, i.e. 2 rad/s, in its first 20 ticks).
+# Functional (plain asserts, first): each controller is killed only once it has control, and
+# the next one starts only once the plant held (released control), so every kill is a hold:
+# at least 10 watchdog trips; each hold within watchdog / period + 1 of the plant's states
+# after the last command (the watchdog counts states, not time); no drift while braked; a
+# resume after every restart, none with a jump; the plant exits 0. Timing (timing.py, judged
+# against the stall probe run throughout): no trip beyond the 10 kills (an extra one can only
+# come from lateness).
 source "$(dirname "$0")/lib.sh"
 scenario=$SRC/scenarios/puma7_kinematic.yaml
 url=$(url_for "$1")
 start_logger "$url"
+start_stall_probe
 start_plant "$scenario" "$url" 12 --servo pd
 RANDOM=42
 for i in $(seq 10); do
   start_controller "$scenario" "$url"
   sleep "0.$((3 + RANDOM % 5))"
+  wait_for_plant_control granted  # at once, unless the machine was too slow to start it
   kill -KILL $controller; wait $controller 2>/dev/null || true
   sleep "0.$((1 + RANDOM % 3))"
+  wait_for_plant_control released  # the hold came: the next controller is not refused
 done
 wait $plant || fail "plant exited non-zero"
+stop_stall_probe
 stop_logger
 to_csv "$scenario"
 $PY - "$work" "$(dirname "$0")" <<'PY'
@@ -42,10 +53,18 @@ steps = list(step_at.values())
 print(f"controller restarts: {p['watchdog_trips']} watchdog holds, onset after the last command "
       f"max {max(onset_ticks)} states ({max(onsets):.1f} ms); largest joint step in the 20 ticks after each resume {max(resume):.2e} rad "
       f"(largest anywhere {max(steps):.2e}); drift per tick while holding {drift:.1e} rad")
-assert p["watchdog_trips"] == 10, f"{p['watchdog_trips']} holds for 10 kills"
+assert p["watchdog_trips"] >= 10, f"{p['watchdog_trips']} holds for 10 kills"
 # The watchdog counts the plant's own periods (a stall of the plant is not the controller's).
 assert max(onset_ticks) <= 50 + 1, "hold later than watchdog / period + 1 states"
 assert drift <= 1e-9, "joints moved while braked"
 assert len(resume) >= 10, "the arm did not resume after every restart"
 assert max(resume) <= 2e-3, "a joint jumped on resume (> 2 rad/s in the first 20 ticks)"
+from stalls import describe
+from timing import TimingChecks
+timing = TimingChecks(f"{w}/stalls.hist")
+print(describe(timing.stalls))
+# Timing: a trip beyond the kills is a live controller's answers missing for 50 ms: lateness.
+timing.check(p["watchdog_trips"] == 10, f"{p['watchdog_trips']} holds for 10 kills: "
+             f"{p['watchdog_trips'] - 10} with a live controller")
+timing.finish()
 PY

@@ -2,6 +2,11 @@
 # Flood: a stranger publishes valid-looking commands (another session id) at 20x the loop rate
 # for 2 s. The plant applies only its controller's commands (at most one per tick) and keeps its
 # deadlines as well as in the same run without the flood.
+# Functional (plain asserts, first): the flood starts once the controller has control; the
+# stranger's commands are seen and rejected (>= 90%); none is applied; both processes exit 0.
+# Timing (timing.py, judged against the stall probe run throughout): the flood window's missed
+# share at most twice the quiet window's + 1%, and no watchdog trip beyond the machine's own
+# stalls of the controller's CPU. Under ASan only the watchdog bound is checked (see below).
 source "$(dirname "$0")/lib.sh"
 scenario=$SRC/scenarios/puma7_kinematic.yaml
 url=$(url_for "$1")
@@ -10,6 +15,7 @@ start_stall_probe
 start_plant "$scenario" "$url" 7.5
 start_controller "$scenario" "$url"
 sleep 3.2
+wait_for_plant_control granted
 "$INJECT" --lcm-url "$url" --target command --kind stranger --count 40000 --rate 20000 --joints 7 \
   --sent-csv "$work/forged.csv" > "$work/inject.log"
 finish_run "$scenario"
@@ -32,17 +38,21 @@ print(f"whole run: {p['deadline_misses']} misses in {p['miss_episodes']} episode
       f"{p['longest_miss_run']} ticks), {p['deadline_misses_in_stall']} of them where the plant "
       f"itself woke more than half a period late")
 assert p["rejected_wrong_session"] >= 0.9 * 40000, "stranger commands not seen or not rejected"
-sys.path.insert(0, sys.argv[2] + "/../processes")
-from stalls import machine_stalls, stalls_on, describe
-stalls = machine_stalls(f"{w}/stalls.hist")
+from stalls import stalls_on, describe
+from timing import TimingChecks
+timing = TimingChecks(f"{w}/stalls.hist")
+stalls = timing.stalls
 print(describe(stalls))
-# A trip is the flood's fault unless the machine itself stopped the controller's CPU as long.
-assert p["watchdog_trips"] <= stalls_on(stalls, 1), "the flood stalled the loop into the watchdog"
 sys.path.insert(0, sys.argv[2])
 from states import plant_states, applied_forgeries
 hits, forged = applied_forgeries(plant_states(f"{w}/states.csv", session=p["session_id"]), f"{w}/forged.csv")
 print(f"plant states at a stranger's command position: {hits} (stranger commands: {forged})")
 assert hits == 0, "a stranger's command was applied"
+# Timing. A trip is the flood's fault unless the machine itself stopped the controller's CPU as
+# long.
+timing.check(p["watchdog_trips"] <= stalls_on(stalls, 1),
+             f"the flood stalled the loop into the watchdog: {p['watchdog_trips']} trips, "
+             f"{stalls_on(stalls, 1)} machine stalls on cpu1")
 # The deadline bound is checked in the build users run. Under ASan + UBSan every process here
 # (plant, controller, injector) is instrumented, and the timing measures those binaries on the
 # day's VM: CI's sanitizer pass (2026-12-15) missed 38 of 3,000 ticks in the flood window
@@ -53,6 +63,10 @@ assert hits == 0, "a stranger's command was applied"
 # no watchdog trip, no memory error.
 if sanitized:
     print("ASan build: the deadline bound is not checked (see the comment above)")
-    sys.exit(0)
-assert (1 - flood_share) <= 2 * (1 - quiet_share) + 0.01, "the flood cost deadlines"
+else:
+    timing.check((1 - flood_share) <= 2 * (1 - quiet_share) + 0.01,
+                 f"the flood cost deadlines: {100 * (1 - flood_share):.2f}% missed in the flood "
+                 f"window ({flood_miss}) > 2 x {100 * (1 - quiet_share):.2f}% without it "
+                 f"({quiet_miss}) + 1%")
+timing.finish()
 PY

@@ -1,6 +1,12 @@
 #!/usr/bin/env bash
 # Garbage on every channel the plant and controller subscribe to: each kind is dropped, counted
 # and never applied; both processes keep running and the loop keeps its deadlines.
+# Functional (plain asserts, first): the garbage starts once the controller has control; the
+# log holds the plant's states; every kind rejected and counted on its side; no forged state
+# re-initialised the controller; no plant state at a forged command's position; both processes
+# exit 0. Timing (timing.py, judged against the stall probe run throughout): >= 95% of engaged
+# ticks on time, and no watchdog trip beyond the machine's own stalls of the controller's CPU.
+# AUGTASK_TEST_LATE_LOOP=1 makes the controller late on purpose (lib.sh).
 source "$(dirname "$0")/lib.sh"
 scenario=$SRC/scenarios/puma7_kinematic.yaml
 url=$(url_for "$1")
@@ -8,7 +14,9 @@ start_logger "$url"
 start_stall_probe
 start_plant "$scenario" "$url" 9
 start_controller "$scenario" "$url"
+make_late_if_asked $controller
 sleep 1
+wait_for_plant_control granted
 kinds=(random other-type wrong-joints nan inf out-of-limits future-seq stale-seq stranger)
 for target in command state; do
   for k in "${kinds[@]}"; do
@@ -24,8 +32,10 @@ p = json.load(open(f"{w}/plant.json")); c = json.load(open(f"{w}/controller.json
 sys.path.insert(0, sys.argv[2])
 from states import plant_states, steps_per_tick, applied_forgeries
 sys.path.insert(0, sys.argv[2] + "/../processes")
-from stalls import machine_stalls, stalls_on, describe
-stalls = machine_stalls(f"{w}/stalls.hist")
+from stalls import stalls_on, describe
+from timing import TimingChecks
+timing = TimingChecks(f"{w}/stalls.hist")
+stalls = timing.stalls
 rows = plant_states(f"{w}/states.csv", session=p["session_id"])
 assert len(rows) >= 8000, f"only {len(rows)} of the plant's states found in the log"
 step = max(s for _, s in steps_per_tick(rows))
@@ -54,7 +64,13 @@ assert c["states_rejected"] >= 0.98 * 1800, "forged states neither rejected nor 
 assert c["initialisations"] == 1, "a forged state re-initialised the controller"
 assert forged >= 1400, "the injector did not record its forged commands"
 assert hits == 0, f"{hits} plant states are at a forged command's position: it was applied"
-# A trip is the loop's fault unless the machine itself stopped the controller's CPU (cpu1) as long.
-assert p["watchdog_trips"] <= stalls_on(stalls, 1), "the loop stalled into the watchdog"
-assert p["ticks_on_time"] / max(engaged, 1) >= 0.95, "deadlines not kept"
+# Timing. A trip is the loop's fault unless the machine itself stopped the controller's CPU
+# (cpu1) as long.
+timing.check(p["watchdog_trips"] <= stalls_on(stalls, 1),
+             f"the loop stalled into the watchdog: {p['watchdog_trips']} trips, "
+             f"{stalls_on(stalls, 1)} machine stalls on cpu1")
+share = p["ticks_on_time"] / max(engaged, 1)
+timing.check(share >= 0.95, f"deadlines not kept: {100 * share:.2f}% of {engaged} engaged ticks "
+             f"on time ({p['deadline_misses']} misses), < 95%")
+timing.finish()
 PY
