@@ -4,6 +4,12 @@
 # both sides and never move the arm; a valid command and a valid state recorded from the
 # traffic and replayed 0.5 s later are refused by the seq rules; messages of the usual forged
 # kinds without a tag are dropped as bad tags. Bad key files are set-up errors (exit 1, named).
+# Functional (plain asserts, first): the bad key files refused; the forgeries start once the
+# controller has control; both processes run with the key; forged and untagged messages dropped
+# as bad tags on both sides (>= 98%), replays refused by the seq rules, none applied, one
+# initialisation; both processes exit 0. Timing (timing.py, judged against the stall probe run
+# throughout): >= 95% of engaged ticks on time, and no watchdog trip beyond the machine's own
+# stalls of the controller's CPU.
 source "$(dirname "$0")/lib.sh"
 scenario=$SRC/scenarios/puma7_kinematic.yaml
 url=$(url_for "$1")
@@ -31,6 +37,7 @@ start_stall_probe
 start_plant "$scenario" "$url" 6 --auth-key "$key"
 start_controller "$scenario" "$url" --auth-key "$key"
 sleep 1
+wait_for_plant_control granted
 # Replays first (they record the first real message, then wait 0.5 s), in parallel with the
 # forgeries.
 "$INJECT" --lcm-url "$url" --target command --kind replay --replay-delay 0.5 --count 50 \
@@ -54,9 +61,10 @@ import json, sys
 w = sys.argv[1]
 sys.path.insert(0, sys.argv[2])
 from states import plant_states, applied_forgeries
-sys.path.insert(0, sys.argv[2] + "/../processes")
-from stalls import machine_stalls, stalls_on, describe
-stalls = machine_stalls(f"{w}/stalls.hist")
+from stalls import stalls_on, describe
+from timing import TimingChecks
+timing = TimingChecks(f"{w}/stalls.hist")
+stalls = timing.stalls
 p = json.load(open(f"{w}/plant.json")); c = json.load(open(f"{w}/controller.json"))
 rows = plant_states(f"{w}/states.csv", session=p["session_id"])
 hits, forged = applied_forgeries(rows, f"{w}/forged.csv")
@@ -83,6 +91,11 @@ assert c["states_seq_held"] == 0 and c["seq_jumps_adopted"] == 0
 assert c["initialisations"] == 1, "a forged or replayed state re-initialised the controller"
 assert forged >= 400, "the injector did not record its forged commands"
 assert hits == 0, f"{hits} plant states at a forged command's position: it was applied"
-assert p["watchdog_trips"] <= stalls_on(stalls, 1), "the loop stalled into the watchdog"
-assert p["ticks_on_time"] / max(engaged, 1) >= 0.95, "deadlines not kept"
+timing.check(p["watchdog_trips"] <= stalls_on(stalls, 1),
+             f"the loop stalled into the watchdog: {p['watchdog_trips']} trips, "
+             f"{stalls_on(stalls, 1)} machine stalls on cpu1")
+share = p["ticks_on_time"] / max(engaged, 1)
+timing.check(share >= 0.95, f"deadlines not kept: {100 * share:.2f}% of {engaged} engaged ticks "
+             f"on time ({p['deadline_misses']} misses), < 95%")
+timing.finish()
 PY

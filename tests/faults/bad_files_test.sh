@@ -2,6 +2,7 @@
 # Bad files: an unreadable file, a directory given as a file, a URDF whose chain has more joints
 # than the fixed capacity (16), a missing URDF: every binary exits non-zero with a message
 # naming the file, before anything starts (no state is ever published).
+# All functional (plain checks, no timing): exit codes, messages, nothing published.
 source "$(dirname "$0")/lib.sh"
 url=$(url_for "$1")
 good=$SRC/scenarios/puma7_artificial.yaml

@@ -1,11 +1,17 @@
 #!/usr/bin/env bash
 # Two controllers started together, before the plant: both answer its first state; the plant
 # grants control to the first answer it takes and refuses (and counts) the other's commands;
-# the other sees the granted id in the states and exits 3 within 1 s. Exactly one runs on.
+# the other sees the granted id in the states and exits 3 within a few states. Exactly one runs on.
+# Functional (plain asserts, first): exit codes 3 and 0, the ids agree, every grant to the
+# winner, the winner ran the plant (>= 2500 ticks), the loser's ticks (<= 10, counted in
+# states, not time) and their refusals. Timing (timing.py, judged against the stall probe run
+# throughout): one grant only (a trip of the live winner, only lateness can cause, releases
+# control and grants it again).
 source "$(dirname "$0")/lib.sh"
 scenario=$SRC/scenarios/puma7_kinematic.yaml
 url=$(url_for "$1")
 CTRL=$BUILD/controller/augtask-controller
+start_stall_probe
 "$CTRL" --scenario "$scenario" --lcm-url "$url" --forever --quiet --summary-json "$work/a.json" \
   > "$work/a.log" 2>&1 &
 a=$!
@@ -20,8 +26,10 @@ rc_a=0; rc_b=0
 kill -INT $a $b 2>/dev/null || true
 wait $a || rc_a=$?
 wait $b || rc_b=$?
+stop_stall_probe
 $PY - "$work" $rc_a $rc_b <<'PY'
-import json, sys
+import json, re, sys
+from timing import TimingChecks
 w, rcs = sys.argv[1], {"a": int(sys.argv[2]), "b": int(sys.argv[3])}
 p = json.load(open(f"{w}/plant.json"))
 c = {n: json.load(open(f"{w}/{n}.json")) for n in "ab"}
@@ -33,10 +41,15 @@ winner = [n for n in "ab" if rcs[n] == 0]
 assert len(loser) == 1 and len(winner) == 1, f"expected one exit 3 and one exit 0, got {rcs}"
 l, win = c[loser[0]], c[winner[0]]
 assert l["other_controller_id"] == win["controller_id"] == p["controller_id"]
-assert p["control_grants"] == 1, "control changed hands"
+granted = [int(i) for i in re.findall(r"control granted to controller (\d+)", open(f"{w}/plant.log").read())]
+assert granted and set(granted) == {win["controller_id"]}, f"control changed hands: granted to {granted}"
 assert win["ticks"] >= 2500, "the winner did not run the plant"
 # Every command the loser sent (one per tick it ran, before it saw the grant) was refused.
 assert l["ticks"] <= 10, f"the loser ran {l['ticks']} ticks before giving up"
 assert p["rejected_other_controller"] <= l["ticks"], "refused commands the loser did not send"
 assert p["rejected_other_controller"] >= 0.9 * l["ticks"] - 1, "the loser's commands were not refused"
+timing = TimingChecks(f"{w}/stalls.hist")
+timing.check(p["control_grants"] == 1, f"control granted {p['control_grants']} times, all to the "
+             f"winner: a trip of the live winner")
+timing.finish()
 PY

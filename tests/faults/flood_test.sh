@@ -12,32 +12,48 @@ scenario=$SRC/scenarios/puma7_kinematic.yaml
 url=$(url_for "$1")
 start_logger "$url"
 start_stall_probe
-start_plant "$scenario" "$url" 7.5
+# The plant runs until 2.3 s after the flood (stopped below), as a 7.5 s run did with the flood
+# at 3.2..5.2 s, so that a slow injector's flood still falls inside the plant's run.
+start_plant "$scenario" "$url" 7.5 --forever
 start_controller "$scenario" "$url"
 sleep 3.2
 wait_for_plant_control granted
+flood_t0=$(date +%s.%N)
 "$INJECT" --lcm-url "$url" --target command --kind stranger --count 40000 --rate 20000 --joints 7 \
   --sent-csv "$work/forged.csv" > "$work/inject.log"
+flood_t1=$(date +%s.%N)
+sleep 2.3
+kill -INT $plant
 finish_run "$scenario"
 sanitized=$(sanitized_build)
-$PY - "$work" "$(dirname "$0")" "$sanitized" <<'PY'
+$PY - "$work" "$(dirname "$0")" "$sanitized" "$flood_t0" "$flood_t1" <<'PY'
 import csv, json, sys
 w = sys.argv[1]
 sanitized = sys.argv[3] == "1"
+flood_t0, flood_t1 = float(sys.argv[4]), float(sys.argv[5])
 p = json.load(open(f"{w}/plant.json"))
-st = [{k: int(v) for k, v in r.items()} for r in csv.DictReader(open(f"{w}/plant_status.csv"))]
+sys.path.insert(0, sys.argv[2])
+from states import plant_statuses, bracket
+st = plant_statuses(f"{w}/plant_status.csv")
 def window(a, b):  # statuses a..b (1 Hz, cumulative): on-time share and rejects in between
     on = st[b]["ticks_on_time"] - st[a]["ticks_on_time"]; miss = st[b]["deadline_misses"] - st[a]["deadline_misses"]
     return on / max(on + miss, 1), miss, st[b]["rejected_commands"] - st[a]["rejected_commands"]
-quiet_share, quiet_miss, _ = window(1, 3)   # seconds 1..3: no flood
-flood_share, flood_miss, rejected = window(3, 6)  # seconds 3..6: the 2 s flood inside
+# The flood's window: from the last status before it to the first after it, by the statuses'
+# own times (by row number it slid: row i is the plant's second i + 1, and the logger may lose
+# some). The quiet one: from the first status (second 1) to the flood's. Both must exist.
+a, b = bracket(st, flood_t0, flood_t1)
+assert a is not None and a >= 1 and b is not None, \
+    f"statuses {len(st)}: the flood is not inside the plant's run after a quiet second ({a}..{b})"
+quiet_share, quiet_miss, _ = window(0, a)   # from second 1 to the flood: no flood
+flood_share, flood_miss, rejected = window(a, b)  # the 2 s flood inside
 print(f"flood: {rejected} stranger commands rejected in the flood window (40000 sent); "
       f"on time without flood {100*quiet_share:.2f}% ({quiet_miss} misses), with flood "
       f"{100*flood_share:.2f}% ({flood_miss} misses); watchdog trips {p['watchdog_trips']}")
 print(f"whole run: {p['deadline_misses']} misses in {p['miss_episodes']} episodes (longest "
       f"{p['longest_miss_run']} ticks), {p['deadline_misses_in_stall']} of them where the plant "
       f"itself woke more than half a period late")
-assert p["rejected_wrong_session"] >= 0.9 * 40000, "stranger commands not seen or not rejected"
+assert p["rejected_wrong_session"] >= 0.9 * 40000, \
+    f"stranger commands not seen or not rejected: {p['rejected_wrong_session']} of 40000 rejected"
 from stalls import stalls_on, describe
 from timing import TimingChecks
 timing = TimingChecks(f"{w}/stalls.hist")

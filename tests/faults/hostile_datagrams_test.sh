@@ -57,24 +57,28 @@ finish_run "$scenario"
 cat "$work/attack.log"
 sanitized=$(sanitized_build)
 $PY - "$work" "$(dirname "$0")" "$plant_t0" "$attack_t0" "$attack_t1" "$sanitized" <<'PY'
-import csv, json, math, sys
+import csv, json, sys
 w = sys.argv[1]
 plant_t0, attack_t0, attack_t1 = (float(x) for x in sys.argv[3:6])
 sanitized = sys.argv[6] == "1"
 p = json.load(open(f"{w}/plant.json"))
-st = [{k: int(v) for k, v in r.items()} for r in csv.DictReader(open(f"{w}/plant_status.csv"))]
+sys.path.insert(0, sys.argv[2])
+from states import plant_statuses, bracket
+st = plant_statuses(f"{w}/plant_status.csv")
 def window(a, b):  # statuses a..b (1 Hz, cumulative): on-time share and misses in between
     on = st[b]["ticks_on_time"] - st[a]["ticks_on_time"]; miss = st[b]["deadline_misses"] - st[a]["deadline_misses"]
     return on / max(on + miss, 1), miss
-# Status row i is the plant's second i; its clock starts a little after the process (set-up,
-# the first answer), so wall time since the start runs ahead of it: the window starts a second
-# early and ends on the second the attacks ended in.
-a = int(attack_t0 - plant_t0) - 1
-b = min(len(st) - 1, math.ceil(attack_t1 - plant_t0))
-assert a >= 2 and b == math.ceil(attack_t1 - plant_t0), f"statuses {len(st)}, attacks {a}..{b} s"
+# The window: from the last status before the attacks to the first after them, found by the
+# statuses' own times (the logger may lose some under the junk flood). The attacks must fall
+# inside the plant's run, after at least two statuses of quiet.
+a, b = bracket(st, attack_t0, attack_t1)
+assert a is not None and a >= 2 and b is not None, \
+    f"statuses {len(st)}, attacks {attack_t0 - plant_t0:.1f}..{attack_t1 - plant_t0:.1f} s " \
+    f"after the plant's start: bracketed by statuses {a}..{b}"
 quiet_share, quiet_miss = window(1, a)  # from second 1 to the attacks
 attack_share, attack_miss = window(a, b)  # the attacks (about 19 s)
-print(f"hostile datagrams: attacks in seconds {a}..{b} of the run; on time without attack {100*quiet_share:.2f}% ({quiet_miss} misses), "
+print(f"hostile datagrams: attacks between statuses {a}..{b} of {len(st)} "
+      f"({attack_t0 - plant_t0:.1f}..{attack_t1 - plant_t0:.1f} s after the plant's start); on time without attack {100*quiet_share:.2f}% ({quiet_miss} misses), "
       f"under attack {100*attack_share:.2f}% ({attack_miss} misses); watchdog trips {p['watchdog_trips']}")
 sys.path.insert(0, sys.argv[2] + "/../processes")
 from stalls import machine_stalls, stalls_on, describe

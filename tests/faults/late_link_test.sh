@@ -10,6 +10,14 @@
 #    ran on meanwhile, and the plant ramps it with the soft start: no jump either.
 #    (Gaps shorter than the plant's kSoftStartGap, as a machine stall makes, are only
 #    rate-limited; they are not what this test is about.)
+# Functional (plain asserts, first; the relay makes every command in a burst late by design, so
+# none of these needs a fast machine): enough bursts while engaged; 120 ms: at least one hold
+# per burst, late commands counted, every hold ended, no resume unramped; 30 ms: a soft start
+# and a still gap per burst, the misses the bursts make, no jump; every process exits 0.
+# Timing (timing.py, judged against both runs' stall probes together; the excuses per run): no
+# trip beyond one per burst (120 ms) or any (30 ms) except as many as the machine's stalls, no
+# trip of a late burst counted as silence beyond them, no hold outliving its burst by more than
+# the bound (measured in states, i.e. time).
 source "$(dirname "$0")/lib.sh"
 scenario=$SRC/scenarios/puma7_kinematic.yaml
 plant_url=$(url_for "$1")
@@ -34,11 +42,13 @@ run_with_bursts() {  # burst length (ms): a 5.5 s realtime run into $base/<lengt
 }
 run_with_bursts 120
 run_with_bursts 30
+merge_stall_probes "$work/stalls.hist" "$work/120/stalls.hist" "$work/30/stalls.hist"
 $PY - "$work" "$(dirname "$0")" <<'PY'
 import json, re, sys
 w = sys.argv[1]
-sys.path.insert(0, sys.argv[2] + "/../processes")
 from stalls import machine_stalls, describe
+from timing import TimingChecks
+timing = TimingChecks(f"{w}/stalls.hist")  # the verdict's baseline: both runs
 sys.path.insert(0, sys.argv[2])
 from states import plant_states, steps_per_tick
 
@@ -91,16 +101,21 @@ over = beyond_ramp(rows, steps, releases)
 print(f"  holds {holds} states; largest joint step beyond the soft start's ramp {over:.1e} rad")
 excused = sum(stalls["episodes"])  # a machine stall > 40 ms may add a trip of its own
 assert whole >= 4, "the run did not hold the bursts it should"
-assert whole <= p["watchdog_trips"] <= touching + excused, "expected one hold per burst"
-assert p["watchdog_trips_late"] >= p["watchdog_trips"] - excused, "a late burst counted as silence"
+assert whole <= p["watchdog_trips"], f"{p['watchdog_trips']} holds for {whole} bursts: one missing"
 assert p["late_commands"] >= 60 * whole, "late commands were not counted as late"
+assert len(holds) == p["watchdog_trips"] - p["holding_at_exit"], "a hold did not end"
+assert over <= 1e-9, "a resume was not ramped: a joint jumped"
+timing.check(p["watchdog_trips"] <= touching + excused,
+             f"expected one hold per burst: {p['watchdog_trips']} trips, {touching} bursts "
+             f"touching the run, {excused} machine stalls (120 ms bursts)")
+timing.check(p["watchdog_trips_late"] >= p["watchdog_trips"] - excused,
+             f"a late burst counted as silence: {p['watchdog_trips_late']} of "
+             f"{p['watchdog_trips']} trips after late answers, {excused} machine stalls")
 # Each hold ends with its burst: 120 ms less the 50 before the trip, plus the last late
 # packet's 1.55 ms, plus 10 ms for the relay's and the loop's wake-ups; a machine stall at the
 # burst's end (the probe's longest) may delay it by as much.
 bound = 120 - 50 + 2 + 10 + max(stalls["max_us"]) / 1e3
-assert len(holds) == p["watchdog_trips"] - p["holding_at_exit"], "a hold did not end"
-assert max(holds) <= bound, f"a hold outlived its burst (> {bound:.0f} states)"
-assert over <= 1e-9, "a resume was not ramped: a joint jumped"
+timing.check(max(holds) <= bound, f"a hold outlived its burst: {max(holds)} > {bound:.0f} states")
 
 # 30 ms bursts: gaps of ~32 states, well short of the watchdog, each ended by a soft start. A
 # gap shows as the arm standing still (the ideal servo keeps its last target) before it moves
@@ -123,9 +138,12 @@ over = beyond_ramp(rows, steps, releases)
 print(f"  gaps {gaps} states; largest joint step beyond the soft start's ramp {over:.1e} rad")
 excused = sum(stalls["episodes"])
 assert whole >= 4, "the run did not hold the bursts it should"
-assert p["watchdog_trips"] <= excused, "a 30 ms burst of late answers tripped the watchdog"
 assert p["soft_starts_after_misses"] >= whole, "a gap did not end with a soft start"
 assert p["deadline_misses"] >= 25 * whole, "the bursts did not make the commands late"
 assert len(gaps) >= whole, "a burst did not show as a gap"
 assert over <= 1e-9, "a joint jumped when a gap of late answers ended"
+timing.check(p["watchdog_trips"] <= excused,
+             f"a 30 ms burst of late answers tripped the watchdog: {p['watchdog_trips']} trips, "
+             f"{excused} machine stalls")
+timing.finish()
 PY

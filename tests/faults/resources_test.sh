@@ -1,6 +1,12 @@
 #!/usr/bin/env bash
 # Resources: the run directory's disk is full, or read-only. The logger and the renderer say so;
 # the control loop is unaffected.
+# Functional (plain asserts, first): the controller takes control while the logger's disk is
+# full; plant and controller exit 0; the logger says the disk is full; the renderer fails with
+# a message on a full disk and on a read-only folder, and scripts/run refuses a read-only one.
+# Timing (timing.py, judged against the stall probe run through the loop, checked last): >= 95%
+# of engaged ticks on time, and no watchdog trip beyond the machine's own stalls of the
+# controller's CPU.
 source "$(dirname "$0")/lib.sh"
 scenario=$SRC/scenarios/puma7_kinematic.yaml
 url=$(url_for "$1")
@@ -8,7 +14,7 @@ full=$work/full
 mkdir -p "$full"
 if ! mount -t tmpfs -o size=200k tmpfs "$full" 2> /dev/null; then
   echo "SKIP: cannot mount a small tmpfs here (needs root outside a restricted container)"
-  exit 0
+  exit 77
 fi
 trap 'kill $(jobs -p) 2>/dev/null || true; umount "$full" "$work/ro" 2>/dev/null || true; [ -n "${KEEP_WORK:-}" ] || rm -rf "$work"' EXIT
 # Disk full under the logger while the loop runs.
@@ -17,23 +23,12 @@ start_stall_probe
 sleep 0.3
 start_plant "$scenario" "$url" 3
 start_controller "$scenario" "$url"
+wait_for_plant_control granted
 wait $plant || fail "plant exited non-zero"
 kill -INT $controller; wait $controller || fail "controller exited non-zero"
 stop_stall_probe
 kill -INT $logger 2>/dev/null || true; wait $logger 2>/dev/null || true
 grep -qiE "space|error|fail" "$work/logger.log" || fail "the logger did not say the disk is full: $(cat "$work/logger.log")"
-$PY - "$work/plant.json" "$(dirname "$0")/../processes" "$work/stalls.hist" <<'PY'
-import json, sys
-p = json.load(open(sys.argv[1]))
-sys.path.insert(0, sys.argv[2])
-from stalls import machine_stalls, stalls_on, describe
-stalls = machine_stalls(sys.argv[3])
-share = p["ticks_on_time"] / max(p["ticks_on_time"] + p["deadline_misses"], 1)
-print(f"disk full: plant on time {100*share:.2f}%, watchdog trips {p['watchdog_trips']}")
-print(describe(stalls))
-# A trip is the disk's fault unless the machine itself stopped the controller's CPU as long.
-assert share >= 0.95 and p["watchdog_trips"] <= stalls_on(stalls, 1), "the full disk disturbed the loop"
-PY
 echo "logger said: $(grep -iE "space|error|fail" "$work/logger.log" | head -1)"
 # The renderer into a full disk and into a read-only folder: a clear message, non-zero exit.
 "$BUILD/tests/render/augtask-render-test-log" --scenario "$scenario" --out "$work/small.lcm" --duration 2 > /dev/null
@@ -52,3 +47,22 @@ if out=$("$SRC/scripts/run" "$scenario" --out "$work/ro/run" --no-render 2>&1); 
 fi
 umount "$work/ro"
 echo "scripts/run, read-only: $(tail -1 <<< "$out")"
+# Timing last, after every functional check.
+$PY - "$work/plant.json" "$work/stalls.hist" <<'PY'
+import json, sys
+from stalls import stalls_on, describe
+from timing import TimingChecks
+p = json.load(open(sys.argv[1]))
+timing = TimingChecks(sys.argv[2])
+stalls = timing.stalls
+share = p["ticks_on_time"] / max(p["ticks_on_time"] + p["deadline_misses"], 1)
+print(f"disk full: plant on time {100*share:.2f}%, watchdog trips {p['watchdog_trips']}")
+print(describe(stalls))
+# A trip is the disk's fault unless the machine itself stopped the controller's CPU as long.
+timing.check(share >= 0.95, f"the full disk disturbed the loop: {100 * share:.2f}% of engaged "
+             f"ticks on time ({p['deadline_misses']} misses), < 95%")
+timing.check(p["watchdog_trips"] <= stalls_on(stalls, 1),
+             f"the full disk disturbed the loop: {p['watchdog_trips']} watchdog trips, "
+             f"{stalls_on(stalls, 1)} machine stalls on cpu1")
+timing.finish()
+PY

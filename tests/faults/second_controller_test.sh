@@ -5,6 +5,13 @@
 # controller id (augtask-inject other-controller) are refused and counted by the plant and never
 # applied. Control passes to a third controller only after the first one was killed and the
 # plant's watchdog held the arm.
+# Functional (plain asserts, first): the second controller starts once the first has control,
+# exits non-zero saying why, having run no tick; the other id's commands are refused (>= 98%)
+# and never applied; the third starts once the plant held and released the first, is granted
+# control after the hold and keeps it (> 1500 ticks). Timing (timing.py, judged against the
+# stall probe run throughout): the second controller gives up within 1 s of its start; control
+# granted exactly twice and released once (a live controller's watchdog trip, only lateness
+# can cause, releases it and grants it again).
 source "$(dirname "$0")/lib.sh"
 scenario=$SRC/scenarios/puma7_kinematic.yaml
 url=$(url_for "$1")
@@ -14,6 +21,7 @@ start_stall_probe
 start_plant "$scenario" "$url" 7
 start_controller "$scenario" "$url"
 sleep 1.5
+wait_for_plant_control granted
 # The second controller: refused.
 t0=$(date +%s%N)
 rc=0
@@ -23,8 +31,8 @@ t1=$(date +%s%N)
 [ $rc -ne 0 ] || fail "the second controller exited 0: $(cat "$work/second.log")"
 grep -q "augtask-controller: the plant is controlled by another controller (id [0-9]*); exiting" \
   "$work/second.log" || fail "the second controller did not say why it exits: $(cat "$work/second.log")"
-echo "second controller: exit $rc after $(( (t1 - t0) / 1000000 )) ms (start-up included)"
-[ $(( t1 - t0 )) -lt 1000000000 ] || fail "the second controller took $(( (t1 - t0) / 1000000 )) ms to give up"
+give_up_ms=$(( (t1 - t0) / 1000000 ))
+echo "second controller: exit $rc after $give_up_ms ms (start-up included)"
 # Commands from another controller id, answering the current state (a stranger that copies
 # the session id and the seq): refused, counted, not applied.
 "$INJECT" --lcm-url "$url" --target command --kind other-controller --count 200 --rate 1000 \
@@ -33,6 +41,7 @@ sleep 0.5
 # The first controller dies; the plant holds; then a third one takes over.
 kill -KILL $controller; wait $controller 2>/dev/null || true
 sleep 0.5
+wait_for_plant_control released  # else the third would see the first's id and give up
 "$CTRL" --scenario "$scenario" --lcm-url "$url" --forever --quiet \
   --summary-json "$work/third.json" > "$work/third.log" 2>&1 &
 third=$!
@@ -41,14 +50,16 @@ kill -INT $third; wait $third || fail "the third controller exited non-zero: $(c
 stop_stall_probe
 stop_logger
 to_csv "$scenario"
-$PY - "$work" "$(dirname "$0")" <<'PY'
+$PY - "$work" "$(dirname "$0")" "$give_up_ms" <<'PY'
 import json, re, sys
 w = sys.argv[1]
+give_up_ms = int(sys.argv[3])
 sys.path.insert(0, sys.argv[2])
 from states import plant_states, applied_forgeries
-sys.path.insert(0, sys.argv[2] + "/../processes")
-from stalls import machine_stalls, stalls_on, describe
-stalls = machine_stalls(f"{w}/stalls.hist")
+from stalls import describe
+from timing import TimingChecks
+timing = TimingChecks(f"{w}/stalls.hist")
+stalls = timing.stalls
 p = json.load(open(f"{w}/plant.json"))
 second = json.load(open(f"{w}/second.json")); third = json.load(open(f"{w}/third.json"))
 log = open(f"{w}/plant.log").read()
@@ -63,17 +74,43 @@ print(f"plant: grants {grants}, releases {releases}, watchdog holds at {holds}; 
 print(f"second controller: ticks {second['ticks']}, gave up on controller {second['other_controller_id']}; "
       f"third controller {third['controller_id']}: ticks {third['ticks']}")
 print(describe(stalls))
+# The plant's control events in order. A live controller's trip (lateness) releases control
+# and the same controller is granted it again: the functional checks allow such pairs, the
+# timing check below does not.
+events = []
+for line in log.splitlines():
+    if m := re.search(r"control granted to controller (\d+) at seq (\d+)", line):
+        events.append(("grant", int(m[1]), int(m[2])))
+    elif m := re.search(r"control of controller (\d+) released", line):
+        events.append(("release", int(m[1]), None))
+    elif m := re.search(r"watchdog: .* holding at seq (\d+)", line):
+        events.append(("hold", None, int(m[1])))
+third_id = third["controller_id"]
 assert second["ticks"] == 0, "the refused controller ran ticks (and sent commands)"
-assert len(grants) == 2, f"expected control granted twice (first, third), got {grants}"
+assert len(grants) >= 2, f"expected control granted twice (first, third), got {grants}"
 first_id = grants[0][0]
 assert second["other_controller_id"] == first_id, "the second controller named another id"
-assert grants[1][0] == third["controller_id"], "control went to someone else than the third"
-assert releases == [first_id], f"control released {releases}, expected once, from the first"
-# Control passed only after the plant held: the release is the watchdog's, before the grant.
-assert log.index("released") < log.rindex("control granted"), "granted before the release"
-assert holds and grants[1][1] > holds[-1], f"third granted at seq {grants[1][1]} before the hold"
+assert grants[-1][0] == third_id, "control went to someone else than the third"
+k = next(i for i, e in enumerate(events) if e[0] == "grant" and e[1] == third_id)
+before, after = events[:k], events[k + 1:]
+assert all(e[1] == first_id for e in before if e[0] != "hold") and \
+    all(e[1] == third_id for e in after if e[0] != "hold"), \
+    f"control went to someone else than the first, then the third: {grants}, released {releases}"
+# Control passed only after the plant held: the first's release is the watchdog's, before the
+# third's grant, which comes after the hold.
+control = [e for e in before if e[0] != "hold"]
+assert control and control[-1] == ("release", first_id, None), \
+    f"the third granted before the first's release: {events[:k + 1]}"
+last_hold = [e[2] for e in before if e[0] == "hold"]
+assert last_hold and events[k][2] > last_hold[-1], \
+    f"third granted at seq {events[k][2]} before the hold ({last_hold})"
 assert p["rejected_other_controller"] >= 0.98 * 200, "other controllers' commands not refused"
 assert hits == 0, f"{hits} plant states at a forged command's position: it was applied"
 assert third["ticks"] > 1500, "the third controller did not take over"
-assert p["controller_id"] == third["controller_id"], "the plant ends under another controller"
+assert p["controller_id"] == third_id, "the plant ends under another controller"
+timing.check(give_up_ms < 1000, f"the second controller took {give_up_ms} ms to give up (>= 1 s)")
+# Timing: control granted exactly twice and released once, i.e. no trip of a live controller.
+timing.check(len(grants) == 2, f"expected control granted twice (first, third), got {grants}")
+timing.check(releases == [first_id], f"control released {releases}, expected once, from the first")
+timing.finish()
 PY

@@ -48,3 +48,22 @@ def applied_forgeries(rows, sent_csv, tol=1e-9):
                 hits += 1
                 break
     return hits, len(forged)
+
+
+def plant_statuses(path):
+    """The plant's statuses (about 1 Hz, cumulative counters) from a plant_status.csv, as ints."""
+    return [{k: int(v) for k, v in r.items()} for r in csv.DictReader(open(path))]
+
+
+def bracket(statuses, t0, t1):
+    """(a, b): the last status at or before t0 and the first at or after t1, t0 and t1 being
+    `date +%s.%N` stamps (realtime) of the test's script; a status's utime_wall is the plant's
+    CLOCK_MONOTONIC, so the stamps are mapped with the two clocks' offset read now. By time,
+    not by position: under a flood the logger may lose statuses, and a window counted in rows
+    would slide. a is None if no status came before t0, b if none came after t1."""
+    import time
+    offset_us = (time.time() - time.monotonic()) * 1e6
+    m0, m1 = t0 * 1e6 - offset_us, t1 * 1e6 - offset_us
+    before = [i for i, s in enumerate(statuses) if s["utime_wall"] <= m0]
+    after = [i for i, s in enumerate(statuses) if s["utime_wall"] >= m1]
+    return (before[-1] if before else None), (after[0] if after else None)
