@@ -31,7 +31,6 @@ w = sys.argv[1]
 p = json.load(open(f"{w}/plant.json")); c = json.load(open(f"{w}/controller.json"))
 sys.path.insert(0, sys.argv[2])
 from states import plant_states, steps_per_tick, applied_forgeries
-sys.path.insert(0, sys.argv[2] + "/../processes")
 from stalls import stalls_on, describe
 from timing import TimingChecks
 timing = TimingChecks(f"{w}/stalls.hist")

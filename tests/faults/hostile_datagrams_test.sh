@@ -5,6 +5,12 @@
 # names and a line-rate junk flood. The plant, the controller, the logger and a live renderer all
 # keep running and end normally; their resident and locked memory stay bounded; the loop keeps
 # its deadlines as in fault_command_flood and the watchdog trips no more than the machine stalls.
+# Functional (plain asserts, first): the attacks start once the controller has control; every
+# process is alive after each attack and ends normally; the attacks fall inside the plant's run;
+# resident and locked memory grow within their bounds. Timing (timing.py, judged against the
+# stall probe run throughout): the attack window's missed share at most twice the quiet
+# window's + 1%, and no watchdog trip beyond the machine's own stalls of the controller's CPU;
+# neither under ASan (see below).
 source "$(dirname "$0")/lib.sh"
 ATTACK=$BUILD/tools/augtask-attack
 scenario=$SRC/scenarios/puma7_kinematic.yaml
@@ -41,6 +47,7 @@ start_plant "$scenario" "$url" 32; procs+=("plant $plant")
 plant_t0=$(date +%s.%N)
 start_controller "$scenario" "$url"; procs+=("controller $controller")
 sleep 1.5  # seconds 0..4 of the run: the quiet window, its last 2.5 s sampled as "before"
+wait_for_plant_control granted
 label=before
 for i in $(seq 10); do memory; sleep 0.25; done
 alive
@@ -80,9 +87,10 @@ attack_share, attack_miss = window(a, b)  # the attacks (about 19 s)
 print(f"hostile datagrams: attacks between statuses {a}..{b} of {len(st)} "
       f"({attack_t0 - plant_t0:.1f}..{attack_t1 - plant_t0:.1f} s after the plant's start); on time without attack {100*quiet_share:.2f}% ({quiet_miss} misses), "
       f"under attack {100*attack_share:.2f}% ({attack_miss} misses); watchdog trips {p['watchdog_trips']}")
-sys.path.insert(0, sys.argv[2] + "/../processes")
-from stalls import machine_stalls, stalls_on, describe
-stalls = machine_stalls(f"{w}/stalls.hist")
+from stalls import stalls_on, describe
+from timing import TimingChecks
+timing = TimingChecks(f"{w}/stalls.hist")
+stalls = timing.stalls
 print(describe(stalls))
 mem = {}
 for line in open(f"{w}/memory.txt"):
@@ -113,7 +121,12 @@ for name, by in sorted(mem.items()):
 # survival and memory, which is what it is for.
 if sanitized:
     print("ASan build: deadline and watchdog bounds not checked (see the comment above)")
-    sys.exit(0)
-assert p["watchdog_trips"] <= stalls_on(stalls, 1), "the attacks stalled the loop into the watchdog"
-assert (1 - attack_share) <= 2 * (1 - quiet_share) + 0.01, "the attacks cost deadlines"
+else:
+    timing.check(p["watchdog_trips"] <= stalls_on(stalls, 1),
+                 f"the attacks stalled the loop into the watchdog: {p['watchdog_trips']} trips, "
+                 f"{stalls_on(stalls, 1)} machine stalls on cpu1")
+    timing.check((1 - attack_share) <= 2 * (1 - quiet_share) + 0.01,
+                 f"the attacks cost deadlines: {100 * (1 - attack_share):.2f}% missed under attack "
+                 f"({attack_miss}) > 2 x {100 * (1 - quiet_share):.2f}% without ({quiet_miss}) + 1%")
+timing.finish()
 PY

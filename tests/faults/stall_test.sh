@@ -28,7 +28,6 @@ import csv, json, sys
 w = sys.argv[1]
 sys.path.insert(0, sys.argv[2])
 from states import plant_states
-sys.path.insert(0, sys.argv[2] + "/../processes")
 from stalls import stalls_on, describe
 from timing import TimingChecks
 timing = TimingChecks(f"{w}/stalls.hist")
