@@ -5,6 +5,12 @@
 # names and a line-rate junk flood. The plant, the controller, the logger and a live renderer all
 # keep running and end normally; their resident and locked memory stay bounded; the loop keeps
 # its deadlines as in fault_command_flood and the watchdog trips no more than the machine stalls.
+# Functional (plain asserts, first): the attacks start once the controller has control; every
+# process is alive after each attack and ends normally; the attacks fall inside the plant's run;
+# resident and locked memory grow within their bounds. Timing (timing.py, judged against the
+# stall probe run throughout): the attack window's missed share at most twice the quiet
+# window's + 1%, and no watchdog trip beyond the machine's own stalls of the controller's CPU;
+# neither under ASan (see below).
 source "$(dirname "$0")/lib.sh"
 ATTACK=$BUILD/tools/augtask-attack
 scenario=$SRC/scenarios/puma7_kinematic.yaml
@@ -41,6 +47,7 @@ start_plant "$scenario" "$url" 32; procs+=("plant $plant")
 plant_t0=$(date +%s.%N)
 start_controller "$scenario" "$url"; procs+=("controller $controller")
 sleep 1.5  # seconds 0..4 of the run: the quiet window, its last 2.5 s sampled as "before"
+wait_for_plant_control granted
 label=before
 for i in $(seq 10); do memory; sleep 0.25; done
 alive
@@ -57,28 +64,33 @@ finish_run "$scenario"
 cat "$work/attack.log"
 sanitized=$(sanitized_build)
 $PY - "$work" "$(dirname "$0")" "$plant_t0" "$attack_t0" "$attack_t1" "$sanitized" <<'PY'
-import csv, json, math, sys
+import csv, json, sys
 w = sys.argv[1]
 plant_t0, attack_t0, attack_t1 = (float(x) for x in sys.argv[3:6])
 sanitized = sys.argv[6] == "1"
 p = json.load(open(f"{w}/plant.json"))
-st = [{k: int(v) for k, v in r.items()} for r in csv.DictReader(open(f"{w}/plant_status.csv"))]
+sys.path.insert(0, sys.argv[2])
+from states import plant_statuses, bracket
+st = plant_statuses(f"{w}/plant_status.csv")
 def window(a, b):  # statuses a..b (1 Hz, cumulative): on-time share and misses in between
     on = st[b]["ticks_on_time"] - st[a]["ticks_on_time"]; miss = st[b]["deadline_misses"] - st[a]["deadline_misses"]
     return on / max(on + miss, 1), miss
-# Status row i is the plant's second i; its clock starts a little after the process (set-up,
-# the first answer), so wall time since the start runs ahead of it: the window starts a second
-# early and ends on the second the attacks ended in.
-a = int(attack_t0 - plant_t0) - 1
-b = min(len(st) - 1, math.ceil(attack_t1 - plant_t0))
-assert a >= 2 and b == math.ceil(attack_t1 - plant_t0), f"statuses {len(st)}, attacks {a}..{b} s"
+# The window: from the last status before the attacks to the first after them, found by the
+# statuses' own times (the logger may lose some under the junk flood). The attacks must fall
+# inside the plant's run, after at least two statuses of quiet.
+a, b = bracket(st, attack_t0, attack_t1)
+assert a is not None and a >= 2 and b is not None, \
+    f"statuses {len(st)}, attacks {attack_t0 - plant_t0:.1f}..{attack_t1 - plant_t0:.1f} s " \
+    f"after the plant's start: bracketed by statuses {a}..{b}"
 quiet_share, quiet_miss = window(1, a)  # from second 1 to the attacks
 attack_share, attack_miss = window(a, b)  # the attacks (about 19 s)
-print(f"hostile datagrams: attacks in seconds {a}..{b} of the run; on time without attack {100*quiet_share:.2f}% ({quiet_miss} misses), "
+print(f"hostile datagrams: attacks between statuses {a}..{b} of {len(st)} "
+      f"({attack_t0 - plant_t0:.1f}..{attack_t1 - plant_t0:.1f} s after the plant's start); on time without attack {100*quiet_share:.2f}% ({quiet_miss} misses), "
       f"under attack {100*attack_share:.2f}% ({attack_miss} misses); watchdog trips {p['watchdog_trips']}")
-sys.path.insert(0, sys.argv[2] + "/../processes")
-from stalls import machine_stalls, stalls_on, describe
-stalls = machine_stalls(f"{w}/stalls.hist")
+from stalls import stalls_on, describe
+from timing import TimingChecks
+timing = TimingChecks(f"{w}/stalls.hist")
+stalls = timing.stalls
 print(describe(stalls))
 mem = {}
 for line in open(f"{w}/memory.txt"):
@@ -109,7 +121,12 @@ for name, by in sorted(mem.items()):
 # survival and memory, which is what it is for.
 if sanitized:
     print("ASan build: deadline and watchdog bounds not checked (see the comment above)")
-    sys.exit(0)
-assert p["watchdog_trips"] <= stalls_on(stalls, 1), "the attacks stalled the loop into the watchdog"
-assert (1 - attack_share) <= 2 * (1 - quiet_share) + 0.01, "the attacks cost deadlines"
+else:
+    timing.check(p["watchdog_trips"] <= stalls_on(stalls, 1),
+                 f"the attacks stalled the loop into the watchdog: {p['watchdog_trips']} trips, "
+                 f"{stalls_on(stalls, 1)} machine stalls on cpu1")
+    timing.check((1 - attack_share) <= 2 * (1 - quiet_share) + 0.01,
+                 f"the attacks cost deadlines: {100 * (1 - attack_share):.2f}% missed under attack "
+                 f"({attack_miss}) > 2 x {100 * (1 - quiet_share):.2f}% without ({quiet_miss}) + 1%")
+timing.finish()
 PY
