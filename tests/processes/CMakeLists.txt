@@ -52,3 +52,5 @@ if(NOT AUGTASK_SANITIZE)  # ASan replaces malloc itself
                        rt_loops_allocate_nothing_computed_torque
                        PROPERTIES RUN_SERIAL TRUE)
 endif()
+# scripts/run never hangs: a plant that fails to load, and Ctrl-C, end it within 2 s.
+augtask_process_test(run_fails_fast run_fails_fast_test.sh 8116)
