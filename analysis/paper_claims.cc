@@ -158,7 +158,7 @@ void CheckPlanarLine(const Scenario& s, const std::vector<RunRecord>& r,
                        Fmt("max |q2|, t in [%.3f s, end]", r[k0].t), At("%.3g rad", q2, t_q2),
                        "<= 0.035 rad", q2 <= 0.035));
   const Tracking w = CalcTracking(s, r);
-  std::string dls_bound = "no DLS run given (--dls-csv)";
+  std::string dls_bound = "; no DLS run given (--dls-csv)";
   bool beats = false;
   if (dls != nullptr) {
     const Tracking d = CalcTracking(s, *dls);

@@ -9,3 +9,5 @@ add_library(augtask_config ${AUGTASK_CONFIG_SOURCES})
 # process_flags.h (header only) uses transport/rt_setup.h.
 target_link_libraries(augtask_config PUBLIC augtask_core augtask_transport yaml-cpp
                       PRIVATE nlohmann_json::nlohmann_json)
+# Position-independent: the Python module (python/) links it into a shared object.
+set_target_properties(augtask_config PROPERTIES POSITION_INDEPENDENT_CODE ON)

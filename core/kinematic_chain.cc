@@ -84,6 +84,12 @@ KinematicChain KinematicChain::FromUrdfString(const std::string& urdf_xml,
                             "' has an unsupported type (only revolute, continuous, prismatic "
                             "and fixed joints can be in the chain)");
     }
+    if (joint.mimic) {
+      Fail(source_name, "joint '" + joint.name +
+                            "' is a mimic joint on the base-to-tip chain: the controller "
+                            "commands every chain joint itself, so a joint that follows another "
+                            "is not supported");
+    }
     if (chain.n_ == kMaxJoints) {
       Fail(source_name, "the chain from '" + base_link + "' to '" + tip_link + "' has more than " +
                             std::to_string(kMaxJoints) + " movable joints");

@@ -11,6 +11,9 @@
 #include <vector>
 
 #include "augtask/augtask.h"
+#ifdef AUGTASK_PYTHON_SCENARIO
+#include "config/scenario.h"
+#endif
 
 namespace py = pybind11;
 
@@ -133,6 +136,65 @@ TrajectorySpec MakeSpec(const py::dict& r) {
   return s;
 }
 
+#ifdef AUGTASK_PYTHON_SCENARIO
+/// A scenario file's solver and references, built as the controller builds them: everything a
+/// scenario's task accepts (rows on other links, every reference type), its parameters and its
+/// start; the caller's loop supplies q and the time.
+class PyScenarioSolver {
+ public:
+  explicit PyScenarioSolver(const std::string& path)
+      : scenario_(LoadScenario(path)),
+        solver_(MakeSolver(scenario_.solver_setup())),
+        reference_(scenario_.TrajectorySpecs()),
+        result_(solver_.MakeResult()) {
+    sample_.value.resize(solver_.num_rows());
+    sample_.rate.resize(solver_.num_rows());
+  }
+
+  Eigen::VectorXd initial_q() const {
+    return Eigen::Map<const Eigen::VectorXd>(scenario_.initial_q.data(),
+                                             static_cast<Eigen::Index>(scenario_.initial_q.size()));
+  }
+
+  // Exact start at q; the references start from the task values there (as the controller does).
+  Eigen::VectorXd Reset(const Eigen::VectorXd& q) {
+    CheckSize("q", q.size(), solver_.num_joints());
+    VectorX x0;
+    solver_.Reset(VectorQ(q), true, &x0);
+    reference_.SetInitialValues(x0);
+    return x0;
+  }
+
+  py::dict Tick(const Eigen::VectorXd& q, double t) {
+    CheckSize("q", q.size(), solver_.num_joints());
+    reference_.Sample(t, &sample_);
+    solver_.Tick(VectorQ(q), sample_, &result_);
+    py::dict d;
+    d["dq"] = Eigen::VectorXd(result_.dq);
+    d["x_desired"] = Eigen::VectorXd(result_.x_desired);
+    d["x_actual"] = Eigen::VectorXd(result_.x_actual);
+    d["error"] = Eigen::VectorXd(result_.error);
+    d["sigma_hat"] = result_.sigma_hat;
+    d["lambda_"] = result_.lambda;
+    d["w"] = result_.w;
+    d["status"] = static_cast<int>(result_.status);
+    return d;
+  }
+
+  const Scenario& scenario() const { return scenario_; }
+  int num_joints() const { return solver_.num_joints(); }
+  int num_rows() const { return solver_.num_rows(); }
+  Eigen::MatrixXd jacobian() const { return solver_.jacobian(); }
+
+ private:
+  Scenario scenario_;
+  AugmentedTaskSolver solver_;
+  Reference reference_;
+  TickResult result_;
+  ReferenceSample sample_;
+};
+#endif
+
 }  // namespace
 }  // namespace augtask
 
@@ -206,6 +268,26 @@ PYBIND11_MODULE(augtask, m) {
       .def_property_readonly("jacobian", &PySolver::jacobian)
       .def_property_readonly("num_joints", &PySolver::num_joints)
       .def_property_readonly("num_rows", &PySolver::num_rows);
+
+#ifdef AUGTASK_PYTHON_SCENARIO
+  py::class_<PyScenarioSolver>(m, "ScenarioSolver")
+      .def(py::init<const std::string&>(), py::arg("scenario_path"),
+           "The solver and references of a scenario file (docs/scenario.md), as the controller "
+           "builds them; raises RuntimeError naming the file, key and value on a bad scenario.")
+      .def_property_readonly("initial_q", &PyScenarioSolver::initial_q)
+      .def_property_readonly("period", [](const PyScenarioSolver& s) { return s.scenario().solver.period; },
+                             "The tick period (s).")
+      .def_property_readonly("duration", [](const PyScenarioSolver& s) { return s.scenario().duration; })
+      .def_property_readonly("name", [](const PyScenarioSolver& s) { return s.scenario().name; })
+      .def_property_readonly("num_joints", &PyScenarioSolver::num_joints)
+      .def_property_readonly("num_rows", &PyScenarioSolver::num_rows)
+      .def_property_readonly("jacobian", &PyScenarioSolver::jacobian)
+      .def("reset", &PyScenarioSolver::Reset, py::arg("q"),
+           "Exact start at q; the references start there. Returns the task values x0.")
+      .def("tick", &PyScenarioSolver::Tick, py::arg("q"), py::arg("t"),
+           "One tick at scenario time t (s): dict with dq, x_desired, x_actual, error, "
+           "sigma_hat, lambda_, w, status.");
+#endif
 
   struct PySigma {
     int rows, cols;

@@ -42,6 +42,61 @@ NOTES = {
 }
 
 
+def md_cells(line):
+    """The cells of one Markdown table row: split at the pipes that are not escaped (\\|), each
+    cell stripped and unescaped."""
+    row = line.strip()
+    row = row[1:] if row.startswith("|") else row
+    row = row[:-1] if row.endswith("|") and not row.endswith("\\|") else row
+    return [c.strip().replace("\\|", "|") for c in re.split(r"(?<!\\)\|", row)]
+
+
+def md_rows(text):
+    """The rows of the Markdown tables in text (separator rows left out), as lists of cells."""
+    return [md_cells(line) for line in text.splitlines()
+            if line.strip().startswith("|") and not set(line.strip()) <= set("|-: ")]
+
+
+def result_class(cell):
+    """ class='FAIL' on a result cell that failed (drawn red), nothing on any other cell."""
+    return " class='FAIL'" if cell.split(" ")[0] == "FAIL" else ""
+
+
+def md_to_html(text):
+    """A report's Markdown (tables and paragraphs, as augtask-report and scripts/run write it) as
+    HTML: a table for each run of table rows, a paragraph for each other block of lines."""
+    out, table, para = [], [], []
+    def flush():
+        if table:
+            rows = []
+            for k, cells in enumerate(table):
+                tag = "th" if k == 0 else "td"
+                rows.append("<tr>" + "".join(f"<{tag}{result_class(c)}>{html.escape(c)}</{tag}>"
+                                             for c in cells) + "</tr>")
+            out.append("<table>" + "".join(rows) + "</table>")
+            table.clear()
+        if para:
+            text = html.escape(" ".join(para))
+            text = re.sub(r"\*\*(.+?)\*\*", r"<b>\1</b>", text)
+            out.append("<p>" + re.sub(r"`(.+?)`", r"<code>\1</code>", text) + "</p>")
+            para.clear()
+    for line in text.splitlines():
+        stripped = line.strip()
+        if stripped.startswith("|"):
+            if para:
+                flush()
+            if not set(stripped) <= set("|-: "):
+                table.append(md_cells(stripped))
+        elif stripped:
+            if table:
+                flush()
+            para.append(stripped.lstrip("#").strip())
+        else:
+            flush()
+    flush()
+    return "\n".join(out)
+
+
 def scenario_keys(path):
     """claims, description and epsilon of a scenario, from the one loader (augtask-scenario)."""
     data = plotlib.scenario_json(path)
@@ -160,39 +215,54 @@ def main():
         f.write("\n".join(md) + "\n")
 
     h = ["<!doctype html><meta charset='utf-8'><title>augtask demo</title>",
-         "<style>body{font-family:sans-serif;max-width:1000px;margin:auto}table{border-collapse:collapse}"
-         "td,th{border:1px solid #aaa;padding:3px 6px}img{max-width:640px;display:block;margin:6px 0}"
-         ".FAIL{color:#b00;font-weight:bold}</style>",
-         f"<h1>augtask demo ({html.escape(a.mode)})</h1><p>Commit {html.escape(a.commit)}.</p>"]
+         "<meta name='viewport' content='width=device-width'>",
+         "<style>body{font-family:sans-serif;max-width:1000px;margin:auto;padding:0 8px}"
+         "table{border-collapse:collapse;max-width:100%}"
+         "td,th{border:1px solid #aaa;padding:3px 6px;overflow-wrap:break-word}"
+         "td:last-child{white-space:nowrap}"
+         "img,video{max-width:100%;display:block;margin:6px 0}"
+         ".FAIL,.no{color:#b00;font-weight:bold}.yes{color:#060;font-weight:bold}</style>",
+         f"<h1>augtask demo ({html.escape(a.mode)})</h1>"
+         f"<p>The paper's case studies run through augtask-plant and augtask-controller over LCM "
+         f"(commit {html.escape(a.commit)}); every claim is computed from the run's own CSV.</p>"]
+    # The summary first: each case reproduced or not, its headline figure and its video.
+    h.append("<h2 id='summary'>Summary</h2><table><tr><th>case</th><th>reproduced</th>"
+             "<th>headline</th><th>video</th></tr>")
     for name, keys, report, figs, picks in body:
-        h.append(f"<h2>{html.escape(name)}</h2><p>{html.escape(keys['description'])}</p><table>")
-        for line in report.splitlines():
-            cells = [c.strip() for c in line.strip().strip("|").split("|")]
-            if set(line) <= set("|- "):
-                continue
-            tag = "th" if cells and cells[0] == "claim" else "td"
-            h.append("<tr>" + "".join(f"<{tag} class='{html.escape(c)}'>{html.escape(c)}</{tag}>" for c in cells) + "</tr>")
-        h.append("</table>")
+        claims = [r for r in md_rows(report) if r and r[0] != "claim" and len(r) >= 5]
+        checked = [r for r in claims if r[4] != "finding"]
+        failed = [r for r in checked if r[4] != "pass"]
+        verdict = ("<span class='no'>no</span>" if failed else "<span class='yes'>yes</span>") + \
+            f" ({len(checked) - len(failed)} of {len(checked)} claims pass)"
+        headline = html.escape(f"{checked[0][0]}: {checked[0][2]}") if checked else ""
+        video = f"<a href='{name}/video.mp4'>video.mp4</a>" \
+            if os.path.exists(os.path.join(a.out, name, "video.mp4")) else "-"
+        h.append(f"<tr><td><a href='#{html.escape(name)}'>{html.escape(name)}</a></td><td>{verdict}</td>"
+                 f"<td>{headline}</td><td>{video}</td></tr>")
+    h.append("</table>")
+    for name, keys, report, figs, picks in body:
+        if os.path.exists(os.path.join(a.out, name, "video.mp4")) and picks:
+            h.append(f"<p>{html.escape(name)}:</p><video controls src='{name}/video.mp4' "
+                     f"poster='{name}/{picks[0][1]}' width='640'></video>")
+            break
+    for name, keys, report, figs, picks in body:
+        h.append(f"<h2 id='{html.escape(name)}'>{html.escape(name)}</h2>"
+                 f"<p>{html.escape(keys['description'])}</p>")
+        h.append(md_to_html(report))
         if keys["claims"] in NOTES:
             h.append(f"<p>{html.escape(NOTES[keys['claims']])}</p>")
         comparison = os.path.join(a.out, name, "comparison.md")
         if os.path.exists(comparison):
             h.append(f"<h3>{html.escape(name)}: solver variants</h3>"
-                     f"<p><a href='{name}/comparison.md'>comparison table</a></p><table>")
-            for k, line in enumerate(open(comparison).read().strip().splitlines()):
-                if set(line) <= set("|- "):
-                    continue
-                tag = "th" if k == 0 else "td"
-                cells = [c.strip() for c in line.strip().strip("|").split("|")]
-                h.append("<tr>" + "".join(f"<{tag}>{html.escape(c)}</{tag}>" for c in cells) + "</tr>")
-            h.append("</table>")
+                     f"<p><a href='{name}/comparison.md'>comparison table</a></p>")
+            h.append(md_to_html(open(comparison).read()))
             for f, cap in COMPARISON_FIGURES:
                 if os.path.exists(os.path.join(a.out, name, "figures", f)):
                     h.append(f"<p>{html.escape(cap)}</p><img src='{name}/figures/{f}'>")
         physics = os.path.join(a.out, name, "computed_torque", "report.md")
         if os.path.exists(physics):
-            h.append("<p>With the physics servo (computed torque, lockstep; see docs/plant.md):</p>"
-                     f"<pre>{html.escape(open(physics).read())}</pre>")
+            h.append("<p>With the physics servo (computed torque, lockstep; see docs/plant.md):</p>")
+            h.append(md_to_html(open(physics).read()))
         for f, cap in figs:
             if os.path.exists(os.path.join(a.out, name, "figures", f)):
                 h.append(f"<p>{html.escape(cap)}</p><img src='{name}/figures/{f}'>")

@@ -154,6 +154,7 @@ MujocoUrdf PrepareUrdfForMujoco(const std::string& urdf_path,
 
   // What MuJoCo cannot simulate here.
   std::map<std::string, std::vector<std::vector<double>>> child_origins;  // link -> joint origins
+  std::vector<XMLElement*> mimic_joints;
   for (XMLElement* j = robot->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint")) {
     const std::string name = j->Attribute("name") ? j->Attribute("name") : "?";
     const std::string type = j->Attribute("type") ? j->Attribute("type") : "";
@@ -162,9 +163,7 @@ MujocoUrdf PrepareUrdfForMujoco(const std::string& urdf_path,
            ": only fixed, revolute, continuous and prismatic "
            "joints are supported (a floating base is not)");
     }
-    if (j->FirstChildElement("mimic") != nullptr) {
-      fail("joint '" + name + "' is a mimic joint: mimic joints are not supported");
-    }
+    if (j->FirstChildElement("mimic") != nullptr) mimic_joints.push_back(j);
     const XMLElement* parent = j->FirstChildElement("parent");
     if (parent != nullptr && parent->Attribute("link")) {
       child_origins[parent->Attribute("link")].push_back(ParseXyz(j->FirstChildElement("origin")));
@@ -182,6 +181,24 @@ MujocoUrdf PrepareUrdfForMujoco(const std::string& urdf_path,
       j->SetAttribute("type", "fixed");
       out.frozen_joints.push_back(name);
     }
+  }
+  // Mimic joints (a gripper's second finger): off the chain they are held fixed like the rest of
+  // their branch, the <mimic> tag dropped with the motion; on the chain (or with no chain given)
+  // the controller could not command them.
+  for (XMLElement* j : mimic_joints) {
+    const std::string name = j->Attribute("name") ? j->Attribute("name") : "?";
+    const bool frozen = std::find(out.frozen_joints.begin(), out.frozen_joints.end(), name) !=
+                        out.frozen_joints.end();
+    const bool fixed = j->Attribute("type") && std::string(j->Attribute("type")) == "fixed";
+    if (chain_joints.empty() && !fixed) {
+      fail("joint '" + name + "' is a mimic joint: mimic joints are supported only off the " +
+           "base-to-tip chain (where they are held fixed)");
+    }
+    if (!frozen && !fixed) {
+      fail("joint '" + name + "' is a mimic joint on the base-to-tip chain: the controller " +
+           "commands every chain joint itself, so a joint that follows another is not supported");
+    }
+    j->DeleteChild(j->FirstChildElement("mimic"));
   }
 
   // The <mujoco> extension: keep the URDF's compiler settings, add what the chain needs.

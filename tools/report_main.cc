@@ -9,6 +9,20 @@
 #include "analysis/run_analysis.h"
 #include "analysis/scenario_bounds.h"
 
+namespace {
+
+// A Markdown table cell: a pipe inside it ("max |q2|") escaped, so the row keeps its columns.
+std::string Cell(const std::string& text) {
+  std::string out;
+  for (char ch : text) {
+    if (ch == '|') out += '\\';
+    out += ch;
+  }
+  return out;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   CLI::App app{
       "augtask-report: reads a run CSV (augtask-offline or augtask-log2csv) and checks every "
@@ -39,15 +53,15 @@ int main(int argc, char** argv) {
     std::printf("| claim | over | measured | bound | result |\n| --- | --- | --- | --- | --- |\n");
     bool ok = true;
     for (const auto& c : claims) {
-      std::printf("| %s | %s | %s | %s | %s |\n", c.claim.c_str(), c.over.c_str(),
-                  c.measured.c_str(), c.bound.c_str(),
+      std::printf("| %s | %s | %s | %s | %s |\n", Cell(c.claim).c_str(), Cell(c.over).c_str(),
+                  Cell(c.measured).c_str(), Cell(c.bound).c_str(),
                   !c.checked ? "finding" : (c.pass ? "pass" : "FAIL"));
       ok = ok && (c.pass || !c.checked);
     }
     bool within_bounds = true;
     for (const auto& c : augtask::CheckScenarioBounds(s, records)) {
-      std::printf("| %s | %s | %s | %s | %s |\n", c.claim.c_str(), c.over.c_str(),
-                  c.measured.c_str(), c.bound.c_str(), c.pass ? "pass" : "FAIL (bound)");
+      std::printf("| %s | %s | %s | %s | %s |\n", Cell(c.claim).c_str(), Cell(c.over).c_str(),
+                  Cell(c.measured).c_str(), Cell(c.bound).c_str(), c.pass ? "pass" : "FAIL (bound)");
       within_bounds = within_bounds && c.pass;
     }
     return (ok ? 0 : 1) | (within_bounds ? 0 : 4);

@@ -10,3 +10,5 @@ target_link_libraries(augtask_transport PUBLIC augtask_lcmtypes lcm Threads::Thr
 # One-line JSON for the processes' summaries (nlohmann-json; off the real-time path).
 add_library(augtask_json_line json_line.cc)
 target_link_libraries(augtask_json_line PUBLIC nlohmann_json::nlohmann_json)
+# Position-independent: the Python module links it (through augtask_config) into a shared object.
+set_target_properties(augtask_transport PROPERTIES POSITION_INDEPENDENT_CODE ON)

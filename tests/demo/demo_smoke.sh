@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # demo_smoke: scripts/demo --only planar2_line in lockstep finishes, every file the index links
-# to exists (figures non-empty and of plausible size, video probed by ffprobe), and every row of
-# the report table passes.
+# to exists (figures non-empty and of plausible size, video probed by ffprobe), every row of
+# the report table passes, and index.html reads as a result in headless Chromium at 1280 px
+# (page_check.py: the summary first, no raw Markdown, nothing wider than the page).
 source "$(dirname "$0")/../processes/lib.sh"
 export AUGTASK_DEMO_OUT=$work/demo AUGTASK_DEMO_PORT=$1
 "$SRC/scripts/demo" --only planar2_line --skip-build > "$work/demo.log" 2>&1 || { tail -20 "$work/demo.log"; fail "scripts/demo failed"; }
@@ -30,4 +31,6 @@ done
 grep -q "](planar2_line/singular_moment.png)" "$index" || fail "the index shows no singular-moment still"
 grep -q "^render .*[0-9]" "$work/demo.log" || fail "no render stage time in the demo's output"
 grep -q "^after the build: .* s wall, of which render" "$work/demo.log" || fail "no stage summary"
+$PY "$SRC/tests/demo/page_check.py" "$work/demo/index.html" planar2_line ||
+  fail "index.html does not read as a result in a browser (above)"
 echo "demo_smoke: $rows claims pass; $n linked files present"

@@ -25,3 +25,12 @@ add_test(NAME python_lcm_types_decode_the_wire
                  ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
 set_tests_properties(python_lcm_types_decode_the_wire PROPERTIES LABELS library TIMEOUT 60
                      ENVIRONMENT "${python_env}")
+# `pip install .` into fresh virtual environments with NumPy 2 and NumPy 1, offline (the wheels
+# scripts/setup keeps in .deps/wheels), then examples/python/loop.py in each. A Release build of
+# the module and what it links: not repeated in the sanitizer build.
+if(NOT AUGTASK_SANITIZE)
+  add_test(NAME python_pip_install_numpy1_and_numpy2
+           COMMAND bash ${CMAKE_SOURCE_DIR}/tests/python/pip_install_test.sh)
+  set_tests_properties(python_pip_install_numpy1_and_numpy2 PROPERTIES LABELS library
+    TIMEOUT 1500 ENVIRONMENT "AUGTASK_SOURCE_DIR=${CMAKE_SOURCE_DIR};AUGTASK_LCM_PREFIX=${AUGTASK_LCM_PREFIX}")
+endif()

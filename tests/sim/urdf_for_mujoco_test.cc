@@ -137,11 +137,44 @@ TEST(UrdfForMujoco, PrismaticContinuousUnlimitedBranchingAndFixedTipAreHandled) 
   }
 }
 
+// A mimic joint off the chain (a gripper's second finger, as Franka's Panda ships it) is held
+// fixed with its branch; one on the chain is a clear error naming it.
+TEST(UrdfForMujoco, MimicJointOffTheChainIsFrozenOnTheChainIsAnError) {
+  const std::string urdf = kData + "mimic.urdf";
+  const KinematicChain chain = KinematicChain::FromUrdfFile(urdf, "world_base", "tip");
+  const MujocoUrdf prepared = PrepareUrdfForMujoco(urdf, {}, chain.joint_names());
+  EXPECT_EQ(prepared.frozen_joints, std::vector<std::string>{"finger_joint"});
+  MjModelPtr frozen = LoadMujocoModel(urdf, {}, chain.joint_names());
+  EXPECT_EQ(frozen->njnt, 3);
+  EXPECT_EQ(mj_name2id(frozen.get(), mjOBJ_JOINT, "finger_joint"), -1);
+  EXPECT_GE(mj_name2id(frozen.get(), mjOBJ_BODY, "finger"), 0);
+
+  // The same arm with its finger on the chain (the tip is the finger): the chain, and so every
+  // process and augtask-scenario, refuses it; the plant's loader too, given such a chain.
+  const std::string on_chain =
+      ": joint 'finger_joint' is a mimic joint on the base-to-tip chain: the controller commands "
+      "every chain joint itself, so a joint that follows another is not supported";
+  std::string error;
+  try {
+    KinematicChain::FromUrdfFile(urdf, "world_base", "finger");
+  } catch (const std::runtime_error& e) {
+    error = e.what();
+  }
+  EXPECT_EQ(error, urdf + on_chain);
+  error.clear();
+  try {
+    LoadMujocoModel(urdf, {}, {"slide", "spin", "elbow", "finger_joint"});
+  } catch (const std::runtime_error& e) {
+    error = e.what();
+  }
+  EXPECT_EQ(error, urdf + on_chain);
+}
+
 TEST(UrdfForMujoco, WhatCannotBeSimulatedIsAClearLoadError) {
   EXPECT_EQ(LoadError(kData + "mimic.urdf"),
             kData +
-                "mimic.urdf: joint 'finger_joint' is a mimic joint: mimic joints are not "
-                "supported");
+                "mimic.urdf: joint 'finger_joint' is a mimic joint: mimic joints are supported "
+                "only off the base-to-tip chain (where they are held fixed)");
   EXPECT_EQ(LoadError(kData + "floating.urdf"),
             kData +
                 "floating.urdf: joint 'slide' is floating: only fixed, revolute, continuous "
