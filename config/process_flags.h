@@ -45,21 +45,32 @@ struct ProcessFlags {
     app.add_flag("--forever", forever, "run until Ctrl-C");
     app.add_option("--summary-json", summary_json, "write the final summary to this JSON file");
     app.add_option("--histograms", histograms_csv, "write the timing histograms (CSV) here");
-    app.add_option("--rt-priority", rt_priority,
-                   "SCHED_FIFO priority 1..99, 0 for none (default 80)")
-        ->check(CLI::Range(0, 99));
-    app.add_option(
-           "--cpu", cpu,
-           "CPU to pin to 0..1023, -1 for none (default " + std::to_string(default_cpu) + ")")
-        ->check(CLI::Range(-1, 1023));
-    app.add_flag("--no-mlock", no_mlock, "do not lock memory");
-    app.add_flag("--pm-qos", pm_qos,
-                 "hold /dev/cpu_dma_latency at 0 (no deep idle states: faster wake-ups)");
+    AddRealtime(app, default_cpu);
     app.add_flag("--quiet", quiet, "print errors only");
     app.add_option("--auth-key", auth_key,
                    "shared key file (32 random bytes, chmod 600) authenticating states and "
                    "commands (default: the scenario's lcm.auth_key_file; none: no "
                    "authentication); plant and controller need the same key");
+  }
+
+  /// Registers only the real-time set-up flags (--rt-priority, --cpu, --no-mlock, --pm-qos):
+  /// Add() does; a process without a scenario (augtask-pingpong) calls this alone.
+  /// `cpu_default_text` replaces "default N" in --cpu's help when the default depends on
+  /// another flag.
+  void AddRealtime(CLI::App& app, int default_cpu, const std::string& cpu_default_text = "") {
+    cpu = default_cpu;
+    app.add_option("--rt-priority", rt_priority,
+                   "SCHED_FIFO priority 1..99, 0 for none (default 80)")
+        ->check(CLI::Range(0, 99));
+    app.add_option("--cpu", cpu,
+                   "CPU to pin to 0..1023, -1 for none (" +
+                       (cpu_default_text.empty() ? "default " + std::to_string(default_cpu)
+                                                 : cpu_default_text) +
+                       ")")
+        ->check(CLI::Range(-1, 1023));
+    app.add_flag("--no-mlock", no_mlock, "do not lock memory");
+    app.add_flag("--pm-qos", pm_qos,
+                 "hold /dev/cpu_dma_latency at 0 (no deep idle states: faster wake-ups)");
   }
 
   /// Loads the scenario and checks the flags against it; on error prints "NAME: error: ..."

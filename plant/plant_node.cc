@@ -41,7 +41,8 @@ PlantNode::PlantNode(const Scenario& s, const PlantOptions& o, PlantIo* io)
       period_ns_(static_cast<int64_t>(std::llround(s.solver.period * 1e9))),
       watchdog_ticks_(std::max<int64_t>(1, std::llround(o.watchdog / s.solver.period))),
       auth_(o.auth_key_file.empty() ? MessageAuth() : MessageAuth::FromKeyFile(o.auth_key_file)),
-      last_late_arrival_seq_(std::numeric_limits<int64_t>::min() / 2) {
+      last_late_arrival_seq_(std::numeric_limits<int64_t>::min() / 2),
+      book_(period_ns_, &c_) {
   model_ = LoadMujocoModel(s.urdf_path, {}, chain_.joint_names());  // other branches fixed
   data_ = MakeMujocoData(model_.get());
   const std::vector<int> qpos = JointQposAddresses(model_.get(), chain_.joint_names(), s.urdf_path);
@@ -101,7 +102,7 @@ void PlantNode::HandleCommand(const void* data, uint32_t size) noexcept {
   newest_ = incoming_;
   have_newest_ = true;
   if (newest_.seq_answered == seq_) {
-    rtt_.Add(now - state_publish_ns_);
+    book_.NoteAnswer(now - state_publish_ns_);
     answered_ = true;
   }
 }
@@ -118,18 +119,11 @@ void PlantNode::Grant(int64_t controller_id) noexcept {
 
 int64_t PlantNode::NoteWakeUp(int64_t deadline_ns, int64_t wake_ns,
                               int64_t previous_wake_ns) noexcept {
-  wakeup_.Add(wake_ns - deadline_ns);
-  stalled_ = stalled_now_;
-  stalled_now_ = wake_ns - deadline_ns > period_ns_ / 2;
-  period_.Add(wake_ns - previous_wake_ns);
-  if (wake_ns - deadline_ns < period_ns_) return 0;
-  // Stalled: skip the missed cycles, never burst to catch up.
-  const int64_t missed = (wake_ns - deadline_ns) / period_ns_;
-  c_.skipped += missed;
-  return missed;
+  return book_.NoteWakeUp(deadline_ns, wake_ns, previous_wake_ns);
 }
 
 void PlantNode::Step() noexcept {
+  const int64_t step_start_ns = io_->NowNs();
   const bool on_time = answered_;
   if (have_newest_) {
     const bool was_engaged = engaged_;
@@ -152,26 +146,10 @@ void PlantNode::Step() noexcept {
         log_.Printf("augtask-plant: command received, resuming at seq %" PRId64, seq_);
     }
   }
-  if (!engaged_ || holding_) {
-    ++c_.holding_ticks;
-    miss_run_ = 0;
-  } else if (on_time) {
-    ++c_.on_time;
-    miss_run_ = 0;
-  } else {
-    ++c_.misses;
-    // A miss at a tick where the plant itself woke > half a period late (or the tick
-    // before) coincides with a machine stall; the rest are the loop's own.
-    const bool in_stall = stalled_now_ || stalled_;
-    if (in_stall) ++c_.misses_in_stall;
-    // Consecutive misses are one episode (what cyclictest counts once per late wake-up:
-    // a controller kept off its CPU for 20 ms misses 20 ticks in one episode).
-    if (miss_run_++ == 0) {
-      ++c_.miss_episodes;
-      if (in_stall) ++c_.miss_episodes_in_stall;
-    }
-    if (miss_run_ > c_.longest_miss_run) c_.longest_miss_run = miss_run_;
-  }
+  // Counted by the book: holding, on time, or a miss (in a stall or the loop's own; episodes).
+  book_.NoteTick(!engaged_ || holding_ ? DeadlineBook::Tick::kHolding
+                 : on_time             ? DeadlineBook::Tick::kOnTime
+                                       : DeadlineBook::Tick::kMiss);
   // Watchdog (realtime; lockstep waits for every command instead): no valid command answering
   // any of the last watchdog_ticks_ states -> hold position (brakes). Counted in the plant's
   // own periods, i.e. simulated time: a stall of the plant process itself (the arm does not
@@ -206,6 +184,7 @@ void PlantNode::Step() noexcept {
   // The simulation steps with what was applied; then the next tick.
   servo_->Step();
   CheckSimulation();
+  step_.Add(io_->NowNs() - step_start_ns);
 }
 
 void PlantNode::PublishState() noexcept {
@@ -237,15 +216,17 @@ void PlantNode::FillStatus() noexcept {
   status_.mlock_ok = rt_.mlock.ok ? 1 : 0;
   status_.fifo_ok = rt_.fifo.ok ? 1 : 0;
   status_.affinity_ok = rt_.affinity.ok ? 1 : 0;
-  status_.period_p50_ns = static_cast<int32_t>(period_.PercentileNs(0.5));
-  status_.period_p99_ns = static_cast<int32_t>(period_.PercentileNs(0.99));
-  status_.period_max_ns = static_cast<int32_t>(std::min<int64_t>(period_.max_ns(), INT32_MAX));
-  status_.wakeup_p50_ns = static_cast<int32_t>(wakeup_.PercentileNs(0.5));
-  status_.wakeup_p99_ns = static_cast<int32_t>(wakeup_.PercentileNs(0.99));
-  status_.wakeup_max_ns = static_cast<int32_t>(std::min<int64_t>(wakeup_.max_ns(), INT32_MAX));
-  status_.rtt_p50_us = static_cast<int32_t>(rtt_.PercentileNs(0.5) / 1000);
-  status_.rtt_p99_us = static_cast<int32_t>(rtt_.PercentileNs(0.99) / 1000);
-  status_.rtt_max_us = static_cast<int32_t>(rtt_.max_ns() / 1000);
+  status_.period_p50_ns = static_cast<int32_t>(book_.period().PercentileNs(0.5));
+  status_.period_p99_ns = static_cast<int32_t>(book_.period().PercentileNs(0.99));
+  status_.period_max_ns =
+      static_cast<int32_t>(std::min<int64_t>(book_.period().max_ns(), INT32_MAX));
+  status_.wakeup_p50_ns = static_cast<int32_t>(book_.wakeup().PercentileNs(0.5));
+  status_.wakeup_p99_ns = static_cast<int32_t>(book_.wakeup().PercentileNs(0.99));
+  status_.wakeup_max_ns =
+      static_cast<int32_t>(std::min<int64_t>(book_.wakeup().max_ns(), INT32_MAX));
+  status_.rtt_p50_us = static_cast<int32_t>(book_.rtt().PercentileNs(0.5) / 1000);
+  status_.rtt_p99_us = static_cast<int32_t>(book_.rtt().PercentileNs(0.99) / 1000);
+  status_.rtt_max_us = static_cast<int32_t>(book_.rtt().max_ns() / 1000);
   status_.controller_id = granted_id_;
   status_.rejected_other_controller = c_.rejected_by[static_cast<int>(Reject::kOtherController)];
   status_.rejected_bad_tag = c_.rejected_by[static_cast<int>(Reject::kBadTag)];
@@ -258,8 +239,10 @@ void PlantNode::PublishStatus() noexcept {
 
 std::string PlantNode::SummaryJson(int exit_code) const {
   const auto rejected = [this](Reject r) { return c_.rejected_by[static_cast<int>(r)]; };
-  const int32_t period_max = static_cast<int32_t>(std::min<int64_t>(period_.max_ns(), INT32_MAX));
-  const int32_t wakeup_max = static_cast<int32_t>(std::min<int64_t>(wakeup_.max_ns(), INT32_MAX));
+  const int32_t period_max =
+      static_cast<int32_t>(std::min<int64_t>(book_.period().max_ns(), INT32_MAX));
+  const int32_t wakeup_max =
+      static_cast<int32_t>(std::min<int64_t>(book_.wakeup().max_ns(), INT32_MAX));
   nlohmann::ordered_json j;
   j["scenario"] = s_.name;
   j["timing"] = ToString(o_.timing);
@@ -297,16 +280,22 @@ std::string PlantNode::SummaryJson(int exit_code) const {
   j["longest_miss_run"] = c_.longest_miss_run;
   j["ticks_holding"] = c_.holding_ticks;
   j["rt_setup"] = rt_.Summary();
-  j["period_p50_ns"] = static_cast<int32_t>(period_.PercentileNs(0.5));
-  j["period_p99_ns"] = static_cast<int32_t>(period_.PercentileNs(0.99));
+  j["period_p50_ns"] = static_cast<int32_t>(book_.period().PercentileNs(0.5));
+  j["period_p99_ns"] = static_cast<int32_t>(book_.period().PercentileNs(0.99));
   j["period_max_ns"] = period_max;
-  j["wakeup_p50_ns"] = static_cast<int32_t>(wakeup_.PercentileNs(0.5));
-  j["wakeup_p99_ns"] = static_cast<int32_t>(wakeup_.PercentileNs(0.99));
+  j["wakeup_p50_ns"] = static_cast<int32_t>(book_.wakeup().PercentileNs(0.5));
+  j["wakeup_p99_ns"] = static_cast<int32_t>(book_.wakeup().PercentileNs(0.99));
   j["wakeup_max_ns"] = wakeup_max;
-  j["rtt_samples"] = rtt_.count();
-  j["rtt_p50_us"] = static_cast<int32_t>(rtt_.PercentileNs(0.5) / 1000);
-  j["rtt_p99_us"] = static_cast<int32_t>(rtt_.PercentileNs(0.99) / 1000);
-  j["rtt_max_us"] = static_cast<int32_t>(rtt_.max_ns() / 1000);
+  j["rtt_samples"] = book_.rtt().count();
+  j["rtt_p50_us"] = static_cast<int32_t>(book_.rtt().PercentileNs(0.5) / 1000);
+  j["rtt_p99_us"] = static_cast<int32_t>(book_.rtt().PercentileNs(0.99) / 1000);
+  j["rtt_max_us"] = static_cast<int32_t>(book_.rtt().max_ns() / 1000);
+  // Step(): applying the command and stepping MuJoCo (the work between the deadline and the
+  // next state's publish).
+  j["step_p50_ns"] = static_cast<int32_t>(step_.PercentileNs(0.5));
+  j["step_p99_ns"] = static_cast<int32_t>(step_.PercentileNs(0.99));
+  j["step_p999_ns"] = static_cast<int32_t>(step_.PercentileNs(0.999));
+  j["step_max_ns"] = static_cast<int32_t>(std::min<int64_t>(step_.max_ns(), INT32_MAX));
   j["loop_log_dropped"] = log_.dropped();
   // The servo's counters: command limits by reason, torque saturation, MuJoCo warnings.
   j["servo_bandwidth_hz"] = JsonNumber(s_.servo_bandwidth, 6);
@@ -334,8 +323,10 @@ void PlantNode::WriteSummary(int exit_code) {
     if (!out) std::fprintf(stderr, "augtask-plant: cannot write %s\n", o_.summary_json.c_str());
   }
   if (!o_.histograms_csv.empty() &&
-      !WriteHistogramsCsv(o_.histograms_csv,
-                          {{"period", &period_}, {"wakeup", &wakeup_}, {"rtt", &rtt_}})) {
+      !WriteHistogramsCsv(o_.histograms_csv, {{"period", &book_.period()},
+                                              {"wakeup", &book_.wakeup()},
+                                              {"rtt", &book_.rtt()},
+                                              {"step", &step_}})) {
     std::fprintf(stderr, "augtask-plant: cannot write %s\n", o_.histograms_csv.c_str());
   }
 }

@@ -7,6 +7,7 @@
 #include "config/scenario.h"
 #include "core/kinematic_chain.h"
 #include "sim/mujoco_model.h"
+#include "transport/deadline_book.h"
 #include "transport/loop_log.h"
 #include "transport/message_auth.h"
 #include "transport/messages.h"
@@ -27,7 +28,7 @@ struct PlantOptions {
   double watchdog = 0.05;
   double lockstep_timeout = 2.0;  ///< s to wait for each command in lockstep (10× for the first)
   std::string summary_json;       ///< write the final counters here as JSON (optional)
-  std::string histograms_csv;     ///< write the period, wake-up and round-trip histograms here
+  std::string histograms_csv;  ///< write the period, wake-up, round-trip and step histograms here
   /// Shared key file (32 bytes, not readable by other users) authenticating states and
   /// commands (docs/security.md); empty: no authentication.
   std::string auth_key_file;
@@ -50,23 +51,17 @@ class PlantIo {
   virtual void PublishStatus(const augtask_msgs::plant_status_t& msg) noexcept = 0;
 };
 
-/// The plant's counters, as the summary JSON and plant_status_t report them.
-struct PlantCounters {
-  int64_t on_time = 0;   ///< ticks whose answering command arrived before the next tick
-  int64_t misses = 0;    ///< deadline misses: engaged ticks without a timely command
-  int64_t skipped = 0;   ///< whole periods the plant itself overslept (skipped, never caught up)
+/// The plant's counters, as the summary JSON and plant_status_t report them: the deadline
+/// counters (transport/deadline_book.h: on time, misses, skipped, in a stall, episodes, holding)
+/// and the plant's own.
+struct PlantCounters : DeadlineCounters {
   int64_t late = 0;      ///< valid commands answering an older state than the newest published
   int64_t rejected = 0;  ///< invalid commands, all reasons
   int64_t rejected_by[kNumRejectReasons] = {};  ///< invalid commands by Reject reason
   int64_t grants = 0;                           ///< times control was granted
-  int64_t watchdog_trips = 0;          ///< holds after watchdog_ticks without a valid command
-  int64_t watchdog_trips_late = 0;     ///< trips while late answers kept coming (alive, too slow)
-  int64_t soft_starts = 0;             ///< soft starts after a gap of >= kSoftStartGap states
-  int64_t misses_in_stall = 0;         ///< misses at a tick where the plant itself woke late
-  int64_t miss_episodes = 0;           ///< runs of consecutive misses
-  int64_t miss_episodes_in_stall = 0;  ///< runs that started in a stall
-  int64_t longest_miss_run = 0;        ///< longest run of consecutive misses (ticks)
-  int64_t holding_ticks = 0;  ///< ticks without a bound controller (before the first command, held)
+  int64_t watchdog_trips = 0;       ///< holds after watchdog_ticks without a valid command
+  int64_t watchdog_trips_late = 0;  ///< trips while late answers kept coming (alive, too slow)
+  int64_t soft_starts = 0;          ///< soft starts after a gap of >= kSoftStartGap states
 };
 
 /// The plant: the clock master (DESIGN.md), without its transport and its clock, so that its
@@ -193,10 +188,9 @@ class PlantNode {
 
   PlantCounters c_;
   int64_t last_late_arrival_seq_;  ///< seq_ when a fresh late answer last arrived
-  int64_t miss_run_ = 0;           ///< consecutive misses so far
   RtReport rt_;
-  LatencyHistogram period_, wakeup_, rtt_;
-  bool stalled_ = false, stalled_now_ = false;
+  DeadlineBook book_;      ///< wake-ups, periods, round trips and the deadline counters (in c_)
+  LatencyHistogram step_;  ///< Step(): applying the command and stepping MuJoCo, per tick
 };
 
 }  // namespace augtask

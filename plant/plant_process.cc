@@ -1,9 +1,5 @@
 #include "plant/plant_process.h"
 
-#include <poll.h>
-#include <time.h>
-
-#include <algorithm>
 #include <cinttypes>
 #include <cstdio>
 #include <memory>
@@ -17,11 +13,6 @@
 
 namespace augtask {
 namespace {
-
-// Flood batching (WaitUntil): a controller's tick brings one command (a re-send or a second
-// controller two or three); past this many in one period the plant drains every kBatchSleepNs.
-constexpr int kBatchAfterMessages = 4;
-constexpr int64_t kBatchSleepNs = 100000;  // 0.1 ms: 10% of the period, far below the deadline
 
 // The node's clock and publisher in the process: CLOCK_MONOTONIC and LCM (signed with the key).
 class LcmPlantIo final : public PlantIo {
@@ -97,7 +88,7 @@ class PlantProcess {
       } else {
         // Realtime: absolute deadline; handle commands as they arrive until then.
         next_ns += period_ns;
-        WaitUntil(next_ns);
+        bus_.DrainUntil(next_ns);  // handles each command as it arrives (HandleCommand)
         const int64_t wake = MonotonicNs();
         next_ns += node_.NoteWakeUp(next_ns, wake, last_wake_ns) * period_ns;
         last_wake_ns = wake;
@@ -122,41 +113,6 @@ class PlantProcess {
  private:
   static void OnCommandThunk(const lcm_recv_buf_t* rbuf, const char*, void* user) {
     static_cast<PlantProcess*>(user)->node_.HandleCommand(rbuf->data, rbuf->data_size);
-  }
-
-  // Handles commands as they arrive until the deadline. Woken past it (the plant itself was
-  // late or stalled), it still takes what is already in the socket: a command that arrived
-  // while the plant was not running is not the controller's miss.
-  //
-  // Under a flood (more messages this period than a controller sends), waking for every message
-  // costs the CPU more than the messages do: LCM's receive thread (one priority below, same CPU)
-  // hands over one datagram per wake-up, ~5 context switches each (measured: 95k switches/s and
-  // half a CPU at 20k stranger commands/s, and a watchdog trip). Past kBatchAfterMessages the
-  // plant sleeps kBatchSleepNs between drains instead, so the receive thread queues a batch; a
-  // timely command then waits at most that long (its round trip counts it).
-  void WaitUntil(int64_t deadline_ns) noexcept {
-    const int fd = lcm_get_fileno(bus_.get());
-    int handled = 0;
-    for (bool polled = false;; polled = true) {
-      const int64_t now = MonotonicNs();
-      const int64_t remaining = deadline_ns - now;
-      if (remaining <= 0) {
-        if (!polled) bus_.Drain();
-        return;
-      }
-      if (handled >= kBatchAfterMessages) {
-        const int64_t wake_ns = now + std::min(remaining, kBatchSleepNs);
-        const timespec until{static_cast<time_t>(wake_ns / 1000000000),
-                             static_cast<long>(wake_ns % 1000000000)};
-        clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &until, nullptr);
-        handled += bus_.Drain();
-        continue;
-      }
-      const timespec ts{static_cast<time_t>(remaining / 1000000000),
-                        static_cast<long>(remaining % 1000000000)};
-      pollfd p{fd, POLLIN, 0};
-      if (ppoll(&p, 1, &ts, nullptr) > 0) handled += bus_.Drain();
-    }
   }
 
   bool WaitForAnswer(double timeout_s) noexcept {

@@ -13,3 +13,8 @@ add_executable(augtask-log2csv log2csv_main.cc)
 target_link_libraries(augtask-log2csv PRIVATE augtask_analysis CLI11::CLI11)
 add_executable(augtask-report report_main.cc)
 target_link_libraries(augtask-report PRIVATE augtask_analysis CLI11::CLI11)
+# The pair's 1 kHz structure without its work (scripts/jitter's pingpong case): always built,
+# the sanitizer build too (bench/ is off there).
+add_executable(augtask-pingpong pingpong_main.cc pingpong.cc)
+target_link_libraries(augtask-pingpong PRIVATE augtask_transport augtask_json_line augtask_config
+                      CLI11::CLI11)

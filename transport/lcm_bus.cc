@@ -4,12 +4,15 @@
 #include <poll.h>
 #include <pthread.h>
 #include <sched.h>
+#include <time.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cstdlib>
 #include <stdexcept>
 #include <vector>
+
+#include "transport/timing_stats.h"
 
 namespace augtask {
 namespace {
@@ -96,6 +99,37 @@ bool LcmBus::WaitAndDrain(int timeout_ms) noexcept {
   if (r <= 0) return false;
   Drain();
   return true;
+}
+
+// Waking for every message of a flood costs the CPU more than the messages do: LCM's receive
+// thread (one priority below the caller, same CPU) hands over one datagram per wake-up, ~5
+// context switches each (measured in the plant: 95k switches/s and half a CPU at 20k stranger
+// commands/s, and a watchdog trip). Past kBatchAfterMessages the caller sleeps kBatchSleepNs
+// between drains instead, so the receive thread queues a batch; a timely message then waits at
+// most that long (the plant's round trip counts it).
+int LcmBus::DrainUntil(int64_t deadline_ns) noexcept {
+  const int fd = lcm_get_fileno(lcm_);
+  int handled = 0;
+  for (bool polled = false;; polled = true) {
+    const int64_t now = MonotonicNs();
+    const int64_t remaining = deadline_ns - now;
+    if (remaining <= 0) {
+      if (!polled) handled += Drain();
+      return handled;
+    }
+    if (handled >= kBatchAfterMessages) {
+      const int64_t wake_ns = now + std::min(remaining, kBatchSleepNs);
+      const timespec until{static_cast<time_t>(wake_ns / 1000000000),
+                           static_cast<long>(wake_ns % 1000000000)};
+      clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &until, nullptr);
+      handled += Drain();
+      continue;
+    }
+    const timespec ts{static_cast<time_t>(remaining / 1000000000),
+                      static_cast<long>(remaining % 1000000000)};
+    pollfd p{fd, POLLIN, 0};
+    if (ppoll(&p, 1, &ts, nullptr) > 0) handled += Drain();
+  }
 }
 
 }  // namespace augtask

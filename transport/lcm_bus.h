@@ -52,6 +52,15 @@ class LcmBus {
   /// Returns false on timeout. noexcept.
   bool WaitAndDrain(int timeout_ms) noexcept;
 
+  /// Handles messages as they arrive until `deadline_ns` (CLOCK_MONOTONIC): ppoll on LCM's
+  /// descriptor, woken by each message, returning at the deadline (the 1 kHz loops' wait:
+  /// plant, augtask-pingpong's ping). Woken past the deadline already (the caller was late or
+  /// stalled), it still takes what is queued: a message that arrived while the caller was not
+  /// running is not the sender's fault. Under a flood (more than kBatchAfterMessages messages
+  /// before the deadline) it sleeps kBatchSleepNs between drains instead of waking for each.
+  /// Returns the messages handled. noexcept, no allocation.
+  int DrainUntil(int64_t deadline_ns) noexcept;
+
   /// What was done to LCM's receive thread, one line for the log, e.g. "LCM receive thread
   /// 1234: SCHED_FIFO 79 (the caller's 80 - 1)". Empty before the first Subscribe().
   const std::string& receive_thread_summary() const { return receive_thread_summary_; }
@@ -74,6 +83,12 @@ class LcmBus {
 /// Most messages one Drain() handles: a tick normally gets one to three; a burst after a stall
 /// a few tens.
 inline constexpr int kMaxMessagesPerDrain = 64;
+
+/// DrainUntil's flood batching: a controller's tick brings one command (a re-send or a second
+/// controller two or three); past this many in one wait, DrainUntil drains every
+/// kBatchSleepNs (0.1 ms: 10% of the period, far below the deadline).
+inline constexpr int kBatchAfterMessages = 4;
+inline constexpr int64_t kBatchSleepNs = 100000;
 
 /// Capacity of the encode buffers (every project message fits: the largest is ~500 bytes).
 inline constexpr int kMaxMessageBytes = 2048;

@@ -2,7 +2,8 @@
 
 from .aggregate import ratio
 
-CASE_TITLES = {"baseline": "baseline (cyclictest)", "loop": "loop", "loaded": "loop + render"}
+CASE_TITLES = {"baseline": "baseline (cyclictest)", "pingpong": "ping-pong", "loop": "loop",
+               "loaded": "loop + render"}
 
 
 def fmt_us(v):
@@ -56,6 +57,11 @@ def markdown(rep):
     for k, s in b["threads"].items():
         lines.append(latency_row(f"baseline wake-up, thread on CPU {k[3:]}", s))
     lines.append(latency_row("baseline wake-up, both threads", b["combined"]))
+    if "pingpong" in rep:
+        c = rep["pingpong"]
+        lines.append(latency_row("ping-pong: ping wake-up", c["plant_wakeup"]))
+        lines.append(latency_row("ping-pong: ping period", c["plant_period"]))
+        lines.append(latency_row("ping-pong: round trip (on-time answers)", c["round_trip"]))
     for case in ("loop", "loaded"):
         if case not in rep:
             continue
@@ -64,9 +70,11 @@ def markdown(rep):
         lines.append(latency_row(f"{t}: plant wake-up", c["plant_wakeup"]))
         lines.append(latency_row(f"{t}: plant period", c["plant_period"]))
         lines.append(latency_row(f"{t}: round trip (on-time answers)", c["round_trip"]))
+        if c.get("plant_step"):
+            lines.append(latency_row(f"{t}: plant step (apply + MuJoCo)", c["plant_step"]))
         lines.append(latency_row(f"{t}: controller compute", c["controller_compute"]))
     lines.append("")
-    cases = [c for c in ("loop", "loaded") if c in rep]
+    cases = [c for c in ("pingpong", "loop", "loaded") if c in rep]
     lines.append("| deadlines | " + " | ".join(CASE_TITLES[c] for c in cases) + " |")
     lines.append("| --- |" + " ---: |" * len(cases))
 
@@ -89,14 +97,29 @@ def markdown(rep):
     row("watchdog trips", lambda c: str(c["watchdog_trips"]))
     row("miss rate ÷ baseline's ≥ 1 ms rate",
         lambda c: fmt_ratio(ratio(c["miss_rate"], b["combined"]["ge_1ms_rate"])))
+    if "pingpong" in rep:
+        row("miss rate ÷ ping-pong's", lambda c: fmt_ratio(ratio(c["miss_rate"],
+                                                               rep["pingpong"]["miss_rate"])))
+    # The loaded case's column: one empty cell per case before it.
+    lead = "| " * (cases.index("loaded") + 1) if "loaded" in cases else "| "
     if "loaded" in rep and "loop" in rep:
-        lines.append(f"| loaded ÷ unloaded miss rate | | "
+        lines.append(f"| loaded ÷ unloaded miss rate {lead}"
                      f"{fmt_ratio(rep['ratios']['loaded_over_unloaded_miss_rate'])} |")
     if rep.get("loaded", {}).get("render"):
         r = rep["loaded"]["render"]
-        lines.append(f"| render frames written / dropped | | {r['frames_written']} / "
+        lines.append(f"| render frames written / dropped {lead}{r['frames_written']} / "
                      f"{r['frames_dropped']} |")
     lines.append("")
+    if "loop_over_pingpong" in rep:
+        lines += pingpong_gap(rep["loop_over_pingpong"])
+    noise = rep.get("machine_noise")
+    if noise:
+        lines.append(f"Machine noise: cyclictest's ≥ 1 ms rate {pct(noise['baseline_ge_1ms_rate'])} "
+                     f"against the tests' threshold {pct(noise['threshold'])} "
+                     f"(tests/processes/timing.py NOISE_THRESHOLD): "
+                     + ("**noisy** — timing checks on this run would be skipped."
+                        if noise["noisy"] else "quiet enough to judge timing."))
+        lines.append("")
     lines.append(f"Baseline ≥ 1 ms: {b['combined']['ge_1ms']} of {b['combined']['samples']} "
                  f"wake-ups ({pct(b['combined']['ge_1ms_rate'])}, 95% interval "
                  f"{' – '.join(pct(x) for x in b['combined']['ge_1ms_rate_95ci'] or [])}); ≥ 0.5 ms: "
@@ -121,9 +144,14 @@ def markdown(rep):
                 pct(rep[c]["per_slice"][i]["miss_rate"]) for c in cases) + f" | {load} |")
         lines.append("")
     rt = []
+    if "pingpong" in rep:
+        pr = rep["pingpong"]["rt_effective"]["probed"][0]
+        rt.append("ping-pong " + ("ok" if rep["pingpong"]["rt_effective"]["ok"]
+                                  else "NOT as asked")
+                  + f" (ping: {pr['ping_probed']}; pong: {pr['pong_probed']})")
     rt.append("baseline " + ("ok" if b["rt_effective"]["ok"] else "NOT as asked") + " ("
               + (b["rt_effective"]["probed"][0]["cyclictest"] or "not probed") + ")")
-    for c in cases:
+    for c in [c for c in cases if c != "pingpong"]:
         pr = rep[c]["rt_effective"]["probed"][0]
         rt.append(f"{CASE_TITLES[c]} " + ("ok" if rep[c]["rt_effective"]["ok"] else "NOT as asked")
                   + f" (plant: {pr['plant_probed']}; controller: {pr['controller_probed']}"
@@ -140,7 +168,7 @@ def markdown(rep):
     lines.append("Real-time settings that took effect (read from /proc half-way through each "
                  "case): " + "; ".join(rt) + ".")
     not_rt = sum(pr.get("plant_threads_not_rt", 0) + pr.get("controller_threads_not_rt", 0)
-                 for c in cases for pr in rep[c]["rt_effective"]["probed"])
+                 for c in cases if c != "pingpong" for pr in rep[c]["rt_effective"]["probed"])
     if not_rt:
         lines.append("The plant's and the controller's other thread is LCM's UDP receive thread "
                      "(LCM 1.3's udpm provider starts it at the first subscribe, before the "
@@ -155,6 +183,40 @@ def markdown(rep):
         lines.append("**Consistency checks failed:** " + ", ".join(rep["checks"]["failed"]))
         lines.append("")
     return "\n".join(lines)
+
+
+def pingpong_gap(lp):
+    """The loop against the ping-pong: the ratio of their miss rates and the parts of the
+    difference the loop's histograms show."""
+    lines = []
+    if lp.get("pingpong_missed_nothing"):
+        hi = (lp["pingpong_miss_rate_95ci"] or [None, None])[1]
+        head = (f"Loop ÷ ping-pong miss rate: the ping-pong missed nothing (95% upper bound "
+                f"{pct(hi)}), so there is no ratio; the loop missed {pct(lp['loop_miss_rate'])}"
+                + (f", at least {fmt_ratio(lp['ratio_lower_bound'])} the ping-pong's bound."
+                   if lp.get("ratio_lower_bound") is not None else "."))
+    else:
+        ci = lp["pingpong_miss_rate_95ci"] or []
+        head = (f"Loop ÷ ping-pong miss rate: **{fmt_ratio(lp['ratio'])}** "
+                f"({pct(lp['loop_miss_rate'])} vs {pct(lp['pingpong_miss_rate'])}; the "
+                f"ping-pong's 95% interval {' – '.join(pct(x) for x in ci)}).")
+    lines.append(head + " What the loop adds to the structure, from its own histograms (µs):")
+    lines.append("")
+    lines.append("| part | p50 | p99 | p99.9 | max |")
+    lines.append("| --- | ---: | ---: | ---: | ---: |")
+    qs = ("p50_us", "p99_us", "p999_us", "max_us")
+    if lp.get("plant_step"):
+        s = lp["plant_step"]
+        lines.append("| plant step before the next publish (apply + MuJoCo) | "
+                     + " | ".join(fmt_us(s[q]) for q in qs) + " |")
+    c = lp["controller_compute"]
+    lines.append("| controller compute (its tick) | " + " | ".join(fmt_us(c[q]) for q in qs)
+                 + " |")
+    a = lp["round_trip_added_us"]
+    lines.append("| round trip, loop − ping-pong | "
+                 + " | ".join("–" if a[q] is None else f"{a[q]:+.0f}" for q in qs) + " |")
+    lines.append("")
+    return lines
 
 
 HOW_TO_READ = """\
@@ -173,6 +235,10 @@ of the controller's CPU (1) or of the network path counts as the loop's own, so 
 loop's own rate with the baseline thread on CPU 1 as well. Round trips are only the on-time
 answers (the plant does not time late ones): they leave out exactly the answers that missed,
 and a round trip beyond 1 ms is one the plant still saw in time because it was stalled itself.
+The ping-pong (`augtask-pingpong`) is the loop's structure with none of its work: the same
+LCM transport, messages, real-time set-up and waiting, ping on the plant's CPU and pong on the
+controller's, no MuJoCo and no solver; its miss rate is what this machine does to the pair's
+structure, so loop ÷ ping-pong is the part of the loop's misses that is the loop's work.
 Cases run interleaved, slice by slice, so that a noisy neighbour (load average, CPU busy and
 steal time above) hurts all of them alike; the per-slice rows show how much the rates move,
 and the 95% intervals assume independent ticks (misses cluster, so the real spread is wider)."""

@@ -49,6 +49,8 @@ def plot_all(root, hists, rep):
                           "baseline_latency.png"))
     fig, ax = plt.subplots(figsize=(6.4, 4.2))
     step(ax, base.get("cpu0", {}), "baseline, CPU 0 (cyclictest)", ":")
+    if "pingpong" in hists:
+        step(ax, hists["pingpong"]["wakeup"], "ping (ping-pong)", "--")
     for case in ("loop", "loaded"):
         if case in hists:
             step(ax, hists[case]["wakeup"], f"plant, {CASE_TITLES[case]}")
@@ -58,8 +60,8 @@ def plot_all(root, hists, rep):
                                     ("compute", "compute.png", "controller tick compute time",
                                      False)):
         fig, ax = plt.subplots(figsize=(6.4, 4.2))
-        for case in ("loop", "loaded"):
-            if case in hists:
+        for case in ("pingpong", "loop", "loaded"):
+            if case in hists and key in hists[case]:
                 step(ax, hists[case][key], CASE_TITLES[case])
         written.append(finish(ax, fig, title, name, marks))
     return [os.path.basename(p) for p in written]

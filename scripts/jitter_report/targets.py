@@ -5,6 +5,7 @@ from .markdown import fmt_us, pct
 
 TARGETS = {
     "miss_rate_over_baseline": 1.5,  # loop miss rate <= 1.5 x baseline's >= 1 ms rate
+    "miss_rate_over_pingpong": 1.2,  # loop miss rate <= 1.2 x the ping-pong's (the structure's)
     "rtt_p50_us": 100.0,
     "compute_p999_us": 5.0,
     "render_adds": 0.10,  # loaded miss rate <= 1.1 x unloaded
@@ -26,6 +27,19 @@ def evaluate_targets(rep):
         targets.append({"target": "loop deadline-miss rate <= 1.5 x baseline's >= 1 ms rate",
                         "measured": ratio(r, base_rate), "unit": "x",
                         "detail": f"{pct(r)} vs {pct(base_rate)}", "met": bool(met)})
+        lp = rep.get("loop_over_pingpong")
+        if lp is not None:
+            pr = lp["pingpong_miss_rate"]
+            if lp.get("pingpong_missed_nothing"):
+                met = r == 0
+                detail = (f"the ping-pong missed nothing (95% upper bound "
+                          f"{pct((lp['pingpong_miss_rate_95ci'] or [None, None])[1])}); the loop {pct(r)}")
+            else:
+                met = r <= TARGETS["miss_rate_over_pingpong"] * pr
+                detail = f"{pct(r)} vs {pct(pr)}"
+            targets.append({"target": "loop deadline-miss rate <= 1.2 x the ping-pong's",
+                            "measured": lp["ratio"], "unit": "x", "detail": detail,
+                            "met": bool(met)})
         p50 = loop["round_trip"]["p50_us"]
         targets.append({"target": "median round trip <= 100 us", "measured": p50, "unit": "us",
                         "detail": f"p50 {fmt_us(p50)} us", "met": p50 is not None

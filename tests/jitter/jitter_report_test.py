@@ -194,6 +194,41 @@ class ReaderTest(unittest.TestCase):
         jr.need_keys({"ticks": 1}, ("ticks",), "x")  # nothing missing: no error
 
 
+class PingPongTest(unittest.TestCase):
+    """The loop against the ping-pong (the structure's own limit): the ratio, and no division
+    by zero when the ping-pong missed nothing."""
+
+    @staticmethod
+    def case(misses, engaged, rtt):
+        return {"miss_rate": misses / engaged, "miss_rate_95ci": jr.wilson(misses, engaged),
+                "round_trip": jr.stats(rtt), "plant_step": jr.stats({60: 10}),
+                "controller_compute": jr.stats({3: 10})}
+
+    def test_ratio_and_round_trip_added(self):
+        lp = jr.loop_over_pingpong(self.case(30, 10000, {90: 99, 400: 1}),
+                                   self.case(20, 10000, {50: 99, 300: 1}))
+        self.assertAlmostEqual(lp["ratio"], 1.5)
+        self.assertNotIn("pingpong_missed_nothing", lp)
+        self.assertEqual(lp["round_trip_added_us"]["p50_us"], 40)
+        self.assertEqual(lp["round_trip_added_us"]["max_us"], 100)
+        self.assertEqual(lp["plant_step"]["p50_us"], 61)
+
+    def test_pingpong_missing_nothing_gives_a_bound_not_a_ratio(self):
+        lp = jr.loop_over_pingpong(self.case(30, 10000, {90: 10}), self.case(0, 10000, {50: 10}))
+        self.assertIsNone(lp["ratio"])
+        self.assertTrue(lp["pingpong_missed_nothing"])
+        hi = jr.wilson(0, 10000)[1]
+        self.assertAlmostEqual(lp["ratio_lower_bound"], 0.003 / hi)
+        text = "\n".join(jr.pingpong_gap(lp))
+        self.assertIn("the ping-pong missed nothing", text)
+        self.assertIn("no ratio", text)
+
+    def test_noise_threshold_is_the_tests_one(self):
+        sys.path.insert(0, os.path.join(SRC, "tests", "processes"))
+        import timing
+        self.assertEqual(jr.noise_threshold(), timing.NOISE_THRESHOLD)
+
+
 class PackageTest(unittest.TestCase):
     def test_the_command_line_runs_from_each_entry(self):
         scripts = os.path.join(SRC, "scripts")

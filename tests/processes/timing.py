@@ -75,8 +75,9 @@ def write_fake_histogram(path, rate, samples=5000, ncpu=2, late_us=1500, limit_u
 class TimingChecks:
     """Collects a test's timing checks; finish() judges them against the baseline."""
 
-    def __init__(self, hist_path):
+    def __init__(self, hist_path, source="priority-99 probe"):
         fake = os.environ.get("AUGTASK_FAKE_BASELINE")
+        self.source = source  # what measured the baseline, for the verdict's line
         self.faked = bool(fake)
         self.path = fake or hist_path
         self.threshold = float(os.environ.get("AUGTASK_NOISE_THRESHOLD", NOISE_THRESHOLD))
@@ -97,7 +98,7 @@ class TimingChecks:
     def baseline(self):
         """One line: the machine's noise in this run, as judged."""
         per_cpu = ", ".join(f"cpu{i} {100 * r:.3f}%" for i, r in enumerate(self.rates))
-        source = "fake baseline " + self.path if self.faked else "priority-99 probe"
+        source = "fake baseline " + self.path if self.faked else self.source
         return (f"baseline ({source}): {100 * self.rate:.3f}% of {self.samples} wake-ups >= 1 ms "
                 f"late ({per_cpu}; threshold {100 * self.threshold:.2f}%); {describe(self.stalls)}")
 
