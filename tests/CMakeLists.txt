@@ -67,6 +67,9 @@ target_link_libraries(urdf_for_mujoco_test PRIVATE augtask_sim augtask_core)
 augtask_test(event_log_test transport/event_log_test.cc)
 target_link_libraries(event_log_test PRIVATE augtask_transport)
 
+augtask_test(deadline_book_test transport/deadline_book_test.cc)
+target_link_libraries(deadline_book_test PRIVATE augtask_transport)
+
 augtask_test(loop_log_test transport/loop_log_test.cc)
 target_link_libraries(loop_log_test PRIVATE augtask_transport)
 

@@ -74,6 +74,12 @@ class Ping {
                                  : DeadlineBook::Tick::kMiss);
       answered_ = false;
       ++seq_;
+      // --work-us: stand in for the plant's step, between the deadline and the next publish.
+      if (o_.work_us > 0) {
+        const int64_t until_ns = MonotonicNs() + o_.work_us * int64_t{1000};
+        while (MonotonicNs() < until_ns) {
+        }
+      }
     }
     const int code = StopRequested() && seq_ < last_seq ? 128 + StopSignal() : 0;
     const std::string text = SummaryJson(code);

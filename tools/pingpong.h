@@ -20,7 +20,10 @@ struct PingPongOptions {
   double duration = 10.0;      ///< s; ping: ticks = duration / period; pong: <= 0 until a signal
   std::string summary_json;    ///< ping: the plant's summary keys; pong: its own counts
   std::string histograms_csv;  ///< ping: period, wakeup, rtt (the plant's CSV format)
-  RtSettings rt;               ///< mlockall, SCHED_FIFO, CPU (as plant and controller)
+  /// ping: µs of busy work between the wake-up and the publish, as the plant's step (an
+  /// experiment: what the plant's step before its publish costs the structure); 0: none
+  int work_us = 0;
+  RtSettings rt;  ///< mlockall, SCHED_FIFO, CPU (as plant and controller)
   bool quiet = false;
 };
 

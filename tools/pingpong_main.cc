@@ -31,6 +31,11 @@ int main(int argc, char** argv) {
   app.add_option("--histograms", f.histograms_csv,
                  "ping: write the period, wake-up and round-trip histograms (CSV) here");
   app.add_flag("--quiet", f.quiet, "print errors only");
+  int work_us = 0;
+  app.add_option("--work-us", work_us,
+                 "ping: busy-wait this many µs after each deadline before publishing, as the "
+                 "plant steps MuJoCo there (an experiment; default 0)")
+      ->check(CLI::Range(0, 900));
   // Default CPUs as the pair's: the ping on the plant's (0), the pong on the controller's (1).
   f.AddRealtime(app, /*default_cpu=*/0, "default: 0 for ping, 1 for pong");
   augtask::IgnoreSigpipe();
@@ -48,6 +53,7 @@ int main(int argc, char** argv) {
   o.summary_json = f.summary_json;
   o.histograms_csv = f.histograms_csv;
   o.quiet = f.quiet;
+  o.work_us = work_us;
   if (app.get_option("--cpu")->count() == 0) f.cpu = o.ping ? 0 : 1;
   o.rt = f.Rt();
   return augtask::RunPingPong(o);
