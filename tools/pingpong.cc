@@ -213,6 +213,12 @@ class Pong {
       for (int i = 0; i < kPingPongJoints; ++i) command_.position[i] = newest_.position[i];
       publisher_.Signed(channels_.command, command_);
       ++answered_;
+      if (o_.status) {  // --status: the controller's second datagram, right after the command
+        status_.utime_wall = MonotonicNs() / 1000;
+        status_.seq_answered = newest_.seq;
+        status_.num_rows = 7;
+        publisher_.Unsigned(channels_.controller_status, status_);
+      }
     }
     nlohmann::ordered_json j;
     j["role"] = "pong";
@@ -259,6 +265,7 @@ class Pong {
   int64_t answered_ = 0, received_ = 0, rejected_ = 0, gaps_ = 0;
   augtask_msgs::joint_state_t incoming_{}, newest_{};
   augtask_msgs::joint_command_t command_{};
+  augtask_msgs::controller_status_t status_{};
 };
 
 template <typename Role>

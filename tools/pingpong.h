@@ -23,6 +23,9 @@ struct PingPongOptions {
   /// ping: µs of busy work between the wake-up and the publish, as the plant's step (an
   /// experiment: what the plant's step before its publish costs the structure); 0: none
   int work_us = 0;
+  /// pong: publish a controller_status_t after each command, as the controller does (an
+  /// experiment: what its second datagram per tick costs)
+  bool status = false;
   RtSettings rt;  ///< mlockall, SCHED_FIFO, CPU (as plant and controller)
   bool quiet = false;
 };

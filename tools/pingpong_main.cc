@@ -38,6 +38,10 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0, 900));
   // Default CPUs as the pair's: the ping on the plant's (0), the pong on the controller's (1).
   f.AddRealtime(app, /*default_cpu=*/0, "default: 0 for ping, 1 for pong");
+  bool status = false;
+  app.add_flag("--status", status,
+               "pong: publish a controller_status_t after each command, as the controller does "
+               "(an experiment)");
   augtask::IgnoreSigpipe();
   if (const int code = augtask::ParseFlags(app, argc, argv); code >= 0) return code;
   if (duration_flag->count() > 0 && !augtask::CheckFlag("augtask-pingpong", "--duration", duration,
@@ -54,6 +58,7 @@ int main(int argc, char** argv) {
   o.histograms_csv = f.histograms_csv;
   o.quiet = f.quiet;
   o.work_us = work_us;
+  o.status = status;
   if (app.get_option("--cpu")->count() == 0) f.cpu = o.ping ? 0 : 1;
   o.rt = f.Rt();
   return augtask::RunPingPong(o);
