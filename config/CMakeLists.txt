@@ -3,6 +3,14 @@
 # reference.h, kinematic_chain.h), never the solver (tests/layout checks it).
 set(AUGTASK_CONFIG_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/scenario.cc
+  ${CMAKE_CURRENT_SOURCE_DIR}/scenario_bounds.cc
+  ${CMAKE_CURRENT_SOURCE_DIR}/scenario_modes.cc
+  ${CMAKE_CURRENT_SOURCE_DIR}/scenario_plant.cc
+  ${CMAKE_CURRENT_SOURCE_DIR}/scenario_reference.cc
+  ${CMAKE_CURRENT_SOURCE_DIR}/scenario_solver.cc
+  ${CMAKE_CURRENT_SOURCE_DIR}/scenario_stream.cc
+  ${CMAKE_CURRENT_SOURCE_DIR}/scenario_tasks.cc
+  ${CMAKE_CURRENT_SOURCE_DIR}/yaml_reader.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/scenario_json.cc
   CACHE INTERNAL "configuration sources")
 add_library(augtask_config ${AUGTASK_CONFIG_SOURCES})

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "config/scenario.h"
+#include "config/scenario_limits.h"
 #include "transport/rt_setup.h"
 
 namespace augtask {
@@ -72,8 +73,8 @@ struct ProcessFlags {
       return false;
     }
     return duration_option == nullptr || duration_option->count() == 0 ||
-           CheckFlag(name, "--duration", duration, duration > 0.0 && duration <= 86400.0,
-                     "must be in (0, 86400] s (one day)");
+           CheckFlag(name, "--duration", duration, duration > 0.0 && duration <= kMaxDuration,
+                     kDurationRange);
   }
 
   std::string Url(const Scenario& s) const { return url.empty() ? s.lcm_url : url; }

@@ -4,24 +4,12 @@
 #include <vector>
 
 #include "config/reference_stream_spec.h"
+#include "config/scenario_modes.h"
 #include "core/reference.h"
 #include "core/solver_params.h"
 #include "core/task.h"
 
 namespace augtask {
-
-/// How the plant paces itself (DESIGN.md "Two timing modes, one code path").
-enum class TimingMode {
-  kRealtime,  ///< wall-clock 1 kHz, absolute clock_nanosleep
-  kLockstep,  ///< the plant waits for the command answering each state; repeatable
-};
-
-/// How the plant's joints follow a command.
-enum class ServoMode {
-  kIdeal,  ///< joints follow the commanded position exactly (the paper's kinematic simulation)
-  kPd,     ///< joint PD + gravity compensation through qfrc_applied, MuJoCo dynamics
-  kComputedTorque,  ///< the arm's inverse dynamics (M(q), bias) + PD set as a bandwidth
-};
 
 /// One row of the augmented task with its reference.
 struct ScenarioTask {
@@ -121,8 +109,5 @@ void SetSolverVariant(const std::string& variant, const std::string& sigma_of, S
 /// on it, the solver parameters: CheckSolverParams), without building it.
 /// @throws std::runtime_error as MakeSolver(scenario.solver_setup()) would.
 void CheckSolverSetup(const Scenario& scenario);
-
-const char* ToString(TimingMode mode);
-const char* ToString(ServoMode mode);
 
 }  // namespace augtask

@@ -5,13 +5,14 @@
 #include <vector>
 
 #include "config/process_flags.h"
+#include "config/scenario_limits.h"
 #include "plant/plant_process.h"
 #include "sim/urdf_for_mujoco.h"
 
 namespace {
-std::string FormatSeconds(double seconds) {
+std::string FormatNumber(double value) {
   char text[32];
-  std::snprintf(text, sizeof(text), "%g s", seconds);
+  std::snprintf(text, sizeof(text), "%g", value);
   return text;
 }
 }  // namespace
@@ -25,16 +26,22 @@ int main(int argc, char** argv) {
   f.Add(app, /*default_cpu=*/0);
   std::string mode, servo;
   double watchdog = -1.0, timeout = -1.0;
-  app.add_option("--mode", mode, "timing mode: realtime or lockstep (default: the scenario's)")
-      ->check(CLI::IsMember({"realtime", "lockstep"}));
+  app.add_option("--mode", mode,
+                 "timing mode: " + augtask::TimingModeChoices() + " (default: the scenario's)")
+      ->check(CLI::IsMember(augtask::TimingModeNames()));
   app.add_option("--servo", servo,
-                 "joint servo: ideal, pd or computed_torque (default: the scenario's)")
-      ->check(CLI::IsMember({"ideal", "pd", "computed_torque"}));
-  auto* watchdog_flag = app.add_option(
-      "--watchdog", watchdog,
-      "seconds of plant time (periods) without a valid command before holding, 2 periods..1 s");
-  auto* timeout_flag = app.add_option("--lockstep-timeout", timeout,
-                                      "seconds to wait for each command (lockstep), 0.01..600");
+                 "joint servo: " + augtask::ServoModeChoices() + " (default: the scenario's)")
+      ->check(CLI::IsMember(augtask::ServoModeNames()));
+  auto* watchdog_flag =
+      app.add_option("--watchdog", watchdog,
+                     "seconds of plant time (periods) without a valid command before holding, " +
+                         FormatNumber(augtask::kMinWatchdogPeriods) + " periods.." +
+                         FormatNumber(augtask::kMaxWatchdog) + " s");
+  auto* timeout_flag =
+      app.add_option("--lockstep-timeout", timeout,
+                     "seconds to wait for each command (lockstep), " +
+                         FormatNumber(augtask::kMinLockstepTimeout) + ".." +
+                         FormatNumber(augtask::kMaxLockstepTimeout));
   std::vector<std::string> package_path;
   augtask::AddPackagePathFlag(app, &package_path);
   augtask::IgnoreSigpipe();
@@ -44,24 +51,24 @@ int main(int argc, char** argv) {
   augtask::Scenario s;
   if (!f.Load("augtask-plant", &s)) return 1;
   const double period = s.solver.period;
+  const double min_watchdog = augtask::kMinWatchdogPeriods * period;
   if ((watchdog_flag->count() > 0 &&
        !augtask::CheckFlag("augtask-plant", "--watchdog", watchdog,
-                           watchdog >= 2 * period && watchdog <= 1.0,
-                           "must be in [2 periods (" + FormatSeconds(2 * period) + "), 1] s")) ||
+                           watchdog >= min_watchdog && watchdog <= augtask::kMaxWatchdog,
+                           "must be in [2 periods (" + FormatNumber(min_watchdog) + " s), " +
+                               FormatNumber(augtask::kMaxWatchdog) + "] s")) ||
       (timeout_flag->count() > 0 &&
        !augtask::CheckFlag("augtask-plant", "--lockstep-timeout", timeout,
-                           timeout >= 0.01 && timeout <= 600.0, "must be in [0.01, 600] s"))) {
+                           timeout >= augtask::kMinLockstepTimeout &&
+                               timeout <= augtask::kMaxLockstepTimeout,
+                           augtask::kLockstepTimeoutRange))) {
     return 1;
   }
-  if (!servo.empty()) {
-    s.servo = servo == "pd"                ? augtask::ServoMode::kPd
-              : servo == "computed_torque" ? augtask::ServoMode::kComputedTorque
-                                           : augtask::ServoMode::kIdeal;
-  }
+  // (CLI::IsMember above admits only the names these parse.)
+  if (!servo.empty()) augtask::ParseServoMode(servo, &s.servo);
   augtask::PlantOptions o;
-  o.timing = mode.empty() ? s.timing
-                          : (mode == "realtime" ? augtask::TimingMode::kRealtime
-                                                : augtask::TimingMode::kLockstep);
+  o.timing = s.timing;
+  if (!mode.empty()) augtask::ParseTimingMode(mode, &o.timing);
   o.lcm_url = f.Url(s);
   o.channel_prefix = f.Prefix(s);
   o.duration = f.Duration(s);
