@@ -134,7 +134,7 @@ LogContents ReadRunLog(const Scenario& s, const std::string& prefix, const std::
     first = false;
     previous = st.seq_answered;
     RunRecord r;
-    r.t = static_cast<double>(st.seq_answered - seq0) * s.solver.period;
+    r.t = static_cast<double>(st.seq_answered - seq0) * s.timing.period;
     r.q = it->second;
     r.x_desired.resize(rows);
     r.x_actual.resize(rows);

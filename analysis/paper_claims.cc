@@ -231,7 +231,7 @@ void CheckArtificial(const Scenario& s, const std::vector<RunRecord>& r,
     out->push_back(Claim("end-effector position tracking is accurate on average",
                          "RMS ‖e_p‖, whole run", Fmt("%.2e m", w.rms_p),
                          Fmt("< plain DLS's %.2e m", d.rms_p), w.rms_p < d.rms_p));
-    const std::size_t k02 = static_cast<std::size_t>(std::lround(0.2 / s.solver.period));
+    const std::size_t k02 = static_cast<std::size_t>(std::lround(0.2 / s.timing.period));
     const Tracking wt = CalcTracking(s, r, k02), dt = CalcTracking(s, *dls, k02);
     out->push_back(Finding("after the first passage plain DLS tracks closer",
                            "peak ‖e_p‖, t in [0.2 s, end]",

@@ -17,7 +17,7 @@ std::vector<TickAnalysis> AnalyzeRun(const Scenario& s, const std::vector<RunRec
   AugmentedTaskSolver solver = MakeSolver(s.solver_setup());
   const int n = solver.num_joints();
   const int rows = solver.num_rows();
-  const double dt = s.solver.period;
+  const double dt = s.timing.period;
   const VectorX& mask = solver.task().constraint_mask();
   std::vector<TickAnalysis> out;
   if (records.empty()) return out;

@@ -50,7 +50,8 @@ KDL::Chain MakePuma7KdlChain() {
 
 struct KdlCase {
   // Constructed in place (the solvers keep a reference to `chain`): use via unique_ptr only.
-  KdlCase(const std::vector<double>& q_values, const SolverParams& solver_params)
+  KdlCase(const std::vector<double>& q_values, const SolverParams& solver_params,
+          double solver_period)
       : chain(MakePuma7KdlChain()),
         fk(chain),
         jac_solver(chain),
@@ -60,7 +61,8 @@ struct KdlCase {
         jac(7),
         J_aug(Eigen::MatrixXd::Zero(7, 7)),
         svd(7, 7),
-        params(solver_params) {
+        params(solver_params),
+        period(solver_period) {
     for (int i = 0; i < 7; ++i) q(i) = q_values[static_cast<std::size_t>(i)];
     // Reference: hold the pose at q, moving along y at the scenario's triangle rate.
     fk.JntToCart(q, X_desired);
@@ -82,7 +84,7 @@ struct KdlCase {
     ik.setLambda(schedule.lambda);
     // Closed-loop increment δx = ẋ_d δt + K e δt (pose error as a twist in W) and the solve.
     const KDL::Twist e = KDL::diff(X_WE, X_desired);
-    const KDL::Twist dx = rate * params.period + e * (params.gain[0] * params.period);
+    const KDL::Twist dx = rate * period + e * (params.gain[0] * period);
     ik.CartToJnt(q, dx, qdot);
     return schedule.lambda;
   }
@@ -100,6 +102,7 @@ struct KdlCase {
   Eigen::MatrixXd J_aug;
   Eigen::JacobiSVD<Eigen::MatrixXd> svd;
   SolverParams params;
+  double period;  // δt (s)
 };
 
 // The KDL chain (from the DH table) against the URDF chain over the replay (every 10th tick):
@@ -223,7 +226,7 @@ struct EigenCase {
       const double weight = 1.0 + mask[r] * (schedule.w - 1.0);
       const double k = p.gain[static_cast<std::size_t>(r)];
       Jw.row(r) = weight * J.row(r);
-      dxw[r] = weight * p.period * (c->sample.rate[r] + k * e[r]);
+      dxw[r] = weight * s.period() * (c->sample.rate[r] + k * e[r]);
     }
     A.noalias() = Jw.transpose() * Jw;
     A.diagonal().array() += schedule.lambda * schedule.lambda;
@@ -276,8 +279,9 @@ void RegisterBaselineBenchmarks(Cases* cases) {
   static Baselines b;
   const Cases& c = *cases;
   const SolverParams& params = c.puma_far->solver->params();
-  b.kdl_far = std::make_unique<KdlCase>(kPuma7Far, params);
-  b.kdl_near = std::make_unique<KdlCase>(kPuma7Near, params);
+  const double period = c.puma_far->solver->period();
+  b.kdl_far = std::make_unique<KdlCase>(kPuma7Far, params, period);
+  b.kdl_near = std::make_unique<KdlCase>(kPuma7Near, params, period);
   b.eigen_far = std::make_unique<EigenCase>(c.puma_far);
   b.eigen_near = std::make_unique<EigenCase>(c.puma_near);
   const double chain_diff = KdlChainMaxDiff(c.trajectory, *c.puma_far->solver);

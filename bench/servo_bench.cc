@@ -75,7 +75,7 @@ void Track(const Scenario& base, ServoMode mode, const Trajectory& cmd, const ch
   }
   JointServo servo(model.get(), data.get(),
                    MakeServoConfig(s, chain, model.get(), data.get(), qpos, dof));
-  const double dt = s.solver.period;
+  const double dt = s.timing.period;
   // The torque the commanded motion needs: inverse dynamics along it (central differences).
   std::vector<double> needed(n, 0.0);
   MjDataPtr inverse = MakeMujocoData(model.get());

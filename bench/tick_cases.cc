@@ -108,11 +108,11 @@ std::unique_ptr<TickCase> MakeRandomCase(int n, unsigned seed) {
   SolverParams params;
   params.schedule = {0.03, 0.03, 0.1};
   params.gain.assign(rows.size(), 200.0);
-  params.period = 0.001;
   params.estimator_sweeps = 1;
   auto c = std::make_unique<TickCase>();
   c->solver = std::make_unique<AugmentedTaskSolver>(std::move(chain),
-                                                    AugmentedTask(std::move(rows), n), params);
+                                                    AugmentedTask(std::move(rows), n), params,
+                                                    /*period=*/0.001);
   std::mt19937 rng(seed + 1000u);
   std::uniform_real_distribution<double> uniform(-1.0, 1.0);
   c->q.resize(n);
@@ -139,7 +139,7 @@ Trajectory MakeTrajectory(const std::string& file, int ticks) {
   t.min_sigma = 1e300;
   for (int k = 0; k < ticks; ++k) {
     ReferenceSample sample;
-    reference.Sample(k * scenario.solver.period, &sample);
+    reference.Sample(k * scenario.timing.period, &sample);
     solver.Tick(q, sample, &result);
     t.q.push_back(q);
     t.sample.push_back(sample);

@@ -69,7 +69,7 @@ void ReadRun(MapReader& top, Scenario* s) {
   Require(s->duration > 0.0 && s->duration <= kMaxDuration, top, "duration", kDurationRange,
           s->duration);
   const std::string timing = top.String("timing", ToString(TimingMode::kLockstep));
-  if (!ParseTimingMode(timing, &s->timing)) {
+  if (!ParseTimingMode(timing, &s->timing.mode)) {
     top.Fail("timing", "must be " + TimingModeChoices() + " (value '" + timing + "')");
   }
 }
@@ -189,7 +189,7 @@ Scenario LoadScenario(const std::string& path) {
   }
 }
 
-long Scenario::num_ticks() const { return std::lround(duration / solver.period); }
+long Scenario::num_ticks() const { return std::lround(duration / timing.period); }
 
 std::vector<TaskRow> Scenario::TaskRows() const {
   std::vector<TaskRow> rows;

@@ -27,6 +27,15 @@ struct CameraSpec {
   bool set = false;                    ///< false: the renderer chooses from the model's extent
 };
 
+/// The loop's timing: what every process of a run ticks at. The solver's δt (solver_setup()),
+/// the plant's step and watchdog, the controller's clock, the renderer's frames and the
+/// analyses' time axes all read it here. In the file: the period is the key `solver.period`
+/// (kept where scenarios have always written it), the mode the top-level key `timing`.
+struct ScenarioTiming {
+  double period = 0.001;                    ///< s, the tick period δt (key solver.period)
+  TimingMode mode = TimingMode::kLockstep;  ///< key timing; the plant's --mode overrides it
+};
+
 /// The scenario's `bounds` block: limits augtask-report checks over the run (exit 4 when one is
 /// exceeded; docs/scenario.md "Bounds"). A negative value: not set.
 struct ScenarioBounds {
@@ -51,9 +60,9 @@ struct Scenario {
   std::string tip_link;
   std::vector<double> initial_q;  ///< rad or m, size n
   std::vector<ScenarioTask> tasks;
-  SolverParams solver;
+  SolverParams solver;  ///< the solver's parameters; its δt is timing.period
   double duration = 1.0;  ///< s
-  TimingMode timing = TimingMode::kLockstep;
+  ScenarioTiming timing;
   ServoMode servo = ServoMode::kIdeal;
   std::vector<double> kp;  ///< N·m/rad (pd servo), size n
   std::vector<double> kd;  ///< N·m·s/rad (pd servo), size n
@@ -81,7 +90,7 @@ struct Scenario {
   ReferenceStreamSpec reference_stream;
   ScenarioBounds bounds;  ///< bounds: generic limits checked by augtask-report
 
-  /// Number of ticks in the run: round(duration / period).
+  /// Number of ticks in the run: round(duration / timing.period).
   long num_ticks() const;
   /// The task rows alone.
   std::vector<TaskRow> TaskRows() const;

@@ -96,7 +96,7 @@ void ReadPlant(MapReader& top, Scenario* s) {
   Require(s->armature >= 0.0 && s->armature <= kMaxArmature, plant, "armature",
           "must be in [0, 100] kg·m²", s->armature);
   s->watchdog = plant.Number("watchdog", s->watchdog);
-  Require(s->watchdog >= kMinWatchdogPeriods * s->solver.period && s->watchdog <= kMaxWatchdog,
+  Require(s->watchdog >= kMinWatchdogPeriods * s->timing.period && s->watchdog <= kMaxWatchdog,
           plant, "watchdog", "must be in [2 periods, 1] s", s->watchdog);
   s->lockstep_timeout = plant.Number("lockstep_timeout", s->lockstep_timeout);
   Require(s->lockstep_timeout >= kMinLockstepTimeout && s->lockstep_timeout <= kMaxLockstepTimeout,

@@ -51,18 +51,21 @@ void ReadSolver(MapReader& top, Scenario* s) {
   schedule.w_min = solver.Number("w_min");
   Require(schedule.w_min > 0.0 && schedule.w_min <= 1.0, solver, "w_min", "must be in (0, 1]",
           schedule.w_min);
-  s->solver.period = solver.Number("period", 0.001);
-  Require(s->solver.period >= kMinPeriod && s->solver.period <= kMaxPeriod, solver, "period",
-          "must be in [0.0001, 0.1] s (0.1 to 100 ms)", s->solver.period);
+  // The loop's period (Scenario::timing), written in the solver block since the first
+  // scenarios: the solver's gains are checked against it here.
+  double& period = s->timing.period;
+  period = solver.Number("period", period);
+  Require(period >= kMinPeriod && period <= kMaxPeriod, solver, "period",
+          "must be in [0.0001, 0.1] s (0.1 to 100 ms)", period);
   // K δt < 1 on every row: the row's own gain, else the solver's.
   const double gain = solver.Number("gain");
-  Require(gain >= 0.0 && gain * s->solver.period < 1.0, solver, "gain",
+  Require(gain >= 0.0 && gain * period < 1.0, solver, "gain",
           "must satisfy 0 <= gain * period < 1", gain);
   const YAML::Node tasks = top.Get("tasks");
   for (std::size_t i = 0; i < s->tasks.size(); ++i) {
     MapReader t(tasks[i], top.file(), "tasks[" + std::to_string(i) + "]");
     s->tasks[i].gain = t.Number("gain", gain);
-    Require(s->tasks[i].gain >= 0.0 && s->tasks[i].gain * s->solver.period < 1.0, t, "gain",
+    Require(s->tasks[i].gain >= 0.0 && s->tasks[i].gain * period < 1.0, t, "gain",
             "must satisfy 0 <= gain * period < 1", s->tasks[i].gain);
     s->solver.gain.push_back(s->tasks[i].gain);
   }
@@ -82,7 +85,7 @@ KinematicChain CheckedChain(const Scenario& s) {
   try {
     AugmentedTask task(s.TaskRows(), chain.num_joints());
     task.BindLinks(chain);
-    CheckSolverParams(s.solver, task);
+    CheckSolverParams(s.solver, s.timing.period, task);
   } catch (const std::invalid_argument& e) {
     throw std::runtime_error(s.file + ": " + e.what());
   }
@@ -113,6 +116,7 @@ SolverSetup Scenario::solver_setup() const {
   setup.tip_link = tip_link;
   setup.rows = TaskRows();
   setup.params = solver;
+  setup.period = timing.period;
   setup.source = file;
   return setup;
 }

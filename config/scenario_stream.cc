@@ -37,7 +37,7 @@ void ReadReferenceStream(MapReader& top, Scenario* s) {
           "must be a whole number in [0, 2^53] (0: only the plant run's session)", id);
   spec.publisher_id = static_cast<int64_t>(id);
   spec.timeout = block.Number("timeout", spec.timeout);
-  Require(spec.timeout >= 2 * s->solver.period && spec.timeout <= 10.0, block, "timeout",
+  Require(spec.timeout >= 2 * s->timing.period && spec.timeout <= 10.0, block, "timeout",
           "must be in [2 periods, 10] s", spec.timeout);
   spec.extrapolate = block.Number("extrapolate", std::min(spec.extrapolate, spec.timeout));
   Require(spec.extrapolate >= 0.0 && spec.extrapolate <= spec.timeout, block, "extrapolate",

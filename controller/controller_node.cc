@@ -40,8 +40,8 @@ ControllerNode::ControllerNode(const Scenario& s, const ControllerOptions& o, Co
       controller_id_(DrawControllerId()),
       stream_(s.reference_stream, auth_) {
   silence_ns_ = static_cast<int64_t>(o.plant_silence * 1e9);
-  ticks_to_run_ = o.duration > 0 ? std::lround(o.duration / s.solver.period) : -1;
-  ticks_per_second_ = std::lround(1.0 / s.solver.period);
+  ticks_to_run_ = o.duration > 0 ? std::lround(o.duration / s.timing.period) : -1;
+  ticks_per_second_ = std::lround(1.0 / s.timing.period);
   for (int i = 0; i < n_; ++i) {
     lower_[i] = solver_.chain().limits(i).lower;
     upper_[i] = solver_.chain().limits(i).upper;
@@ -217,8 +217,8 @@ void ControllerNode::SendHold(const augtask_msgs::joint_state_t& st) noexcept {
 // The 1 kHz path: tick, command, status. No allocation, no locks, no I/O but the publisher.
 void ControllerNode::TickAndPublish(const augtask_msgs::joint_state_t& st, long k) noexcept {
   for (int i = 0; i < n_; ++i) q_[i] = st.position[i];
-  reference_.Sample(static_cast<double>(k) * s_.solver.period, &sample_);
-  stream_.Apply(io_->NowNs(), s_.solver.period, &sample_);
+  reference_.Sample(static_cast<double>(k) * s_.timing.period, &sample_);
+  stream_.Apply(io_->NowNs(), s_.timing.period, &sample_);
   const int64_t t0 = io_->NowNs();
   const TickStatus status = solver_.Tick(q_, sample_, &result_);
   const int64_t compute_ns = io_->NowNs() - t0;
@@ -237,7 +237,7 @@ void ControllerNode::TickAndPublish(const augtask_msgs::joint_state_t& st, long 
     command_.hold = 0;
     for (int i = 0; i < n_; ++i) {
       command_.position[i] = q_[i] + result_.dq[i];
-      command_.velocity[i] = result_.dq[i] / s_.solver.period;
+      command_.velocity[i] = result_.dq[i] / s_.timing.period;
     }
   }
   command_.utime_wall = io_->NowNs() / 1000;
@@ -265,7 +265,7 @@ void ControllerNode::TickAndPublish(const augtask_msgs::joint_state_t& st, long 
   // Keep the record if there is reserved room (never reallocates on this path).
   if (records_.size() < records_.capacity()) {
     RunRecord r;
-    r.t = static_cast<double>(k) * s_.solver.period;
+    r.t = static_cast<double>(k) * s_.timing.period;
     r.q = q_;
     r.x_desired = result_.x_desired;
     r.x_actual = result_.x_actual;

@@ -21,7 +21,7 @@ std::vector<RunRecord> RunIdeal(const Scenario& scenario,
   TickResult tick = solver.MakeResult();
   ReferenceSample sample;
   const long ticks = scenario.num_ticks();
-  const double dt = scenario.solver.period;
+  const double dt = scenario.timing.period;
   std::vector<RunRecord> records;
   records.reserve(static_cast<std::size_t>(ticks));
   for (long k = 0; k < ticks; ++k) {

@@ -7,10 +7,11 @@
 namespace augtask {
 
 AugmentedTaskSolver::AugmentedTaskSolver(KinematicChain chain, AugmentedTask task,
-                                         SolverParams params)
+                                         SolverParams params, double period)
     : chain_(std::move(chain)),
       task_(std::move(task)),
       params_(params),
+      period_(period),
       estimator_(task_.num_rows(), chain_.num_joints(), params.estimator_sweeps),
       wdls_(task_.num_rows(), chain_.num_joints()) {
   if (task_.num_joints() != chain_.num_joints()) {
@@ -18,7 +19,7 @@ AugmentedTaskSolver::AugmentedTaskSolver(KinematicChain chain, AugmentedTask tas
                                 " joints but the chain has " + std::to_string(chain_.num_joints()));
   }
   task_.BindLinks(chain_);
-  CheckSolverParams(params_, task_);
+  CheckSolverParams(params_, period_, task_);
   gain_.setZero(task_.num_rows());
   for (int i = 0; i < task_.num_rows(); ++i) gain_[i] = params_.gain[static_cast<std::size_t>(i)];
   J_WE_.setZero(6, chain_.num_joints());
@@ -35,7 +36,7 @@ AugmentedTaskSolver::AugmentedTaskSolver(KinematicChain chain, AugmentedTask tas
   upper_.setZero(n);
   for (int i = 0; i < n; ++i) {
     const JointLimits& lim = chain_.limits(i);
-    step_limit_[i] = std::isfinite(lim.velocity) ? 10.0 * lim.velocity * params_.period
+    step_limit_[i] = std::isfinite(lim.velocity) ? 10.0 * lim.velocity * period_
                                                  : std::numeric_limits<double>::infinity();
     lower_[i] = lim.lower - 0.05;
     upper_[i] = lim.upper + 0.05;
@@ -89,8 +90,8 @@ TickStatus AugmentedTaskSolver::Tick(const Eigen::Ref<const VectorQ>& q, const R
   task_.CalcErrors(q_WE, q_W0_, ref.value, out->x_actual, &out->error);
 
   // Closed-loop task increment δx = ẋ_d δt + K e δt.
-  dx_ = params_.period * (ref.rate + gain_.cwiseProduct(out->error));
-  if (params_.fault == SolverFault::kNoFeedback) dx_ = params_.period * ref.rate;
+  dx_ = period_ * (ref.rate + gain_.cwiseProduct(out->error));
+  if (params_.fault == SolverFault::kNoFeedback) dx_ = period_ * ref.rate;
 
   // σ̂ (warm-started, fixed work) of J, or of J̃ = W J with the last tick's w.
   if (params_.fault == SolverFault::kFrozenSigma) {
@@ -154,7 +155,8 @@ AugmentedTaskSolver MakeSolver(const SolverSetup& setup) {
   const int n = chain.num_joints();
   try {
     AugmentedTask task(setup.rows, n);
-    return AugmentedTaskSolver(std::move(chain), std::move(task), setup.params);
+    return AugmentedTaskSolver(std::move(chain), std::move(task), setup.params,
+                               setup.period);
   } catch (const std::invalid_argument& e) {
     throw std::runtime_error(setup.source + ": " + e.what());
   }

@@ -59,13 +59,17 @@ class AugmentedTaskSolver {
   ///   range (ε ≤ 0, λ_max < 0, w_min ∉ (0, 1], a gain not one per row, K < 0, K δt ≥ 1,
   ///   δt ≤ 0, sweeps < 1), or the task-priority variant has no end-effector or no
   ///   constraint row.
-  AugmentedTaskSolver(KinematicChain chain, AugmentedTask task, SolverParams params);
+  /// @param period δt (s), the loop's tick period (the scenario's timing.period).
+  AugmentedTaskSolver(KinematicChain chain, AugmentedTask task, SolverParams params,
+                      double period);
 
   int num_joints() const { return chain_.num_joints(); }
   int num_rows() const { return task_.num_rows(); }
   const KinematicChain& chain() const { return chain_; }
   const AugmentedTask& task() const { return task_; }
   const SolverParams& params() const { return params_; }
+  /// δt (s), the tick period it was built for.
+  double period() const { return period_; }
 
   /// Starts (or restarts) at configuration q: exact SVD for the σ̂ estimator and, if
   /// `set_orientation_origin`, R_W0 ← R_WE(q). Writes the task values at q into `x0`
@@ -92,6 +96,7 @@ class AugmentedTaskSolver {
   KinematicChain chain_;
   AugmentedTask task_;
   SolverParams params_;
+  double period_;  // δt (s)
   SigmaEstimator estimator_;
   WdlsSolver wdls_;
   std::optional<TaskPrioritySolver> task_priority_;  // only for SolverVariant::kTaskPriority

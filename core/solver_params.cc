@@ -44,18 +44,18 @@ bool ParseSigmaOf(const std::string& text, SigmaOf* out) {
   return true;
 }
 
-void CheckSolverParams(const SolverParams& params, const AugmentedTask& task) {
+void CheckSolverParams(const SolverParams& params, double period, const AugmentedTask& task) {
   const ScheduleParams& s = params.schedule;
   if (!(s.epsilon > 0.0)) throw std::invalid_argument("epsilon must be > 0");
   if (!(s.lambda_max >= 0.0)) throw std::invalid_argument("lambda_max must be >= 0");
   if (!(s.w_min > 0.0 && s.w_min <= 1.0)) throw std::invalid_argument("w_min must be in (0, 1]");
-  if (!(params.period > 0.0)) throw std::invalid_argument("period must be > 0");
+  if (!(period > 0.0)) throw std::invalid_argument("period must be > 0");
   if (static_cast<int>(params.gain.size()) != task.num_rows()) {
     throw std::invalid_argument("the gain K needs one entry per task row");
   }
   for (int i = 0; i < task.num_rows(); ++i) {
     const double k = params.gain[static_cast<std::size_t>(i)];
-    if (!(k >= 0.0 && k * params.period < 1.0)) {
+    if (!(k >= 0.0 && k * period < 1.0)) {
       throw std::invalid_argument("gain K of row '" + task.row(i).name +
                                   "' must satisfy 0 <= K * period < 1");
     }

@@ -39,7 +39,9 @@ enum class SolverFault : int8_t {
   kNoFeedback = 5,     ///< δx = ẋ_d δt (K = 0 on every row: open loop)
 };
 
-/// Parameters of the solver.
+/// Parameters of the solver. Its δt is not one of them: the loop's period belongs to the loop
+/// (the scenario's timing.period; a driver may impose its own), and the solver is given it at
+/// construction (AugmentedTaskSolver, SolverSetup::period).
 struct SolverParams {
   ScheduleParams schedule;  ///< ε, λ_max, w_min
   /// K (1/s) of the closed-loop increment δx = ẋ_d δt + K e δt, one entry per task row
@@ -47,7 +49,6 @@ struct SolverParams {
   /// a lower K than the end-effector rows, since K e δt / λ is the step a large error forces
   /// through the damped directions). Each entry ≥ 0 with K δt < 1.
   std::vector<double> gain;
-  double period = 0.001;     ///< δt (s), the tick period
   int estimator_sweeps = 1;  ///< Jacobi sweeps per tick in the σ̂ estimator (fixed work)
   SolverVariant variant = SolverVariant::kWdls;  ///< the step: eq. (12) or an ablation
   SigmaOf sigma_of = SigmaOf::kJ;                ///< σ̂ of J (default) or of J̃ = W J
@@ -61,20 +62,23 @@ const char* ToString(SigmaOf sigma_of);
 bool ParseSolverVariant(const std::string& text, SolverVariant* out);
 bool ParseSigmaOf(const std::string& text, SigmaOf* out);
 
-/// Checks parameters against a task exactly as the AugmentedTaskSolver constructor does
-/// (ε > 0, λ_max ≥ 0, w_min in (0, 1], period > 0, one gain per row with 0 ≤ K·period < 1, and
-/// for kTaskPriority at least one end-effector and one constraint row), without building it.
+/// Checks parameters and the tick period δt (s) against a task exactly as the
+/// AugmentedTaskSolver constructor does (ε > 0, λ_max ≥ 0, w_min in (0, 1], period > 0, one gain
+/// per row with 0 ≤ K·period < 1, and for kTaskPriority at least one end-effector and one
+/// constraint row), without building it.
 /// @throws std::invalid_argument naming the parameter.
-void CheckSolverParams(const SolverParams& params, const AugmentedTask& task);
+void CheckSolverParams(const SolverParams& params, double period, const AugmentedTask& task);
 
-/// What a solver is built from: the chain (a URDF and the links it runs between), the task rows
-/// and the parameters. `source` names where they were read from (a scenario file) in errors.
+/// What a solver is built from: the chain (a URDF and the links it runs between), the task rows,
+/// the parameters and the loop's period. `source` names where they were read from (a scenario
+/// file) in errors.
 struct SolverSetup {
   std::string urdf_path;
   std::string base_link;
   std::string tip_link;
   std::vector<TaskRow> rows;
   SolverParams params;
+  double period = 0.0;  ///< δt (s): the loop's period (Scenario::timing.period)
   std::string source;
 };
 

@@ -13,6 +13,7 @@
 #include <string>
 
 #include "config/scenario.h"
+#include "config/scenario_limits.h"
 
 namespace {
 
@@ -34,9 +35,12 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   try {
     const augtask::Scenario s = augtask::LoadScenario(path);
     // What was accepted obeys the documented bounds.
-    if (!(s.solver.period >= 1e-4 && s.solver.period <= 0.1) ||
-        !(s.duration > 0 && s.duration <= 86400) ||
-        !(s.watchdog >= 2 * s.solver.period && s.watchdog <= 1.0) || s.initial_q.empty()) {
+    namespace a = augtask;  // the bounds: config/scenario_limits.h
+    const double period = s.timing.period;
+    if (!(period >= a::kMinPeriod && period <= a::kMaxPeriod) ||
+        !(s.duration > 0 && s.duration <= a::kMaxDuration) ||
+        !(s.watchdog >= a::kMinWatchdogPeriods * period && s.watchdog <= a::kMaxWatchdog) ||
+        s.initial_q.empty()) {
       __builtin_trap();
     }
   } catch (const std::runtime_error& e) {

@@ -50,7 +50,7 @@ int main(int argc, char** argv) {
 
   augtask::Scenario s;
   if (!f.Load("augtask-plant", &s)) return 1;
-  const double period = s.solver.period;
+  const double period = s.timing.period;
   const double min_watchdog = augtask::kMinWatchdogPeriods * period;
   if ((watchdog_flag->count() > 0 &&
        !augtask::CheckFlag("augtask-plant", "--watchdog", watchdog,
@@ -67,7 +67,7 @@ int main(int argc, char** argv) {
   // (CLI::IsMember above admits only the names these parse.)
   if (!servo.empty()) augtask::ParseServoMode(servo, &s.servo);
   augtask::PlantOptions o;
-  o.timing = s.timing;
+  o.timing = s.timing.mode;
   if (!mode.empty()) augtask::ParseTimingMode(mode, &o.timing);
   o.lcm_url = f.Url(s);
   o.channel_prefix = f.Prefix(s);

@@ -38,8 +38,8 @@ PlantNode::PlantNode(const Scenario& s, const PlantOptions& o, PlantIo* io)
       io_(io),
       chain_(KinematicChain::FromUrdfFile(s.urdf_path, s.base_link, s.tip_link)),
       n_(chain_.num_joints()),
-      period_ns_(static_cast<int64_t>(std::llround(s.solver.period * 1e9))),
-      watchdog_ticks_(std::max<int64_t>(1, std::llround(o.watchdog / s.solver.period))),
+      period_ns_(static_cast<int64_t>(std::llround(s.timing.period * 1e9))),
+      watchdog_ticks_(std::max<int64_t>(1, std::llround(o.watchdog / s.timing.period))),
       auth_(o.auth_key_file.empty() ? MessageAuth() : MessageAuth::FromKeyFile(o.auth_key_file)),
       last_late_arrival_seq_(std::numeric_limits<int64_t>::min() / 2) {
   model_ = LoadMujocoModel(s.urdf_path, {}, chain_.joint_names());  // other branches fixed

@@ -73,7 +73,7 @@ class PlantProcess {
     }
     const int64_t period_ns = node_.period_ns();
     const int64_t last_seq =
-        o_.duration > 0 ? std::llround(o_.duration / s_.solver.period) : INT64_MAX;
+        o_.duration > 0 ? std::llround(o_.duration / s_.timing.period) : INT64_MAX;
     int code = 0;
     int64_t next_ns = MonotonicNs();
     int64_t last_wake_ns = next_ns;

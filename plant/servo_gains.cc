@@ -56,7 +56,7 @@ std::vector<double> SmallestEffectiveInertia(const Scenario& s, const mjModel* m
 ServoGains MakeServoGains(const Scenario& s, const mjModel* m, mjData* d,
                           const std::vector<int>& qpos_adr, const std::vector<int>& dof_adr) {
   const int n = static_cast<int>(qpos_adr.size());
-  const double h = s.solver.period / s.servo_substeps;
+  const double h = s.timing.period / s.servo_substeps;
   ServoGains g;
   if (s.servo == ServoMode::kComputedTorque) {
     const double omega = 2.0 * M_PI * s.servo_bandwidth;
@@ -127,7 +127,7 @@ ServoConfig MakeServoConfig(const Scenario& s, const KinematicChain& chain, cons
                         s.jerk_limit.at(i)});
     c.effort.push_back(effort[i]);
   }
-  c.period = s.solver.period;
+  c.period = s.timing.period;
   c.substeps = s.servo == ServoMode::kIdeal ? 1 : s.servo_substeps;
   return c;
 }

@@ -41,8 +41,8 @@ class PySolver {
  public:
   PySolver(const KinematicChain& chain, const AugmentedTask& task, double epsilon,
            double lambda_max, double w_min, std::vector<double> gain, double period, int sweeps)
-      : solver_(chain, task,
-                MakeParams(epsilon, lambda_max, w_min, std::move(gain), period, sweeps)),
+      : solver_(chain, task, MakeParams(epsilon, lambda_max, w_min, std::move(gain), sweeps),
+                period),
         result_(solver_.MakeResult()) {
     sample_.value.resize(solver_.num_rows());
     sample_.rate.resize(solver_.num_rows());
@@ -81,11 +81,10 @@ class PySolver {
 
  private:
   static SolverParams MakeParams(double epsilon, double lambda_max, double w_min,
-                                 std::vector<double> gain, double period, int sweeps) {
+                                 std::vector<double> gain, int sweeps) {
     SolverParams p;
     p.schedule = {epsilon, lambda_max, w_min};
     p.gain = std::move(gain);
-    p.period = period;
     p.estimator_sweeps = sweeps;
     return p;
   }

@@ -292,7 +292,7 @@ void RenderLive(const std::string& url, const std::string& state_channel,
   std::signal(SIGINT, RequestStop);
   std::signal(SIGTERM, RequestStop);
   const double until = options.until >= 0 ? options.until : job->scenario.duration;
-  const auto until_utime = static_cast<int64_t>(1e6 * (until - 0.5 * job->scenario.solver.period));
+  const auto until_utime = static_cast<int64_t>(1e6 * (until - 0.5 * job->scenario.timing.period));
   const auto started = Clock::now();
   auto last_state_wall = started;
   bool clock_started = false;

@@ -19,8 +19,8 @@ int main(int argc, char** argv) {
   SolverParams params;
   params.schedule = {/*epsilon=*/0.05, /*lambda_max=*/0.05, /*w_min=*/0.1};
   params.gain = {200.0, 200.0, 20.0};  // K (1/s) per row
-  const double dt = params.period;     // 1 ms
-  AugmentedTaskSolver solver(chain, task, params);
+  const double dt = 0.001;             // s: the loop's period, the solver's δt (1 kHz)
+  AugmentedTaskSolver solver(chain, task, params, dt);
 
   VectorQ q(3);
   q << 0.3, 1.2, 0.8;

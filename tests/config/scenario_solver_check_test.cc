@@ -87,7 +87,7 @@ TEST(ScenarioSolverCheck, SameVerdictAndMessageAsMakeSolver) {
   // Parameters the solver rejects once loaded (the loader's own range checks come first).
   Scenario g = LoadScenario(kScenarios + "puma7_artificial.yaml");
   EXPECT_EQ(CheckError(g), "");
-  g.solver.gain[1] = 1.0 / g.solver.period;  // K δt = 1
+  g.solver.gain[1] = 1.0 / g.timing.period;  // K δt = 1
   EXPECT_NE(CheckError(g).find("must satisfy 0 <= K * period < 1"), std::string::npos)
       << CheckError(g);
   EXPECT_EQ(CheckError(g), MakeSolverError(g));
@@ -104,7 +104,7 @@ TEST(ScenarioSolverCheck, SameVerdictAndMessageAsMakeSolver) {
   EXPECT_EQ(CheckError(e), MakeSolverError(e));
   EXPECT_NE(CheckError(e), "");
   e = LoadScenario(kScenarios + "puma7_artificial.yaml");
-  e.solver.period = -1.0;
+  e.timing.period = -1.0;
   EXPECT_EQ(CheckError(e), MakeSolverError(e));
   EXPECT_NE(CheckError(e), "");
 }

@@ -49,7 +49,7 @@ TEST_P(TickAlloc, TenThousandTicksAllocateNothing) {
     solver.Reset(q, true, &x0);  // the reset (exact SVD) is allocation-free too
     reference.SetInitialValues(x0);
     for (int k = 0; k < 10000; ++k) {
-      reference.Sample(k * s.solver.period, &sample);
+      reference.Sample(k * s.timing.period, &sample);
       const TickStatus status = solver.Tick(q, sample, &out);
       if (status == TickStatus::kFailed && k < s.num_ticks()) ++failed_in_scenario;
       q += out.dq;
@@ -128,8 +128,8 @@ TEST(TickAllocStream, ReceivingAndApplyingTheStreamAllocateNothing) {
         stream.Offer(m.data(), static_cast<uint32_t>(m.size()), now_ns);
         stream.Offer(forged.data(), static_cast<uint32_t>(forged.size()), now_ns);
       }
-      reference.Sample(k * s.solver.period, &sample);
-      stream.Apply(now_ns, s.solver.period, &sample);
+      reference.Sample(k * s.timing.period, &sample);
+      stream.Apply(now_ns, s.timing.period, &sample);
       if (solver.Tick(q, sample, &out) == TickStatus::kFailed) ++failed;
       q += out.dq;
     }
@@ -239,11 +239,11 @@ TEST(TickGuard, PseudoInverseAtASingularityFailsInsteadOfBlowingUp) {
   ReferenceSample sample;
   TickResult out = solver.MakeResult();
   for (int k = 0; k < 100; ++k) {
-    reference.Sample(k * s.solver.period, &sample);
+    reference.Sample(k * s.timing.period, &sample);
     solver.Tick(q, sample, &out);
     ASSERT_TRUE(out.dq.allFinite());
     for (int i = 0; i < solver.num_joints(); ++i) {
-      ASSERT_LE(std::abs(out.dq[i]), 10.0 * solver.chain().limits(i).velocity * s.solver.period);
+      ASSERT_LE(std::abs(out.dq[i]), 10.0 * solver.chain().limits(i).velocity * s.timing.period);
     }
     q += out.dq;
   }

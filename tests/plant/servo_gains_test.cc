@@ -86,7 +86,7 @@ TEST_F(ServoGainsTest, PdBoundIsTheDerivedOne) {
   const std::size_t at = e.find("inertia ");
   ASSERT_NE(at, std::string::npos) << e;
   const double m = std::stod(e.substr(at + 8));
-  const double h = s_.solver.period;
+  const double h = s_.timing.period;
   s_.kp[6] = 0.999 * 4.0 * m / (h * h);
   EXPECT_EQ(Error(), "") << "just inside the bound";
   s_.kp[6] = 1.01 * 4.0 * m / (h * h);
