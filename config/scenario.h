@@ -60,7 +60,7 @@ struct Scenario {
   std::string tip_link;
   std::vector<double> initial_q;  ///< rad or m, size n
   std::vector<ScenarioTask> tasks;
-  SolverParams solver;  ///< the solver's parameters; its δt is timing.period
+  SolverParams solver;    ///< the solver's parameters; its δt is timing.period
   double duration = 1.0;  ///< s
   ScenarioTiming timing;
   ServoMode servo = ServoMode::kIdeal;

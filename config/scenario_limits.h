@@ -22,7 +22,8 @@ constexpr double kMaxArmature = 100.0;         ///< kg·m² (kg)
 constexpr double kMaxReferenceSpeed = 10.0;    ///< m/s or rad/s
 constexpr double kMaxReferenceOffset = 10.0;   ///< m or rad
 constexpr double kMaxCameraDistance = 1000.0;  ///< m
-constexpr std::size_t kMaxChannelPrefix = 46;  ///< LCM's 63-byte channel limit − "controller_status"
+/// LCM's 63-byte channel limit − "controller_status"
+constexpr std::size_t kMaxChannelPrefix = 46;
 
 // The ranges as the messages spell them (a scenario key and its flag say the same).
 constexpr const char* kDurationRange = "must be in (0, 86400] s (one day)";

@@ -4,8 +4,7 @@ namespace augtask {
 namespace {
 
 constexpr TimingMode kTimingModes[] = {TimingMode::kRealtime, TimingMode::kLockstep};
-constexpr ServoMode kServoModes[] = {ServoMode::kIdeal, ServoMode::kPd,
-                                     ServoMode::kComputedTorque};
+constexpr ServoMode kServoModes[] = {ServoMode::kIdeal, ServoMode::kPd, ServoMode::kComputedTorque};
 
 template <typename Mode, std::size_t N>
 bool Parse(const Mode (&modes)[N], const std::string& text, Mode* out) {

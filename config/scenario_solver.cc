@@ -59,8 +59,8 @@ void ReadSolver(MapReader& top, Scenario* s) {
           "must be in [0.0001, 0.1] s (0.1 to 100 ms)", period);
   // K δt < 1 on every row: the row's own gain, else the solver's.
   const double gain = solver.Number("gain");
-  Require(gain >= 0.0 && gain * period < 1.0, solver, "gain",
-          "must satisfy 0 <= gain * period < 1", gain);
+  Require(gain >= 0.0 && gain * period < 1.0, solver, "gain", "must satisfy 0 <= gain * period < 1",
+          gain);
   const YAML::Node tasks = top.Get("tasks");
   for (std::size_t i = 0; i < s->tasks.size(); ++i) {
     MapReader t(tasks[i], top.file(), "tasks[" + std::to_string(i) + "]");
@@ -91,7 +91,6 @@ KinematicChain CheckedChain(const Scenario& s) {
   }
   return chain;
 }
-
 
 void CheckSolverSetup(const Scenario& s) { CheckedChain(s); }
 

@@ -155,8 +155,7 @@ AugmentedTaskSolver MakeSolver(const SolverSetup& setup) {
   const int n = chain.num_joints();
   try {
     AugmentedTask task(setup.rows, n);
-    return AugmentedTaskSolver(std::move(chain), std::move(task), setup.params,
-                               setup.period);
+    return AugmentedTaskSolver(std::move(chain), std::move(task), setup.params, setup.period);
   } catch (const std::invalid_argument& e) {
     throw std::runtime_error(setup.source + ": " + e.what());
   }

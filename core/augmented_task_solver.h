@@ -60,8 +60,7 @@ class AugmentedTaskSolver {
   ///   δt ≤ 0, sweeps < 1), or the task-priority variant has no end-effector or no
   ///   constraint row.
   /// @param period δt (s), the loop's tick period (the scenario's timing.period).
-  AugmentedTaskSolver(KinematicChain chain, AugmentedTask task, SolverParams params,
-                      double period);
+  AugmentedTaskSolver(KinematicChain chain, AugmentedTask task, SolverParams params, double period);
 
   int num_joints() const { return chain_.num_joints(); }
   int num_rows() const { return task_.num_rows(); }

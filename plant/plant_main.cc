@@ -37,11 +37,10 @@ int main(int argc, char** argv) {
                      "seconds of plant time (periods) without a valid command before holding, " +
                          FormatNumber(augtask::kMinWatchdogPeriods) + " periods.." +
                          FormatNumber(augtask::kMaxWatchdog) + " s");
-  auto* timeout_flag =
-      app.add_option("--lockstep-timeout", timeout,
-                     "seconds to wait for each command (lockstep), " +
-                         FormatNumber(augtask::kMinLockstepTimeout) + ".." +
-                         FormatNumber(augtask::kMaxLockstepTimeout));
+  auto* timeout_flag = app.add_option("--lockstep-timeout", timeout,
+                                      "seconds to wait for each command (lockstep), " +
+                                          FormatNumber(augtask::kMinLockstepTimeout) + ".." +
+                                          FormatNumber(augtask::kMaxLockstepTimeout));
   std::vector<std::string> package_path;
   augtask::AddPackagePathFlag(app, &package_path);
   augtask::IgnoreSigpipe();
@@ -58,10 +57,10 @@ int main(int argc, char** argv) {
                            "must be in [2 periods (" + FormatNumber(min_watchdog) + " s), " +
                                FormatNumber(augtask::kMaxWatchdog) + "] s")) ||
       (timeout_flag->count() > 0 &&
-       !augtask::CheckFlag("augtask-plant", "--lockstep-timeout", timeout,
-                           timeout >= augtask::kMinLockstepTimeout &&
-                               timeout <= augtask::kMaxLockstepTimeout,
-                           augtask::kLockstepTimeoutRange))) {
+       !augtask::CheckFlag(
+           "augtask-plant", "--lockstep-timeout", timeout,
+           timeout >= augtask::kMinLockstepTimeout && timeout <= augtask::kMaxLockstepTimeout,
+           augtask::kLockstepTimeoutRange))) {
     return 1;
   }
   // (CLI::IsMember above admits only the names these parse.)
