@@ -4,24 +4,12 @@
 #include <vector>
 
 #include "config/reference_stream_spec.h"
+#include "config/scenario_modes.h"
 #include "core/reference.h"
 #include "core/solver_params.h"
 #include "core/task.h"
 
 namespace augtask {
-
-/// How the plant paces itself (DESIGN.md "Two timing modes, one code path").
-enum class TimingMode {
-  kRealtime,  ///< wall-clock 1 kHz, absolute clock_nanosleep
-  kLockstep,  ///< the plant waits for the command answering each state; repeatable
-};
-
-/// How the plant's joints follow a command.
-enum class ServoMode {
-  kIdeal,  ///< joints follow the commanded position exactly (the paper's kinematic simulation)
-  kPd,     ///< joint PD + gravity compensation through qfrc_applied, MuJoCo dynamics
-  kComputedTorque,  ///< the arm's inverse dynamics (M(q), bias) + PD set as a bandwidth
-};
 
 /// One row of the augmented task with its reference.
 struct ScenarioTask {
@@ -37,6 +25,15 @@ struct CameraSpec {
   double azimuth = 90.0;               ///< deg
   double elevation = -20.0;            ///< deg
   bool set = false;                    ///< false: the renderer chooses from the model's extent
+};
+
+/// The loop's timing: what every process of a run ticks at. The solver's δt (solver_setup()),
+/// the plant's step and watchdog, the controller's clock, the renderer's frames and the
+/// analyses' time axes all read it here. In the file: the period is the key `solver.period`
+/// (kept where scenarios have always written it), the mode the top-level key `timing`.
+struct ScenarioTiming {
+  double period = 0.001;                    ///< s, the tick period δt (key solver.period)
+  TimingMode mode = TimingMode::kLockstep;  ///< key timing; the plant's --mode overrides it
 };
 
 /// The scenario's `bounds` block: limits augtask-report checks over the run (exit 4 when one is
@@ -63,9 +60,9 @@ struct Scenario {
   std::string tip_link;
   std::vector<double> initial_q;  ///< rad or m, size n
   std::vector<ScenarioTask> tasks;
-  SolverParams solver;
+  SolverParams solver;    ///< the solver's parameters; its δt is timing.period
   double duration = 1.0;  ///< s
-  TimingMode timing = TimingMode::kLockstep;
+  ScenarioTiming timing;
   ServoMode servo = ServoMode::kIdeal;
   std::vector<double> kp;  ///< N·m/rad (pd servo), size n
   std::vector<double> kd;  ///< N·m·s/rad (pd servo), size n
@@ -93,7 +90,7 @@ struct Scenario {
   ReferenceStreamSpec reference_stream;
   ScenarioBounds bounds;  ///< bounds: generic limits checked by augtask-report
 
-  /// Number of ticks in the run: round(duration / period).
+  /// Number of ticks in the run: round(duration / timing.period).
   long num_ticks() const;
   /// The task rows alone.
   std::vector<TaskRow> TaskRows() const;
@@ -121,8 +118,5 @@ void SetSolverVariant(const std::string& variant, const std::string& sigma_of, S
 /// on it, the solver parameters: CheckSolverParams), without building it.
 /// @throws std::runtime_error as MakeSolver(scenario.solver_setup()) would.
 void CheckSolverSetup(const Scenario& scenario);
-
-const char* ToString(TimingMode mode);
-const char* ToString(ServoMode mode);
 
 }  // namespace augtask
