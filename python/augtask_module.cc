@@ -274,9 +274,11 @@ PYBIND11_MODULE(augtask, m) {
            "The solver and references of a scenario file (docs/scenario.md), as the controller "
            "builds them; raises RuntimeError naming the file, key and value on a bad scenario.")
       .def_property_readonly("initial_q", &PyScenarioSolver::initial_q)
-      .def_property_readonly("period", [](const PyScenarioSolver& s) { return s.scenario().solver.period; },
-                             "The tick period (s).")
-      .def_property_readonly("duration", [](const PyScenarioSolver& s) { return s.scenario().duration; })
+      .def_property_readonly(
+          "period", [](const PyScenarioSolver& s) { return s.scenario().timing.period; },
+          "The tick period (s), from the scenario's timing.")
+      .def_property_readonly("duration",
+                             [](const PyScenarioSolver& s) { return s.scenario().duration; })
       .def_property_readonly("name", [](const PyScenarioSolver& s) { return s.scenario().name; })
       .def_property_readonly("num_joints", &PyScenarioSolver::num_joints)
       .def_property_readonly("num_rows", &PyScenarioSolver::num_rows)
