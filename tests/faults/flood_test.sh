@@ -3,10 +3,12 @@
 # for 2 s. The plant applies only its controller's commands (at most one per tick) and keeps its
 # deadlines as well as in the same run without the flood.
 # Functional (plain asserts, first): the flood starts once the controller has control; the
-# stranger's commands are seen and rejected (>= 90%); none is applied; both processes exit 0.
-# Timing (timing.py, judged against the stall probe run throughout): the flood window's missed
-# share at most twice the quiet window's + 1%, and no watchdog trip beyond the machine's own
-# stalls of the controller's CPU. Under ASan only the watchdog bound is checked (see below).
+# stranger's commands reach the plant (>= 90% read and rejected, or dropped by the kernel from
+# its full socket buffer); none is applied; both processes exit 0.
+# Timing (timing.py, judged against the stall probe run throughout): the plant reads >= 90% of
+# the flood; the flood window's missed share at most twice the quiet window's + 1%, and no
+# watchdog trip beyond the machine's own stalls of the controller's CPU. Under ASan only the
+# watchdog bound is checked (see below).
 source "$(dirname "$0")/lib.sh"
 scenario=$SRC/scenarios/puma7_kinematic.yaml
 url=$(url_for "$1")
@@ -23,10 +25,11 @@ flood_t0=$(date +%s.%N)
   --sent-csv "$work/forged.csv" > "$work/inject.log"
 flood_t1=$(date +%s.%N)
 sleep 2.3
+plant_drops=$(udp_drops $plant)
 kill -INT $plant
 finish_run "$scenario"
 sanitized=$(sanitized_build)
-$PY - "$work" "$(dirname "$0")" "$sanitized" "$flood_t0" "$flood_t1" <<'PY'
+$PY - "$work" "$(dirname "$0")" "$sanitized" "$flood_t0" "$flood_t1" "$plant_drops" <<'PY'
 import csv, json, sys
 w = sys.argv[1]
 sanitized = sys.argv[3] == "1"
@@ -52,8 +55,14 @@ print(f"flood: {rejected} stranger commands rejected in the flood window (40000 
 print(f"whole run: {p['deadline_misses']} misses in {p['miss_episodes']} episodes (longest "
       f"{p['longest_miss_run']} ticks), {p['deadline_misses_in_stall']} of them where the plant "
       f"itself woke more than half a period late")
-assert p["rejected_wrong_session"] >= 0.9 * 40000, \
-    f"stranger commands not seen or not rejected: {p['rejected_wrong_session']} of 40000 rejected"
+# The flood reached the plant: every stranger command arrived and was either read and rejected
+# by the plant or dropped by the kernel from its full socket buffer (never read, so never
+# applied). How many the plant read in time is throughput: a timing check below.
+drops = int(sys.argv[6])
+print(f"flood: the plant read and rejected {p['rejected_wrong_session']} stranger commands, the "
+      f"kernel dropped {drops} datagrams from its full receive buffer (40000 sent)")
+assert p["rejected_wrong_session"] + drops >= 0.9 * 40000, \
+    f"stranger commands neither rejected nor dropped: {p['rejected_wrong_session']} + {drops} of 40000"
 from stalls import stalls_on, describe
 from timing import TimingChecks
 timing = TimingChecks(f"{w}/stalls.hist")
@@ -66,6 +75,9 @@ print(f"plant states at a stranger's command position: {hits} (stranger commands
 assert hits == 0, "a stranger's command was applied"
 # Timing. A trip is the flood's fault unless the machine itself stopped the controller's CPU as
 # long.
+timing.check(p["rejected_wrong_session"] >= 0.9 * 40000,
+             f"the plant read only {p['rejected_wrong_session']} of 40000 stranger commands in "
+             f"time ({drops} dropped by the kernel)")
 timing.check(p["watchdog_trips"] <= stalls_on(stalls, 1),
              f"the flood stalled the loop into the watchdog: {p['watchdog_trips']} trips, "
              f"{stalls_on(stalls, 1)} machine stalls on cpu1")

@@ -89,3 +89,12 @@ with open(out, "w") as f:
         f.write(f"# {name}: " + " ".join(f"{v:0{width}d}" for v in values) + "\n")
 PY
 }
+# Datagrams the kernel dropped for a process's UDP sockets because their receive buffer was full
+# (/proc/net/udp's drops column, for the socket inodes the process holds): what a flood brought
+# that the process never read. Read while the process still runs.
+udp_drops() {  # pid
+  local inodes
+  inodes=$(find /proc/"$1"/fd -lname 'socket:*' -printf '%l\n' 2>/dev/null | tr -dc '0-9\n' | sort -u | tr '\n' ' ')
+  awk -v list="$inodes" 'BEGIN { n = split(list, a, " "); for (i = 1; i <= n; i++) want[a[i]] = 1 }
+    NR > 1 && ($10 in want) { s += $13 } END { print s + 0 }' /proc/net/udp
+}
