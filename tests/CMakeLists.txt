@@ -16,26 +16,40 @@ function(augtask_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 endfunction()
 
-augtask_test(kinematic_chain_test controller/kinematic_chain_test.cc)
+# tests/core/ mirrors core/: one test file per core file (tick_alloc_test and
+# case_studies_test take the whole tick and the paper's runs).
+augtask_test(kinematic_chain_test core/kinematic_chain_test.cc)
 target_link_libraries(kinematic_chain_test PRIVATE augtask_core)
 
-augtask_test(wdls_test controller/wdls_test.cc)
+augtask_test(wdls_test core/wdls_test.cc)
 target_link_libraries(wdls_test PRIVATE augtask_core)
 
-augtask_test(reference_test controller/reference_test.cc)
+augtask_test(schedule_test core/schedule_test.cc)
+target_link_libraries(schedule_test PRIVATE augtask_core)
+
+augtask_test(task_test core/task_test.cc)
+target_link_libraries(task_test PRIVATE augtask_core)
+
+augtask_test(solver_params_test core/solver_params_test.cc)
+target_link_libraries(solver_params_test PRIVATE augtask_core)
+
+augtask_test(augmented_task_solver_test core/augmented_task_solver_test.cc)
+target_link_libraries(augmented_task_solver_test PRIVATE augtask_core)
+
+augtask_test(reference_test core/reference_test.cc)
 target_link_libraries(reference_test PRIVATE augtask_core)
 if(NOT AUGTASK_SANITIZE)  # the malloc interposer and ASan both replace malloc
   target_link_libraries(reference_test PRIVATE augtask_malloc_counter)
   target_compile_definitions(reference_test PRIVATE AUGTASK_MALLOC_COUNTER)
 endif()
 
-augtask_test(task_priority_test controller/task_priority_test.cc)
+augtask_test(task_priority_test core/task_priority_test.cc)
 target_link_libraries(task_priority_test PRIVATE augtask_core)
 
-augtask_test(sigma_estimator_test controller/sigma_estimator_test.cc)
+augtask_test(sigma_estimator_test core/sigma_estimator_test.cc)
 target_link_libraries(sigma_estimator_test PRIVATE augtask_core)
 
-augtask_test(case_studies_test controller/case_studies_test.cc)
+augtask_test(case_studies_test core/case_studies_test.cc)
 target_link_libraries(case_studies_test PRIVATE augtask_ideal_run)
 
 augtask_test(paper_claims_mutation_test analysis/paper_claims_mutation_test.cc)
@@ -76,6 +90,15 @@ target_link_libraries(lcm_bus_test PRIVATE augtask_transport)
 augtask_test(message_auth_test transport/message_auth_test.cc)
 target_link_libraries(message_auth_test PRIVATE augtask_transport augtask_config)
 
+# One test file per transport file: the message checks, the summaries' JSON, process set-up,
+# timing statistics.
+foreach(name messages rt_setup timing_stats)
+  augtask_test(${name}_test transport/${name}_test.cc)
+  target_link_libraries(${name}_test PRIVATE augtask_transport)
+endforeach()
+augtask_test(json_line_test transport/json_line_test.cc)
+target_link_libraries(json_line_test PRIVATE augtask_json_line)
+
 augtask_test(seq_follower_test controller/seq_follower_test.cc)
 target_link_libraries(seq_follower_test PRIVATE augtask_controller_node)
 
@@ -102,7 +125,7 @@ target_link_libraries(command_limiter_test PRIVATE augtask_plant)
 # The allocation test compiles the core with Eigen's EIGEN_RUNTIME_NO_MALLOC guard (every TU
 # that uses Eigen in this binary must agree on it), and links the malloc interposer.
 if(NOT AUGTASK_SANITIZE)  # the malloc interposer and ASan both replace malloc
-augtask_test(tick_alloc_test controller/tick_alloc_test.cc
+augtask_test(tick_alloc_test core/tick_alloc_test.cc
              ${AUGTASK_CORE_SOURCES} ${AUGTASK_CONFIG_SOURCES} ${AUGTASK_ANALYSIS_SOURCES}
              ${CMAKE_SOURCE_DIR}/controller/reference_stream.cc)
 target_compile_definitions(tick_alloc_test PRIVATE EIGEN_RUNTIME_NO_MALLOC)
