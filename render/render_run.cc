@@ -1,6 +1,5 @@
 #include "render/render_run.h"
 
-#include <lcm/lcm.h>
 #include <sched.h>
 
 #include <algorithm>
@@ -26,15 +25,14 @@
 #include "render/render_messages.h"
 #include "render/scene_renderer.h"
 #include "transport/event_log.h"
+#include "transport/lcm_bus.h"
+#include "transport/stop_signal.h"
 
 namespace augtask {
 namespace {
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
-
-volatile std::sig_atomic_t g_stop_requested = 0;
-void RequestStop(int) { g_stop_requested = 1; }
 
 double Seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
 
@@ -231,7 +229,7 @@ class LiveInbox {
   LiveInbox(int num_joints, RenderJob* job) : num_joints_(num_joints), job_(job) {
     states_.reserve(4096);
   }
-  // LCM C callbacks (the C API: its C++ wrapper trips UBSan's vptr check in LCM 1.3.1).
+  // LCM C callbacks (LcmBus: the C API, which hands over the bytes without a copy).
   static void OnState(const lcm_recv_buf_t* buffer, const char*, void* user) {
     auto* self = static_cast<LiveInbox*>(user);
     StateSample sample;
@@ -262,35 +260,16 @@ class LiveInbox {
   int64_t last_utime_ = -1;
 };
 
-// Owns an lcm_t.
-struct LcmHandle {
-  explicit LcmHandle(const std::string& url) : lcm(lcm_create(url.c_str())) {
-    if (lcm == nullptr) throw std::runtime_error("LCM: cannot open URL '" + url + "'");
-  }
-  ~LcmHandle() { lcm_destroy(lcm); }
-  LcmHandle(const LcmHandle&) = delete;
-  LcmHandle& operator=(const LcmHandle&) = delete;
-  lcm_t* lcm;
-};
-
 void RenderLive(const std::string& url, const std::string& state_channel,
                 const std::string& status_channel, const RenderOptions& options, RenderJob* job) {
-  LcmHandle lcm(url);
+  LcmBus bus(url);
   LiveInbox inbox(job->num_joints, job);
-  lcm_subscription_t* state_sub =
-      lcm_subscribe(lcm.lcm, state_channel.c_str(), &LiveInbox::OnState, &inbox);
-  lcm_subscription_t* status_sub =
-      lcm_subscribe(lcm.lcm, status_channel.c_str(), &LiveInbox::OnStatus, &inbox);
-  if (state_sub == nullptr || status_sub == nullptr) {
-    throw std::runtime_error("LCM: cannot subscribe to '" + state_channel + "' at '" + url + "'");
-  }
-  // Large queues: LCM drops the newest messages when a queue is full, and we want the newest.
-  lcm_subscription_set_queue_capacity(state_sub, 5000);
-  lcm_subscription_set_queue_capacity(status_sub, 5000);
+  // Large queues: LCM drops the newest messages when a queue is full, and we want the newest
+  // (a frame can take longer than the loops' 1000-message queue lasts at 1 kHz).
+  bus.Subscribe(state_channel, &LiveInbox::OnState, &inbox, 5000);
+  bus.Subscribe(status_channel, &LiveInbox::OnStatus, &inbox, 5000);
 
-  g_stop_requested = 0;
-  std::signal(SIGINT, RequestStop);
-  std::signal(SIGTERM, RequestStop);
+  InstallStopHandlers();
   const double until = options.until >= 0 ? options.until : job->scenario.duration;
   const auto until_utime = static_cast<int64_t>(1e6 * (until - 0.5 * job->scenario.solver.period));
   const auto started = Clock::now();
@@ -301,12 +280,11 @@ void RenderLive(const std::string& url, const std::string& state_channel,
                  url.c_str(), state_channel.c_str(), until);
   }
 
-  while (!g_stop_requested) {
+  while (!StopRequested()) {
     // Wait for traffic (bounded), then drain the queue without blocking.
-    if (lcm_handle_timeout(lcm.lcm, 50) < 0) {
-      throw std::runtime_error("LCM: receive failed on '" + url + "'");
-    }
-    while (lcm_handle_timeout(lcm.lcm, 0) > 0) {
+    if (bus.WaitAndDrain(50)) {
+      while (bus.Drain() == kMaxMessagesPerDrain) {
+      }
     }
     if (inbox.states().empty()) {
       const double idle = Seconds(Clock::now() - last_state_wall);
@@ -345,8 +323,7 @@ void RenderLive(const std::string& url, const std::string& state_channel,
     inbox.Clear();
     if (done) break;
   }
-  std::signal(SIGINT, SIG_DFL);
-  std::signal(SIGTERM, SIG_DFL);
+  RestoreDefaultStopHandlers();
   if (job->summary.states_seen == 0) {
     throw std::runtime_error("stopped before any joint_state_t arrived on '" + state_channel +
                              "' at '" + url + "'");

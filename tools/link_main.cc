@@ -10,10 +10,8 @@
 // into the relay is part of the delay and the link adds what was asked, not that plus a hop.
 #include <lcm/lcm.h>
 #include <poll.h>
-#include <signal.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cinttypes>
 #include <cstdio>
 #include <cstring>
@@ -26,12 +24,10 @@
 
 #include "transport/lcm_bus.h"
 #include "transport/messages.h"
+#include "transport/stop_signal.h"
 #include "transport/timing_stats.h"
 
 namespace {
-
-std::atomic<bool> g_stop{false};
-void OnSignal(int) { g_stop = true; }
 
 struct Packet {
   int64_t due_ns;
@@ -147,8 +143,7 @@ int main(int argc, char** argv) {
   a.Subscribe(ch.plant_status, &OnMessage, &plant_status);
   b.Subscribe(ch.command, &OnMessage, &command);
   b.Subscribe(ch.controller_status, &OnMessage, &controller_status);
-  signal(SIGINT, OnSignal);
-  signal(SIGTERM, OnSignal);
+  augtask::InstallStopHandlers();
   link.start_ns = augtask::MonotonicNs();
   // The bursts' clock, in the states' utime_wall units (CLOCK_MONOTONIC µs), for the tests.
   std::printf("augtask-link: start_us %" PRId64 "\n", link.start_ns / 1000);
@@ -156,7 +151,7 @@ int main(int argc, char** argv) {
   const int64_t end = seconds > 0 ? link.start_ns + static_cast<int64_t>(seconds * 1e9) : 0;
   pollfd fds[2] = {{lcm_get_fileno(a.get()), POLLIN, 0}, {lcm_get_fileno(b.get()), POLLIN, 0}};
   int64_t wait_ns = 0;
-  while (!g_stop && (end == 0 || augtask::MonotonicNs() < end)) {
+  while (!augtask::StopRequested() && (end == 0 || augtask::MonotonicNs() < end)) {
     // Wait for traffic or until the next packet is due (at most 10 ms, to notice the end).
     const timespec ts{0, static_cast<long>(std::max<int64_t>(0, wait_ns))};
     if (ppoll(fds, 2, &ts, nullptr) > 0) {

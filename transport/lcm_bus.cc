@@ -69,15 +69,16 @@ LcmBus::~LcmBus() {
   if (lcm_) lcm_destroy(lcm_);
 }
 
-void LcmBus::Subscribe(const std::string& channel, lcm_msg_handler_t handler, void* user) {
+void LcmBus::Subscribe(const std::string& channel, lcm_msg_handler_t handler, void* user,
+                       int queue_capacity) {
   const bool first = receive_thread_summary_.empty();
   const std::vector<pid_t> before = first ? ThreadIds() : std::vector<pid_t>{};
   lcm_subscription_t* sub = lcm_subscribe(lcm_, channel.c_str(), handler, user);
   if (!sub) throw std::runtime_error("LCM cannot subscribe to channel '" + channel + "'");
   // udpm starts its receive thread in the first subscribe (lcm_udpm.c, _setup_recv_parts).
   if (first) receive_thread_summary_ = DemoteReceiveThreads(before);
-  // Deep queue: we drain every tick and keep the newest ourselves.
-  lcm_subscription_set_queue_capacity(sub, 1000);
+  // Deep queue: we drain often and keep the newest ourselves.
+  lcm_subscription_set_queue_capacity(sub, queue_capacity);
 }
 
 int LcmBus::Drain() noexcept {

@@ -41,7 +41,11 @@ class LcmBus {
   const std::string& url() const { return url_; }
 
   /// Raw subscription; `handler` gets the undecoded bytes (decode and validate yourself).
-  void Subscribe(const std::string& channel, lcm_msg_handler_t handler, void* user);
+  /// `queue_capacity`: messages LCM keeps for this channel between drains (it drops the newest
+  /// when full): the loops drain every tick; the renderer, which drains between frames, keeps
+  /// more.
+  void Subscribe(const std::string& channel, lcm_msg_handler_t handler, void* user,
+                 int queue_capacity = 1000);
 
   /// Handles the messages already queued, without waiting, at most kMaxMessagesPerDrain of
   /// them (a flood on a subscribed channel cannot hold the caller longer; the rest stays

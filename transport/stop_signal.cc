@@ -18,8 +18,15 @@ void OnSignal(int signal_number) {
 }  // namespace
 
 void InstallStopHandlers() {
+  g_stop = false;
+  g_signal = 0;
   signal(SIGINT, OnSignal);
   signal(SIGTERM, OnSignal);
+}
+
+void RestoreDefaultStopHandlers() {
+  signal(SIGINT, SIG_DFL);
+  signal(SIGTERM, SIG_DFL);
 }
 
 bool StopRequested() noexcept { return g_stop; }
