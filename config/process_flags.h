@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "config/loop_options.h"
 #include "config/scenario.h"
 #include "transport/rt_setup.h"
 
@@ -87,6 +88,17 @@ struct ProcessFlags {
     return auth_key.empty() ? s.auth_key_file : auth_key;
   }
   RtSettings Rt() const { return {!no_mlock, rt_priority, cpu, pm_qos}; }
+  /// The options every loop process shares, from these flags and the loaded scenario `s`.
+  void FillLoopOptions(const Scenario& s, LoopOptions* o) const {
+    o->lcm_url = Url(s);
+    o->channel_prefix = Prefix(s);
+    o->duration = Duration(s);
+    o->summary_json = summary_json;
+    o->histograms_csv = histograms_csv;
+    o->auth_key_file = AuthKeyFile(s);
+    o->rt = Rt();
+    o->quiet = quiet;
+  }
 };
 
 /// --package-path DIR... (plant, render): folders for the URDF's package:// meshes; apply with

@@ -26,14 +26,7 @@ int main(int argc, char** argv) {
   if (!f.Load("augtask-controller", &s)) return 1;
   if (!augtask::OverrideSolverVariant("augtask-controller", variant, sigma_of, &s)) return 1;
   augtask::ControllerOptions o;
-  o.lcm_url = f.Url(s);
-  o.channel_prefix = f.Prefix(s);
-  o.duration = f.Duration(s);
-  o.summary_json = f.summary_json;
+  f.FillLoopOptions(s, &o);
   o.csv = csv;
-  o.histograms_csv = f.histograms_csv;
-  o.quiet = f.quiet;
-  o.auth_key_file = f.AuthKeyFile(s);
-  o.rt = f.Rt();
   return augtask::RunController(s, o);
 }

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "analysis/run_record.h"
+#include "config/loop_options.h"
 #include "config/scenario.h"
 #include "core/augmented_task_solver.h"
 #include "controller/progress_window.h"
@@ -18,22 +19,14 @@
 
 namespace augtask {
 
-/// Options of one controller run (the binary's flags; defaults from the scenario).
-struct ControllerOptions {
-  std::string lcm_url;
-  std::string channel_prefix;
-  double duration = 0.0;       ///< s of reference time; then hold and exit. <= 0: forever
+/// Options of one controller run (the binary's flags; defaults from the scenario). The loop
+/// options' duration is s of reference time, then hold and exit (<= 0: forever); the timing
+/// histogram is the tick's compute time.
+struct ControllerOptions : LoopOptions {
   double plant_silence = 0.5;  ///< s without a state before the plant counts as gone
-  std::string summary_json;    ///< write the final summary here as JSON (optional)
   /// Write the run CSV of this controller's own ticks here at exit (optional): the same rows
   /// augtask-log2csv makes from a complete log (records are kept in storage reserved at start).
   std::string csv;
-  std::string histograms_csv;  ///< write the tick compute-time histogram here (optional)
-  /// Shared key file (32 bytes, not readable by other users) authenticating states and
-  /// commands (docs/security.md); empty: no authentication.
-  std::string auth_key_file;
-  RtSettings rt;  ///< mlockall, SCHED_FIFO, CPU affinity (reported, never fatal)
-  bool quiet = false;
 };
 
 /// What a ControllerNode needs from outside: a clock and a way to send its messages. The

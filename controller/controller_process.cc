@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "transport/lcm_bus.h"
+#include "transport/loop_publisher.h"
 #include "transport/message_auth.h"
 #include "transport/stop_signal.h"
 #include "transport/timing_stats.h"

@@ -62,15 +62,8 @@ int main(int argc, char** argv) {
   o.timing = mode.empty() ? s.timing
                           : (mode == "realtime" ? augtask::TimingMode::kRealtime
                                                 : augtask::TimingMode::kLockstep);
-  o.lcm_url = f.Url(s);
-  o.channel_prefix = f.Prefix(s);
-  o.duration = f.Duration(s);
+  f.FillLoopOptions(s, &o);
   o.watchdog = watchdog > 0 ? watchdog : s.watchdog;
   o.lockstep_timeout = timeout > 0 ? timeout : s.lockstep_timeout;
-  o.summary_json = f.summary_json;
-  o.histograms_csv = f.histograms_csv;
-  o.quiet = f.quiet;
-  o.auth_key_file = f.AuthKeyFile(s);
-  o.rt = f.Rt();
   return augtask::RunPlant(s, o);
 }

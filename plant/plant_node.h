@@ -4,6 +4,7 @@
 #include <memory>
 #include <string>
 
+#include "config/loop_options.h"
 #include "config/scenario.h"
 #include "core/kinematic_chain.h"
 #include "sim/mujoco_model.h"
@@ -17,22 +18,14 @@ namespace augtask {
 
 class JointServo;
 
-/// Options of one plant run (the binary's flags; defaults from the scenario).
-struct PlantOptions {
+/// Options of one plant run (the binary's flags; defaults from the scenario). The loop
+/// options' duration is s of sim time (<= 0: until SIGINT/SIGTERM); the histograms are the
+/// period, wake-up and round-trip times.
+struct PlantOptions : LoopOptions {
   TimingMode timing = TimingMode::kLockstep;
-  std::string lcm_url;
-  std::string channel_prefix;
-  double duration = 0.0;  ///< s of sim time to run; <= 0: until SIGINT/SIGTERM
   /// s of plant time (ticks x period) without a valid command before holding
   double watchdog = 0.05;
   double lockstep_timeout = 2.0;  ///< s to wait for each command in lockstep (10× for the first)
-  std::string summary_json;       ///< write the final counters here as JSON (optional)
-  std::string histograms_csv;     ///< write the period, wake-up and round-trip histograms here
-  /// Shared key file (32 bytes, not readable by other users) authenticating states and
-  /// commands (docs/security.md); empty: no authentication.
-  std::string auth_key_file;
-  RtSettings rt;  ///< mlockall, SCHED_FIFO, CPU affinity (reported, never fatal)
-  bool quiet = false;
 };
 
 /// What a PlantNode needs from outside: a clock and a way to send its messages. The process

@@ -91,8 +91,8 @@ augtask_test(message_auth_test transport/message_auth_test.cc)
 target_link_libraries(message_auth_test PRIVATE augtask_transport augtask_config)
 
 # One test file per transport file: the message checks, the summaries' JSON, process set-up,
-# timing statistics and the stop signal.
-foreach(name messages rt_setup timing_stats stop_signal)
+# timing statistics, the stop signal and the loop publisher (over memq://, no network).
+foreach(name messages rt_setup timing_stats stop_signal loop_publisher)
   augtask_test(${name}_test transport/${name}_test.cc)
   target_link_libraries(${name}_test PRIVATE augtask_transport)
 endforeach()

@@ -66,26 +66,4 @@ bool PublishAuthenticated(const LcmBus& bus, const std::string& channel, const M
   return lcm_publish(bus.get(), channel.c_str(), buffer, static_cast<unsigned>(size)) == 0;
 }
 
-/// A process's publisher on the loop: one encode buffer, messages signed with the key or not.
-/// No allocation, nothing thrown.
-class LoopPublisher {
- public:
-  explicit LoopPublisher(LcmBus& bus) : bus_(bus) {}
-  void set_auth(const MessageAuth& auth) { auth_ = auth; }
-
-  template <typename Msg>
-  void Signed(const std::string& channel, const Msg& msg) noexcept {
-    PublishAuthenticated(bus_, channel, msg, buffer_, kMaxMessageBytes, auth_);
-  }
-  template <typename Msg>
-  void Unsigned(const std::string& channel, const Msg& msg) noexcept {
-    bus_.Publish(channel, msg, buffer_, kMaxMessageBytes);
-  }
-
- private:
-  LcmBus& bus_;
-  MessageAuth auth_;
-  uint8_t buffer_[kMaxMessageBytes] = {};
-};
-
 }  // namespace augtask
