@@ -13,6 +13,7 @@
 #include "transport/deadline_book.h"
 #include "transport/json_line.h"
 #include "transport/lcm_bus.h"
+#include "transport/loop_publisher.h"
 #include "transport/message_auth.h"
 #include "transport/messages.h"
 #include "transport/stop_signal.h"
