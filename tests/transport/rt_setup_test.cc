@@ -18,10 +18,11 @@ bool Contains(const std::string& text, const std::string& part) {
   return text.find(part) != std::string::npos;
 }
 
-// Either it took effect ("... ok") or it says it was refused and why.
+// Either it took effect (and says what it did) or it says it was refused and why.
 void ExpectOkOrRefused(const RtResult& r) {
   if (r.ok) {
-    EXPECT_TRUE(Contains(r.message, "ok")) << r.message;
+    EXPECT_FALSE(r.message.empty());
+    EXPECT_FALSE(Contains(r.message, "refused")) << r.message;
   } else {
     EXPECT_TRUE(Contains(r.message, "refused: ")) << r.message;
   }
