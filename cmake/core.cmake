@@ -11,6 +11,7 @@ set(AUGTASK_CORE_SOURCES
   ${core_dir}/reference.cc
   ${core_dir}/solver_params.cc
   ${core_dir}/augmented_task_solver.cc
+  ${core_dir}/demand.cc
   CACHE INTERNAL "core sources")
 set(AUGTASK_CORE_HEADERS
   ${core_dir}/notation.h
@@ -28,12 +29,15 @@ set(AUGTASK_CORE_HEADERS
 add_library(augtask_core ${AUGTASK_CORE_SOURCES})
 add_library(augtask::core ALIAS augtask_core)
 set_target_properties(augtask_core PROPERTIES EXPORT_NAME core POSITION_INDEPENDENT_CODE ON)
-# Installed layout: include/augtask/augtask.h (the one header users include) and the core's own
-# headers under include/augtask/core/ (they include each other as "core/x.h").
+# Installed layout: include/augtask/augtask.h (the one header users include) and the core's
+# public headers under include/augtask/core/, included as <augtask/core/x.h>: only include/ is on
+# a user's path, so no generic "core/" folder is. The core headers include each other by their
+# sibling's name ("notation.h": found beside the including file, in the tree and installed
+# alike); augtask.h includes "core/x.h", beside it when installed. Not installed: the sources,
+# core/demand.h (the set-up checks) and core/testing/ (the mutation tests' faults).
 target_include_directories(augtask_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}>
   $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:include/augtask>
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(augtask_core PUBLIC Eigen3::Eigen PRIVATE urdfdom::urdfdom_model)
 target_compile_features(augtask_core PUBLIC cxx_std_17)

@@ -4,6 +4,9 @@
 #include <limits>
 #include <stdexcept>
 
+#include "core/demand.h"
+#include "core/testing/solver_fault.h"  // AUGTASK_SOLVER_FAULT: false outside the mutation tests
+
 namespace augtask {
 
 AugmentedTaskSolver::AugmentedTaskSolver(KinematicChain chain, AugmentedTask task,
@@ -13,10 +16,9 @@ AugmentedTaskSolver::AugmentedTaskSolver(KinematicChain chain, AugmentedTask tas
       params_(params),
       estimator_(task_.num_rows(), chain_.num_joints(), params.estimator_sweeps),
       wdls_(task_.num_rows(), chain_.num_joints()) {
-  if (task_.num_joints() != chain_.num_joints()) {
-    throw std::invalid_argument("the task is for " + std::to_string(task_.num_joints()) +
-                                " joints but the chain has " + std::to_string(chain_.num_joints()));
-  }
+  AUGTASK_DEMAND(task_.num_joints() == chain_.num_joints(),
+                 "the task is for " + std::to_string(task_.num_joints()) +
+                     " joints but the chain has " + std::to_string(chain_.num_joints()));
   task_.BindLinks(chain_);
   CheckSolverParams(params_, task_);
   gain_.setZero(task_.num_rows());
@@ -90,10 +92,10 @@ TickStatus AugmentedTaskSolver::Tick(const Eigen::Ref<const VectorQ>& q, const R
 
   // Closed-loop task increment δx = ẋ_d δt + K e δt.
   dx_ = params_.period * (ref.rate + gain_.cwiseProduct(out->error));
-  if (params_.fault == SolverFault::kNoFeedback) dx_ = params_.period * ref.rate;
+  if (AUGTASK_SOLVER_FAULT(kNoFeedback)) dx_ = params_.period * ref.rate;
 
   // σ̂ (warm-started, fixed work) of J, or of J̃ = W J with the last tick's w.
-  if (params_.fault == SolverFault::kFrozenSigma) {
+  if (AUGTASK_SOLVER_FAULT(kFrozenSigma)) {
     out->sigma_hat = estimator_.sigma_min();
   } else if (params_.sigma_of == SigmaOf::kWeightedJ) {
     const VectorX& mask = task_.constraint_mask();
@@ -108,13 +110,13 @@ TickStatus AugmentedTaskSolver::Tick(const Eigen::Ref<const VectorQ>& q, const R
   // The schedules, eqs. (19)–(20), as the variant (or a test's fault) uses them.
   Schedule schedule = CalcSchedule(out->sigma_hat, params_.schedule);
   const SolverVariant variant = params_.variant;
-  if (variant != SolverVariant::kWdls || params_.fault == SolverFault::kNoWeighting) {
+  if (variant != SolverVariant::kWdls || AUGTASK_SOLVER_FAULT(kNoWeighting)) {
     schedule.w = 1.0;
   }
-  if (variant == SolverVariant::kPinv || params_.fault == SolverFault::kNoDamping) {
+  if (variant == SolverVariant::kPinv || AUGTASK_SOLVER_FAULT(kNoDamping)) {
     schedule.lambda = 0.0;
   }
-  if (params_.fault == SolverFault::kEq20WrongSign) schedule.w = 2.0 - schedule.w;
+  if (AUGTASK_SOLVER_FAULT(kEq20WrongSign)) schedule.w = 2.0 - schedule.w;
   out->lambda = schedule.lambda;
   out->w = schedule.w;
   w_previous_ = schedule.w;

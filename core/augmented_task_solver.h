@@ -5,13 +5,13 @@
 #include <string>
 #include <vector>
 
-#include "core/kinematic_chain.h"
-#include "core/reference.h"
-#include "core/sigma_estimator.h"
-#include "core/solver_params.h"
-#include "core/task.h"
-#include "core/task_priority.h"
-#include "core/wdls.h"
+#include "kinematic_chain.h"
+#include "reference.h"
+#include "sigma_estimator.h"
+#include "solver_params.h"
+#include "task.h"
+#include "task_priority.h"
+#include "wdls.h"
 
 namespace augtask {
 

@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-#include "core/notation.h"
+#include "notation.h"
 
 namespace augtask {
 

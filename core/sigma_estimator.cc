@@ -7,6 +7,8 @@
 
 #include <Eigen/SVD>
 
+#include "core/demand.h"
+
 namespace augtask {
 
 namespace {
@@ -70,11 +72,10 @@ double UpdateOn(const MatJ& J, int sweeps, MatB& B, MatV& V) noexcept {
 
 SigmaEstimator::SigmaEstimator(int rows, int cols, int sweeps)
     : rows_(rows), cols_(cols), sweeps_(sweeps), fixed7_(rows == 7 && cols == 7) {
-  if (rows < 1 || rows > kMaxTaskRows || cols < 1 || cols > kMaxJoints || sweeps < 1) {
-    throw std::invalid_argument("SigmaEstimator: bad sizes rows=" + std::to_string(rows) +
-                                " cols=" + std::to_string(cols) +
-                                " sweeps=" + std::to_string(sweeps));
-  }
+  AUGTASK_DEMAND(rows >= 1 && rows <= kMaxTaskRows && cols >= 1 && cols <= kMaxJoints &&
+                     sweeps >= 1,
+                 "SigmaEstimator: bad sizes rows=" + std::to_string(rows) +
+                     " cols=" + std::to_string(cols) + " sweeps=" + std::to_string(sweeps));
   V_.setIdentity(cols, cols);
   B_.setZero(rows, cols);
   V7_.setIdentity();

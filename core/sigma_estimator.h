@@ -3,7 +3,7 @@
 #include <cmath>
 #include <limits>
 
-#include "core/notation.h"
+#include "notation.h"
 
 namespace augtask {
 

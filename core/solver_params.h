@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
-#include "core/schedule.h"
-#include "core/task.h"
+#include "schedule.h"
+#include "task.h"
 
 // The solver's configuration as plain data: what a scenario (config/) holds and checks without
 // including the solver itself (core/augmented_task_solver.h).
@@ -28,17 +28,6 @@ enum class SigmaOf : int8_t {
   kWeightedJ = 1,  ///< J̃ = W J as §3 of the paper says, W from the previous tick's w
 };
 
-/// Deliberate faults, for the tests that show that each claim can fail (tests/analysis/
-/// paper_claims_mutation_test.cc). Not settable from a scenario file; kNone everywhere else.
-enum class SolverFault : int8_t {
-  kNone = 0,
-  kNoWeighting = 1,    ///< w = 1 always
-  kNoDamping = 2,      ///< λ = 0 always
-  kEq20WrongSign = 3,  ///< the other root of eq. (20): w = 1 + √(1 − s²)(1 − w_min) > 1
-  kFrozenSigma = 4,    ///< σ̂ never updated after Reset
-  kNoFeedback = 5,     ///< δx = ẋ_d δt (K = 0 on every row: open loop)
-};
-
 /// Parameters of the solver.
 struct SolverParams {
   ScheduleParams schedule;  ///< ε, λ_max, w_min
@@ -51,7 +40,6 @@ struct SolverParams {
   int estimator_sweeps = 1;  ///< Jacobi sweeps per tick in the σ̂ estimator (fixed work)
   SolverVariant variant = SolverVariant::kWdls;  ///< the step: eq. (12) or an ablation
   SigmaOf sigma_of = SigmaOf::kJ;                ///< σ̂ of J (default) or of J̃ = W J
-  SolverFault fault = SolverFault::kNone;        ///< tests only
 };
 
 /// Scenario spellings: "wdls", "dls", "task_priority", "pinv"; "J", "WJ".

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/demand.h"
+
 namespace augtask {
 namespace {
 
@@ -67,18 +69,19 @@ TaskRow ParseTaskRow(const std::string& component, TaskPriority priority) {
 
 AugmentedTask::AugmentedTask(std::vector<TaskRow> rows, int num_joints)
     : rows_(std::move(rows)), num_joints_(num_joints) {
-  if (rows_.empty() || static_cast<int>(rows_.size()) > kMaxTaskRows) {
-    throw std::invalid_argument("an augmented task needs 1.." + std::to_string(kMaxTaskRows) +
-                                " rows, got " + std::to_string(rows_.size()));
-  }
+  AUGTASK_DEMAND(!rows_.empty() && static_cast<int>(rows_.size()) <= kMaxTaskRows,
+                 "an augmented task needs 1.." + std::to_string(kMaxTaskRows) + " rows, got " +
+                     std::to_string(rows_.size()));
+  AUGTASK_DEMAND(num_joints >= 1 && num_joints <= kMaxJoints,
+                 "an augmented task is for 1.." + std::to_string(kMaxJoints) + " joints, got " +
+                     std::to_string(num_joints));
   constraint_mask_.setZero(num_rows());
   for (int i = 0; i < num_rows(); ++i) {
     const TaskRow& r = rows_[i];
-    if (r.component == TaskComponent::kJoint && (r.joint < 0 || r.joint >= num_joints)) {
-      throw std::invalid_argument("task row '" + r.name + "' names joint " +
-                                  std::to_string(r.joint + 1) + " but the chain has " +
-                                  std::to_string(num_joints) + " joints");
-    }
+    const bool joint_on_chain = r.joint >= 0 && r.joint < num_joints;
+    AUGTASK_DEMAND(r.component != TaskComponent::kJoint || joint_on_chain,
+                   "task row '" + r.name + "' names joint " + std::to_string(r.joint + 1) +
+                       " but the chain has " + std::to_string(num_joints) + " joints");
     if (r.component >= TaskComponent::kOrientationX &&
         r.component <= TaskComponent::kOrientationZ) {
       has_orientation_ = true;

@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
-#include "core/kinematic_chain.h"
-#include "core/notation.h"
+#include "kinematic_chain.h"
+#include "notation.h"
 
 namespace augtask {
 

@@ -3,15 +3,16 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/demand.h"
+
 namespace augtask {
 
 TaskPrioritySolver::TaskPrioritySolver(const Eigen::Ref<const VectorX>& is_constraint, int cols)
     : cols_(cols), m_(0), c_(0), llt_E_(kMaxTaskRows), llt_C_(kMaxTaskRows) {
   const int rows = static_cast<int>(is_constraint.size());
-  if (rows < 1 || rows > kMaxTaskRows || cols < 1 || cols > kMaxJoints) {
-    throw std::invalid_argument("TaskPrioritySolver: bad sizes rows=" + std::to_string(rows) +
-                                " cols=" + std::to_string(cols));
-  }
+  AUGTASK_DEMAND(rows >= 1 && rows <= kMaxTaskRows && cols >= 1 && cols <= kMaxJoints,
+                 "TaskPrioritySolver: bad sizes rows=" + std::to_string(rows) +
+                     " cols=" + std::to_string(cols));
   e_rows_.setZero(rows);
   c_rows_.setZero(rows);
   for (int r = 0; r < rows; ++r) {
@@ -21,11 +22,9 @@ TaskPrioritySolver::TaskPrioritySolver(const Eigen::Ref<const VectorX>& is_const
       e_rows_[m_++] = r;
     }
   }
-  if (m_ == 0 || c_ == 0) {
-    throw std::invalid_argument(
-        "the task-priority solver (eq. 6) needs at least one end-effector row and one "
-        "constraint row");
-  }
+  AUGTASK_DEMAND(m_ > 0 && c_ > 0,
+                 "the task-priority solver (eq. 6) needs at least one end-effector row and one "
+                 "constraint row");
   e_rows_.conservativeResize(m_);
   c_rows_.conservativeResize(c_);
   // Factorise once, so that the LLTs' info flag is defined before the first Solve() (Eigen leaves

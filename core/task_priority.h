@@ -2,7 +2,7 @@
 
 #include <Eigen/Cholesky>
 
-#include "core/notation.h"
+#include "notation.h"
 
 namespace augtask {
 

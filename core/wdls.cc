@@ -4,14 +4,15 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/demand.h"
+
 namespace augtask {
 
 WdlsSolver::WdlsSolver(int rows, int cols)
     : cols_(cols), fixed7_(rows == 7 && cols == 7) {
-  if (rows < 1 || rows > kMaxTaskRows || cols < 1 || cols > kMaxJoints) {
-    throw std::invalid_argument("WdlsSolver: bad sizes rows=" + std::to_string(rows) +
-                                " cols=" + std::to_string(cols));
-  }
+  AUGTASK_DEMAND(rows >= 1 && rows <= kMaxTaskRows && cols >= 1 && cols <= kMaxJoints,
+                 "WdlsSolver: bad sizes rows=" + std::to_string(rows) +
+                     " cols=" + std::to_string(cols));
   dyn_.Jw.setZero(rows, cols);
   dyn_.dxw.setZero(rows);
   dyn_.A.setZero(cols, cols);

@@ -1,7 +1,7 @@
 #pragma once
 
-#include "core/notation.h"
-#include "core/schedule.h"
+#include "notation.h"
+#include "schedule.h"
 
 #include <Eigen/Cholesky>
 

@@ -24,17 +24,10 @@ target_link_libraries(kinematic_chain_test PRIVATE augtask_core)
 augtask_test(wdls_test core/wdls_test.cc)
 target_link_libraries(wdls_test PRIVATE augtask_core)
 
-augtask_test(schedule_test core/schedule_test.cc)
-target_link_libraries(schedule_test PRIVATE augtask_core)
-
-augtask_test(task_test core/task_test.cc)
-target_link_libraries(task_test PRIVATE augtask_core)
-
-augtask_test(solver_params_test core/solver_params_test.cc)
-target_link_libraries(solver_params_test PRIVATE augtask_core)
-
-augtask_test(augmented_task_solver_test core/augmented_task_solver_test.cc)
-target_link_libraries(augmented_task_solver_test PRIVATE augtask_core)
+foreach(name schedule task solver_params augmented_task_solver)
+  augtask_test(${name}_test core/${name}_test.cc)
+  target_link_libraries(${name}_test PRIVATE augtask_core)
+endforeach()
 
 augtask_test(reference_test core/reference_test.cc)
 target_link_libraries(reference_test PRIVATE augtask_core)
@@ -52,8 +45,16 @@ target_link_libraries(sigma_estimator_test PRIVATE augtask_core)
 augtask_test(case_studies_test core/case_studies_test.cc)
 target_link_libraries(case_studies_test PRIVATE augtask_ideal_run)
 
-augtask_test(paper_claims_mutation_test analysis/paper_claims_mutation_test.cc)
-target_link_libraries(paper_claims_mutation_test PRIVATE augtask_ideal_run)
+# The mutation test runs on its own copy of the core, config, analysis and ideal run, compiled
+# with the deliberate faults' branches (AUGTASK_SOLVER_FAULTS, core/testing/solver_fault.h);
+# the augtask_core that the processes link and users install has none.
+augtask_test(paper_claims_mutation_test analysis/paper_claims_mutation_test.cc
+             ${AUGTASK_CORE_SOURCES} ${CMAKE_SOURCE_DIR}/core/testing/solver_fault.cc
+             ${AUGTASK_CONFIG_SOURCES} ${AUGTASK_ANALYSIS_SOURCES}
+             ${CMAKE_SOURCE_DIR}/controller/ideal_run.cc)
+target_compile_definitions(paper_claims_mutation_test PRIVATE AUGTASK_SOLVER_FAULTS)
+target_link_libraries(paper_claims_mutation_test PRIVATE augtask_transport Eigen3::Eigen
+                      ${urdfdom_LIBRARIES} yaml-cpp nlohmann_json::nlohmann_json)
 set_tests_properties(${paper_claims_mutation_test_TESTS} PROPERTIES TIMEOUT 600)
 
 augtask_test(scenario_test config/scenario_test.cc)

@@ -1,7 +1,12 @@
 // Every claim of paper_claims can fail: for each claim a deliberately broken solver (weighting
 // off, damping off, the wrong root of eq. 20, a frozen sigma-hat, no feedback, sigma of W J)
-// fails it, while the paper's scheme passes it. Ideal kinematic runs, in-process.
+// fails it, while the paper's scheme passes it. Ideal kinematic runs, in-process, on a copy of
+// the core compiled with its fault branches (AUGTASK_SOLVER_FAULTS, core/testing/solver_fault.h).
 #include <gtest/gtest.h>
+
+#ifndef AUGTASK_SOLVER_FAULTS
+#error "build this test on the core with its fault branches (tests/CMakeLists.txt)"
+#endif
 
 #include <map>
 #include <string>
@@ -9,6 +14,7 @@
 
 #include "analysis/paper_claims.h"
 #include "controller/ideal_run.h"
+#include "core/testing/solver_fault.h"
 
 namespace augtask {
 namespace {
@@ -62,28 +68,31 @@ const std::vector<ClaimResult>& ClaimsOf(const std::string& name, Mutant mutant)
     dls_runs[name] = RunIdeal(plain);
   }
   Scenario broken = s;
+  SolverFault fault = SolverFault::kNone;
   switch (mutant) {
     case Mutant::kNone:
       break;
     case Mutant::kNoWeighting:
-      broken.solver.fault = SolverFault::kNoWeighting;
+      fault = SolverFault::kNoWeighting;
       break;
     case Mutant::kNoDamping:
-      broken.solver.fault = SolverFault::kNoDamping;
+      fault = SolverFault::kNoDamping;
       break;
     case Mutant::kEq20WrongSign:
-      broken.solver.fault = SolverFault::kEq20WrongSign;
+      fault = SolverFault::kEq20WrongSign;
       break;
     case Mutant::kFrozenSigma:
-      broken.solver.fault = SolverFault::kFrozenSigma;
+      fault = SolverFault::kFrozenSigma;
       break;
     case Mutant::kNoFeedback:
-      broken.solver.fault = SolverFault::kNoFeedback;
+      fault = SolverFault::kNoFeedback;
       break;
     case Mutant::kSigmaOfWJ:
       broken.solver.sigma_of = SigmaOf::kWeightedJ;
       break;
   }
+  // The fault is active for this run only (this binary's core has the fault branches).
+  const ScopedSolverFault scoped(fault);
   return cache[key] = CheckPaperClaims(s, RunIdeal(broken), &dls_runs[name]);
 }
 

@@ -21,6 +21,23 @@ cmake --install "$tmp/core" > /dev/null
 test -f "$tmp/prefix/include/augtask/augtask.h"
 test -f "$tmp/prefix/lib/cmake/augtask/augtaskConfig.cmake" || test -f "$tmp/prefix/lib/x86_64-linux-gnu/cmake/augtask/augtaskConfig.cmake"
 
+echo "== the installed headers: under augtask/, each compiles alone with only include/ on the path"
+# A user includes <augtask/...>; no generic core/ folder is put on their include path, and the
+# mutation tests' faults and the core's internal checks are not installed.
+targets=$(find "$tmp/prefix" -name augtaskTargets.cmake)
+if grep -q 'include/augtask' "$targets"; then
+  echo "FAIL: the exported target puts include/augtask on users' include path"; exit 1
+fi
+if grep -rq 'SolverFault\|AUGTASK_SOLVER_FAULT\|AUGTASK_DEMAND' "$tmp/prefix/include"; then
+  echo "FAIL: a test seam or an internal macro is in the installed headers"; exit 1
+fi
+test ! -e "$tmp/prefix/include/augtask/core/testing"
+for header in "$tmp"/prefix/include/augtask/augtask.h "$tmp"/prefix/include/augtask/core/*.h; do
+  name=${header#"$tmp/prefix/include/"}
+  echo "#include <$name>" | c++ -std=c++17 -fsyntax-only -x c++ -I"$tmp/prefix/include" \
+    -isystem /usr/include/eigen3 - || { echo "FAIL: <$name> alone does not compile"; exit 1; }
+done
+
 echo "== examples/ with find_package(augtask)"
 cmake -S "$src/examples" -B "$tmp/examples" -G Ninja -DCMAKE_PREFIX_PATH="$tmp/prefix" > "$tmp/ex.log" \
   || { cat "$tmp/ex.log"; exit 1; }
