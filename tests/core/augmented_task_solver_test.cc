@@ -30,6 +30,15 @@ SolverParams Params() {
   return p;
 }
 
+VectorQ Q(double q1, double q2) { return (VectorQ(2) << q1, q2).finished(); }
+
+// The planar arm's x, y solver, Reset at q (its task values into x0).
+AugmentedTaskSolver ResetAt(const VectorQ& q, VectorX* x0) {
+  AugmentedTaskSolver solver(Planar2(), XYTask(), Params());
+  solver.Reset(q, true, x0);
+  return solver;
+}
+
 TEST(AugmentedTaskSolver, SetUpRefusesATaskForAnotherChainAndBadParameters) {
   const AugmentedTask three_joints({ParseTaskRow("x", TaskPriority::kEndEffector)}, 3);
   SolverParams one_gain = Params();
@@ -58,11 +67,9 @@ TEST(AugmentedTaskSolver, AccessorsAndMakeResultAreSizedForTheTask) {
 }
 
 TEST(AugmentedTaskSolver, ResetWritesTheTaskValuesAndTheJacobianAtQ) {
-  AugmentedTaskSolver solver(Planar2(), XYTask(), Params());
-  VectorQ q(2);
-  q << 0.3, 1.1;
+  const VectorQ q = Q(0.3, 1.1);
   VectorX x0;
-  solver.Reset(q, true, &x0);
+  AugmentedTaskSolver solver = ResetAt(q, &x0);
   ASSERT_EQ(x0.size(), 2);
   EXPECT_NEAR(x0[0], std::cos(0.3) + std::cos(1.4), 1e-12);
   EXPECT_NEAR(x0[1], std::sin(0.3) + std::sin(1.4), 1e-12);
@@ -73,8 +80,7 @@ TEST(AugmentedTaskSolver, ResetWritesTheTaskValuesAndTheJacobianAtQ) {
 
 TEST(AugmentedTaskSolver, CalcTaskJacobianMatchesFiniteDifferencesOfTheTaskValues) {
   AugmentedTaskSolver solver(Planar2(), XYTask(), Params());
-  VectorQ q(2);
-  q << -0.4, 0.8;
+  const VectorQ q = Q(-0.4, 0.8);
   MatrixJ J;
   solver.CalcTaskJacobian(q, &J);
   const double h = 1e-6;
@@ -90,11 +96,9 @@ TEST(AugmentedTaskSolver, CalcTaskJacobianMatchesFiniteDifferencesOfTheTaskValue
 }
 
 TEST(AugmentedTaskSolver, TicksCloseTheLoopOnAFixedTarget) {
-  AugmentedTaskSolver solver(Planar2(), XYTask(), Params());
-  VectorQ q(2);
-  q << 0.3, 1.1;
+  VectorQ q = Q(0.3, 1.1);
   VectorX x0;
-  solver.Reset(q, true, &x0);
+  AugmentedTaskSolver solver = ResetAt(q, &x0);
   ReferenceSample ref{x0 + VectorX::Constant(2, 0.05), VectorX::Zero(2)};
   TickResult out = solver.MakeResult();
   const double e0 = (ref.value - x0).norm();
@@ -111,11 +115,9 @@ TEST(AugmentedTaskSolver, TicksCloseTheLoopOnAFixedTarget) {
 }
 
 TEST(AugmentedTaskSolver, NearTheStretchedOutSingularityTheTickIsDegradedAndDamped) {
-  AugmentedTaskSolver solver(Planar2(), XYTask(), Params());
-  VectorQ q(2);
-  q << 0.0, 1e-3;  // arm stretched: σ_min(J) ≈ q2/2
+  const VectorQ q = Q(0.0, 1e-3);  // arm stretched: σ_min(J) ≈ q2/2
   VectorX x0;
-  solver.Reset(q, true, &x0);
+  AugmentedTaskSolver solver = ResetAt(q, &x0);
   ReferenceSample ref{x0, VectorX::Zero(2)};
   TickResult out = solver.MakeResult();
   EXPECT_EQ(solver.Tick(q, ref, &out), TickStatus::kDegraded);
