@@ -18,10 +18,12 @@ const std::string kPlanar2 = std::string(AUGTASK_SOURCE_DIR) + "/models/planar2.
 KinematicChain Planar2() { return KinematicChain::FromUrdfFile(kPlanar2, "base_link", "ee_link"); }
 
 AugmentedTask XYTask() {
-  return AugmentedTask({ParseTaskRow("x", TaskPriority::kEndEffector),
-                        ParseTaskRow("y", TaskPriority::kConstraint)},
-                       2);
+  return AugmentedTask(
+      {ParseTaskRow("x", TaskPriority::kEndEffector), ParseTaskRow("y", TaskPriority::kConstraint)},
+      2);
 }
+
+constexpr double kPeriod = 0.001;  // s, the loop's tick
 
 SolverParams Params() {
   SolverParams p;
@@ -30,21 +32,31 @@ SolverParams Params() {
   return p;
 }
 
+VectorQ Q(double q1, double q2) { return (VectorQ(2) << q1, q2).finished(); }
+
+// The planar arm's x, y solver, Reset at q (its task values into x0).
+AugmentedTaskSolver ResetAt(const VectorQ& q, VectorX* x0) {
+  AugmentedTaskSolver solver(Planar2(), XYTask(), Params(), kPeriod);
+  solver.Reset(q, true, x0);
+  return solver;
+}
+
 TEST(AugmentedTaskSolver, SetUpRefusesATaskForAnotherChainAndBadParameters) {
   const AugmentedTask three_joints({ParseTaskRow("x", TaskPriority::kEndEffector)}, 3);
   SolverParams one_gain = Params();
   one_gain.gain = {100.0};
-  EXPECT_THROW(AugmentedTaskSolver(Planar2(), three_joints, one_gain), std::invalid_argument);
+  EXPECT_THROW(AugmentedTaskSolver(Planar2(), three_joints, one_gain, kPeriod),
+               std::invalid_argument);
   SolverParams bad = Params();
   bad.schedule.epsilon = -1.0;
-  EXPECT_THROW(AugmentedTaskSolver(Planar2(), XYTask(), bad), std::invalid_argument);
+  EXPECT_THROW(AugmentedTaskSolver(Planar2(), XYTask(), bad, kPeriod), std::invalid_argument);
   SolverParams no_sweeps = Params();
   no_sweeps.estimator_sweeps = 0;
-  EXPECT_THROW(AugmentedTaskSolver(Planar2(), XYTask(), no_sweeps), std::invalid_argument);
+  EXPECT_THROW(AugmentedTaskSolver(Planar2(), XYTask(), no_sweeps, kPeriod), std::invalid_argument);
 }
 
 TEST(AugmentedTaskSolver, AccessorsAndMakeResultAreSizedForTheTask) {
-  const AugmentedTaskSolver solver(Planar2(), XYTask(), Params());
+  const AugmentedTaskSolver solver(Planar2(), XYTask(), Params(), kPeriod);
   EXPECT_EQ(solver.num_joints(), 2);
   EXPECT_EQ(solver.num_rows(), 2);
   EXPECT_EQ(solver.chain().num_joints(), 2);
@@ -58,11 +70,9 @@ TEST(AugmentedTaskSolver, AccessorsAndMakeResultAreSizedForTheTask) {
 }
 
 TEST(AugmentedTaskSolver, ResetWritesTheTaskValuesAndTheJacobianAtQ) {
-  AugmentedTaskSolver solver(Planar2(), XYTask(), Params());
-  VectorQ q(2);
-  q << 0.3, 1.1;
+  const VectorQ q = Q(0.3, 1.1);
   VectorX x0;
-  solver.Reset(q, true, &x0);
+  AugmentedTaskSolver solver = ResetAt(q, &x0);
   ASSERT_EQ(x0.size(), 2);
   EXPECT_NEAR(x0[0], std::cos(0.3) + std::cos(1.4), 1e-12);
   EXPECT_NEAR(x0[1], std::sin(0.3) + std::sin(1.4), 1e-12);
@@ -72,9 +82,8 @@ TEST(AugmentedTaskSolver, ResetWritesTheTaskValuesAndTheJacobianAtQ) {
 }
 
 TEST(AugmentedTaskSolver, CalcTaskJacobianMatchesFiniteDifferencesOfTheTaskValues) {
-  AugmentedTaskSolver solver(Planar2(), XYTask(), Params());
-  VectorQ q(2);
-  q << -0.4, 0.8;
+  AugmentedTaskSolver solver(Planar2(), XYTask(), Params(), kPeriod);
+  const VectorQ q = Q(-0.4, 0.8);
   MatrixJ J;
   solver.CalcTaskJacobian(q, &J);
   const double h = 1e-6;
@@ -90,11 +99,9 @@ TEST(AugmentedTaskSolver, CalcTaskJacobianMatchesFiniteDifferencesOfTheTaskValue
 }
 
 TEST(AugmentedTaskSolver, TicksCloseTheLoopOnAFixedTarget) {
-  AugmentedTaskSolver solver(Planar2(), XYTask(), Params());
-  VectorQ q(2);
-  q << 0.3, 1.1;
+  VectorQ q = Q(0.3, 1.1);
   VectorX x0;
-  solver.Reset(q, true, &x0);
+  AugmentedTaskSolver solver = ResetAt(q, &x0);
   ReferenceSample ref{x0 + VectorX::Constant(2, 0.05), VectorX::Zero(2)};
   TickResult out = solver.MakeResult();
   const double e0 = (ref.value - x0).norm();
@@ -111,11 +118,9 @@ TEST(AugmentedTaskSolver, TicksCloseTheLoopOnAFixedTarget) {
 }
 
 TEST(AugmentedTaskSolver, NearTheStretchedOutSingularityTheTickIsDegradedAndDamped) {
-  AugmentedTaskSolver solver(Planar2(), XYTask(), Params());
-  VectorQ q(2);
-  q << 0.0, 1e-3;  // arm stretched: σ_min(J) ≈ q2/2
+  const VectorQ q = Q(0.0, 1e-3);  // arm stretched: σ_min(J) ≈ q2/2
   VectorX x0;
-  solver.Reset(q, true, &x0);
+  AugmentedTaskSolver solver = ResetAt(q, &x0);
   ReferenceSample ref{x0, VectorX::Zero(2)};
   TickResult out = solver.MakeResult();
   EXPECT_EQ(solver.Tick(q, ref, &out), TickStatus::kDegraded);
@@ -132,6 +137,7 @@ TEST(MakeSolver, BuildsFromASetUpAndPrefixesItsErrorsWithTheSource) {
   setup.rows = {ParseTaskRow("x", TaskPriority::kEndEffector),
                 ParseTaskRow("y", TaskPriority::kEndEffector)};
   setup.params = Params();
+  setup.period = kPeriod;
   setup.source = "my.yaml";
   EXPECT_EQ(MakeSolver(setup).num_rows(), 2);
   setup.params.gain = {1.0};

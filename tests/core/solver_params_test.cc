@@ -39,13 +39,15 @@ TEST(SigmaOf, BothSpellingsRoundTripAndOthersAreRefused) {
   EXPECT_EQ(s, SigmaOf::kJ);
 }
 
+constexpr double kPeriod = 0.001;  // s, the loop's tick
+
 class CheckSolverParamsTest : public ::testing::Test {
  protected:
   // Two end-effector rows and one constraint row on a three-joint chain.
-  AugmentedTask task_{{ParseTaskRow("x", TaskPriority::kEndEffector),
-                       ParseTaskRow("y", TaskPriority::kEndEffector),
-                       ParseTaskRow("q3", TaskPriority::kConstraint)},
-                      3};
+  AugmentedTask task_{
+      {ParseTaskRow("x", TaskPriority::kEndEffector), ParseTaskRow("y", TaskPriority::kEndEffector),
+       ParseTaskRow("q3", TaskPriority::kConstraint)},
+      3};
   SolverParams Good() const {
     SolverParams p;
     p.gain = {100.0, 100.0, 10.0};
@@ -54,7 +56,7 @@ class CheckSolverParamsTest : public ::testing::Test {
   // The message of the std::invalid_argument that CheckSolverParams throws, "" if none.
   std::string Refusal(const SolverParams& p) const {
     try {
-      CheckSolverParams(p, task_);
+      CheckSolverParams(p, kPeriod, task_);
     } catch (const std::invalid_argument& e) {
       return e.what();
     }
@@ -88,17 +90,25 @@ TEST_F(CheckSolverParamsTest, EachOutOfRangeParameterIsNamed) {
   p.gain[2] = -1.0;
   EXPECT_NE(Refusal(p).find("row 'q3'"), std::string::npos);
   p = Good();
-  p.gain[1] = 1e6;  // K δt ≥ 1 at the default period
+  p.gain[1] = 1e6;  // K δt ≥ 1 at a 1 ms period
   EXPECT_NE(Refusal(p).find("row 'y'"), std::string::npos);
+}
+
+TEST_F(CheckSolverParamsTest, ThePeriodIsCheckedWithTheGains) {
+  SolverParams p = Good();
+  EXPECT_THROW(CheckSolverParams(p, 0.0, task_), std::invalid_argument);
+  p.gain[0] = 500.0;  // K δt = 0.5 at 1 ms, 5 at 10 ms
+  EXPECT_NO_THROW(CheckSolverParams(p, 0.001, task_));
+  EXPECT_THROW(CheckSolverParams(p, 0.01, task_), std::invalid_argument);
 }
 
 TEST_F(CheckSolverParamsTest, TaskPriorityNeedsAConstraintRow) {
   const AugmentedTask no_constraint({ParseTaskRow("x", TaskPriority::kEndEffector)}, 3);
   SolverParams p;
   p.gain = {100.0};
-  EXPECT_NO_THROW(CheckSolverParams(p, no_constraint));
+  EXPECT_NO_THROW(CheckSolverParams(p, kPeriod, no_constraint));
   p.variant = SolverVariant::kTaskPriority;
-  EXPECT_THROW(CheckSolverParams(p, no_constraint), std::invalid_argument);
+  EXPECT_THROW(CheckSolverParams(p, kPeriod, no_constraint), std::invalid_argument);
 }
 
 }  // namespace
