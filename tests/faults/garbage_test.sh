@@ -57,9 +57,13 @@ assert p["rejected_wrong_session"] >= 200
 # every one of these 400 must be dropped, under one reason or the other.
 assert p["rejected_out_of_limits"] + p["rejected_stale"] + p["late_commands"] >= 400
 # Every forged state that reached the controller was dropped and counted; UDP may lose a few
-# on the way (not the controller's doing), so allow 2%. Acting on one would re-initialise the
-# controller or move the arm, both checked below.
-assert c["states_rejected"] >= 0.98 * 1800, "forged states neither rejected nor counted"
+# on the way (not the controller's doing), so allow 2%, beside what the kernel dropped from the
+# controller's full socket buffer on a busy machine (read but never: never acted on either).
+# Acting on one would re-initialise the controller or move the arm, both checked below.
+drops = int(open(f"{w}/controller_udp_drops").read())
+print(f"controller socket: {drops} datagrams dropped by the kernel (receive buffer full)")
+assert c["states_rejected"] + drops >= 0.98 * 1800, \
+    f"forged states neither rejected nor counted: {c['states_rejected']} + {drops} dropped of 1800"
 assert c["initialisations"] == 1, "a forged state re-initialised the controller"
 assert forged >= 1400, "the injector did not record its forged commands"
 assert hits == 0, f"{hits} plant states are at a forged command's position: it was applied"

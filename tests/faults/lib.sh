@@ -20,6 +20,7 @@ start_controller() {  # scenario url [extra args]
 }
 finish_run() {  # scenario: the plant ends by itself; stop the rest, write the CSVs
   wait $plant || fail "plant exited non-zero"
+  udp_drops $controller > "$work/controller_udp_drops"  # (see udp_drops, below)
   kill -INT $controller; wait $controller || fail "controller exited non-zero"
   [ -z "${stall_probe:-}" ] || stop_stall_probe
   stop_logger
