@@ -39,6 +39,20 @@ std::vector<TaskRow> MakeRows(const std::vector<std::string>& end_effector,
   return rows;
 }
 
+// One tick's result as Python sees it: numpy vectors and numbers.
+py::dict ToDict(const TickResult& r) {
+  py::dict d;
+  d["dq"] = Eigen::VectorXd(r.dq);
+  d["x_desired"] = Eigen::VectorXd(r.x_desired);
+  d["x_actual"] = Eigen::VectorXd(r.x_actual);
+  d["error"] = Eigen::VectorXd(r.error);
+  d["sigma_hat"] = r.sigma_hat;
+  d["lambda_"] = r.lambda;
+  d["w"] = r.w;
+  d["status"] = static_cast<int>(r.status);
+  return d;
+}
+
 /// The solver with its reference and the buffers of one tick, for a Python loop.
 class PySolver {
  public:
@@ -66,16 +80,7 @@ class PySolver {
     sample_.value = x_desired;
     sample_.rate = xdot_desired;
     solver_.Tick(VectorQ(q), sample_, &result_);
-    py::dict d;
-    d["dq"] = Eigen::VectorXd(result_.dq);
-    d["x_desired"] = Eigen::VectorXd(result_.x_desired);
-    d["x_actual"] = Eigen::VectorXd(result_.x_actual);
-    d["error"] = Eigen::VectorXd(result_.error);
-    d["sigma_hat"] = result_.sigma_hat;
-    d["lambda_"] = result_.lambda;
-    d["w"] = result_.w;
-    d["status"] = static_cast<int>(result_.status);
-    return d;
+    return ToDict(result_);
   }
 
   Eigen::MatrixXd jacobian() const { return solver_.jacobian(); }
@@ -168,16 +173,7 @@ class PyScenarioSolver {
     CheckSize("q", q.size(), solver_.num_joints());
     reference_.Sample(t, &sample_);
     solver_.Tick(VectorQ(q), sample_, &result_);
-    py::dict d;
-    d["dq"] = Eigen::VectorXd(result_.dq);
-    d["x_desired"] = Eigen::VectorXd(result_.x_desired);
-    d["x_actual"] = Eigen::VectorXd(result_.x_actual);
-    d["error"] = Eigen::VectorXd(result_.error);
-    d["sigma_hat"] = result_.sigma_hat;
-    d["lambda_"] = result_.lambda;
-    d["w"] = result_.w;
-    d["status"] = static_cast<int>(result_.status);
-    return d;
+    return ToDict(result_);
   }
 
   const Scenario& scenario() const { return scenario_; }
