@@ -44,10 +44,14 @@ TEST(RtSetup, FifoAndAffinityTakeEffectOrSayWhyNot) {
   std::thread worker([] {
     const RtResult fifo = SetFifoPriority(1);
     ExpectOkOrRefused(fifo);
-    if (fifo.ok) EXPECT_EQ(sched_getscheduler(0), SCHED_FIFO);
+    if (fifo.ok) {
+      EXPECT_EQ(sched_getscheduler(0), SCHED_FIFO);
+    }
     const RtResult cpu = SetCpuAffinity(0);
     ExpectOkOrRefused(cpu);
-    if (cpu.ok) EXPECT_EQ(sched_getcpu(), 0);
+    if (cpu.ok) {
+      EXPECT_EQ(sched_getcpu(), 0);
+    }
     EXPECT_FALSE(SetFifoPriority(0).ok);
     EXPECT_FALSE(SetCpuAffinity(-1).ok);
   });
