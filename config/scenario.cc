@@ -129,7 +129,8 @@ void ReadRender(MapReader& top, Scenario* s) {
 // per joint within its limits, the plant's per-joint settings fit.
 void CheckOnRobot(MapReader& top, Scenario* s) {
   const std::string& path = top.file();
-  const KinematicChain chain = [&] {
+  s->chain.reset();  // a reloaded scenario's URDF may have changed
+  s->chain = std::make_shared<const KinematicChain>([&] {
     try {
       return CheckedChain(*s);
     } catch (const std::runtime_error& e) {
@@ -137,7 +138,8 @@ void CheckOnRobot(MapReader& top, Scenario* s) {
       if (std::string(e.what()).rfind(path + ":", 0) == 0) throw;
       throw std::runtime_error(path + ": key 'robot': " + e.what());
     }
-  }();
+  }());
+  const KinematicChain& chain = *s->chain;
   const int n = chain.num_joints();
   if (static_cast<int>(s->initial_q.size()) != n) {
     top.Fail("initial_q", "has " + std::to_string(s->initial_q.size()) + " entries but " +

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -58,6 +59,9 @@ struct Scenario {
   std::string urdf_path;  ///< absolute or relative to the current directory
   std::string base_link;
   std::string tip_link;
+  /// The chain from base_link to tip_link, parsed once from the URDF by LoadScenario (and
+  /// checked against the task and solver); every process builds from it, none parses again.
+  std::shared_ptr<const KinematicChain> chain;
   std::vector<double> initial_q;  ///< rad or m, size n
   std::vector<ScenarioTask> tasks;
   SolverParams solver;    ///< the solver's parameters; its δt is timing.period

@@ -72,7 +72,8 @@ std::string ScenarioToJson(const Scenario& s) {
   // The chain's joints with their limits (null where the URDF has none: continuous joints).
   auto finite = [](double v) { return std::isfinite(v) ? json(v) : json(nullptr); };
   json joints = json::array();
-  const KinematicChain chain = KinematicChain::FromUrdfFile(s.urdf_path, s.base_link, s.tip_link);
+  const KinematicChain chain =
+      s.chain ? *s.chain : KinematicChain::FromUrdfFile(s.urdf_path, s.base_link, s.tip_link);
   for (int i = 0; i < chain.num_joints(); ++i) {
     const JointLimits& lim = chain.limits(i);
     joints.push_back({{"name", chain.joint_names()[i]},

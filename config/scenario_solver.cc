@@ -81,7 +81,8 @@ void ReadSolver(MapReader& top, Scenario* s) {
 // fit it (what MakeSolver(s.solver_setup()) checks, without building the solver).
 // Throws std::runtime_error as MakeSolver.
 KinematicChain CheckedChain(const Scenario& s) {
-  KinematicChain chain = KinematicChain::FromUrdfFile(s.urdf_path, s.base_link, s.tip_link);
+  KinematicChain chain =
+      s.chain ? *s.chain : KinematicChain::FromUrdfFile(s.urdf_path, s.base_link, s.tip_link);
   try {
     AugmentedTask task(s.TaskRows(), chain.num_joints());
     task.BindLinks(chain);
@@ -110,6 +111,7 @@ void SetSolverVariant(const std::string& variant, const std::string& sigma_of, S
 
 SolverSetup Scenario::solver_setup() const {
   SolverSetup setup;
+  setup.chain = chain;
   setup.urdf_path = urdf_path;
   setup.base_link = base_link;
   setup.tip_link = tip_link;

@@ -153,7 +153,8 @@ void AugmentedTaskSolver::CalcTaskJacobian(const Eigen::Ref<const VectorQ>& q, M
 
 AugmentedTaskSolver MakeSolver(const SolverSetup& setup) {
   KinematicChain chain =
-      KinematicChain::FromUrdfFile(setup.urdf_path, setup.base_link, setup.tip_link);
+      setup.chain ? *setup.chain
+                  : KinematicChain::FromUrdfFile(setup.urdf_path, setup.base_link, setup.tip_link);
   const int n = chain.num_joints();
   try {
     AugmentedTask task(setup.rows, n);

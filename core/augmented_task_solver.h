@@ -111,7 +111,8 @@ class AugmentedTaskSolver {
   VectorQ lower_, upper_;  // position limits widened by the guard's 0.05
 };
 
-/// Builds the chain (KinematicChain::FromUrdfFile), the task and the solver of `setup`.
+/// Builds the task and the solver of `setup` on its chain (parsed from its URDF with
+/// KinematicChain::FromUrdfFile when setup.chain is null).
 /// @throws std::runtime_error from the URDF, or "SOURCE: PROBLEM" when the task or the
 ///   parameters do not fit the chain (CheckSolverParams).
 AugmentedTaskSolver MakeSolver(const SolverSetup& setup);

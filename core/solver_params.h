@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -61,6 +62,9 @@ void CheckSolverParams(const SolverParams& params, double period, const Augmente
 /// the parameters and the loop's period. `source` names where they were read from (a scenario
 /// file) in errors.
 struct SolverSetup {
+  /// The chain, parsed already (LoadScenario parses the URDF once per process); when null,
+  /// MakeSolver parses urdf_path from base_link to tip_link.
+  std::shared_ptr<const KinematicChain> chain;
   std::string urdf_path;
   std::string base_link;
   std::string tip_link;

@@ -36,7 +36,7 @@ PlantNode::PlantNode(const Scenario& s, const PlantOptions& o, PlantIo* io)
     : s_(s),
       o_(o),
       io_(io),
-      chain_(KinematicChain::FromUrdfFile(s.urdf_path, s.base_link, s.tip_link)),
+      chain_(s.chain ? *s.chain : KinematicChain::FromUrdfFile(s.urdf_path, s.base_link, s.tip_link)),
       n_(chain_.num_joints()),
       period_ns_(static_cast<int64_t>(std::llround(s.timing.period * 1e9))),
       watchdog_ticks_(std::max<int64_t>(1, std::llround(o.watchdog / s.timing.period))),

@@ -10,9 +10,13 @@ endfunction()
 augtask_process_test(lockstep_planar2_line lockstep_test.sh planar2_line 7711)
 augtask_process_test(lockstep_puma7_artificial lockstep_test.sh puma7_artificial 7712)
 augtask_process_test(lockstep_puma7_kinematic lockstep_test.sh puma7_kinematic 7713)
-augtask_process_test(lockstep_repeatable repeatable_test.sh 7714)
-augtask_process_test(lockstep_solver_variants variants_test.sh 8000)
-set_tests_properties(lockstep_solver_variants PROPERTIES TIMEOUT 300)
+# Not in the sanitizer build (docs/validation.md, "What the sanitizer pass runs"): they rerun
+# the processes of the lockstep tests above and compare outputs.
+if(NOT AUGTASK_SANITIZE)
+  augtask_process_test(lockstep_repeatable repeatable_test.sh 7714)
+  augtask_process_test(lockstep_solver_variants variants_test.sh 8000)
+  set_tests_properties(lockstep_solver_variants PROPERTIES TIMEOUT 300)
+endif()
 augtask_process_test(realtime_puma7_pd realtime_test.sh 7715)
 augtask_process_test(watchdog_controller_killed watchdog_test.sh 7716)
 augtask_process_test(two_runs_isolated isolation_test.sh 7717 7718)
@@ -31,7 +35,9 @@ set_tests_properties(reference_stream_figure_eight PROPERTIES RUN_SERIAL TRUE)
 augtask_process_test(report_bounds_can_fail report_bounds_test.sh 8111)
 set_tests_properties(realtime_puma7_pd watchdog_controller_killed PROPERTIES RUN_SERIAL TRUE)
 # The timing verdict itself (timing.py): a loop made late on purpose is skipped against a fake
-# noisy baseline and fails against a fake quiet one; neither may pass.
+# noisy baseline and fails against a fake quiet one; neither may pass. Timing only: not in the
+# sanitizer build.
+if(NOT AUGTASK_SANITIZE)
 add_test(NAME timing_verdict_skips_on_noisy_baseline
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/timing_verdict_test.sh skip 8114)
 add_test(NAME timing_verdict_fails_on_late_loop
@@ -39,6 +45,7 @@ add_test(NAME timing_verdict_fails_on_late_loop
 set_tests_properties(timing_verdict_skips_on_noisy_baseline timing_verdict_fails_on_late_loop
   PROPERTIES ENVIRONMENT "AUGTASK_SOURCE_DIR=${CMAKE_SOURCE_DIR};AUGTASK_BUILD=${CMAKE_BINARY_DIR}"
   LABELS processes TIMEOUT 120)
+endif()
 if(NOT AUGTASK_SANITIZE)  # ASan replaces malloc itself
   augtask_process_test(rt_loops_allocate_nothing rt_alloc_test.sh 7719)
   augtask_process_test(rt_loops_allocate_nothing_with_auth rt_alloc_test.sh 7946 auth)
@@ -52,5 +59,7 @@ if(NOT AUGTASK_SANITIZE)  # ASan replaces malloc itself
                        rt_loops_allocate_nothing_computed_torque
                        PROPERTIES RUN_SERIAL TRUE)
 endif()
+# The URDF read once per process (strace counts the opens).
+augtask_process_test(urdf_parsed_once urdf_parsed_once_test.sh 8118)
 # scripts/run never hangs: a plant that fails to load, and Ctrl-C, end it within 2 s.
 augtask_process_test(run_fails_fast run_fails_fast_test.sh 8116)

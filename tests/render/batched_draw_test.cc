@@ -172,6 +172,7 @@ TEST(SceneRendererStyles, BatchedDrawsThePictureMujocoDrawsForABoxAndACylinder) 
   scenario.urdf_path = kFeaturesUrdf;
   scenario.base_link = "world_base";
   scenario.tip_link = "tip";
+  scenario.chain.reset();  // the puma's: whoever needs the new URDF's chain parses it
   scenario.initial_q = {0.1, 0.5, 0.3};
   scenario.camera = {};
   ExpectSamePicture(scenario, 3);
