@@ -21,5 +21,7 @@ target_link_libraries(augtask_render PUBLIC
 add_executable(augtask-render render_main.cc)
 target_link_libraries(augtask-render PRIVATE augtask_render CLI11::CLI11)
 
-add_executable(augtask-render-bench render_bench_main.cc)
-target_link_libraries(augtask-render-bench PRIVATE augtask_render CLI11::CLI11)
+if(AUGTASK_BENCH)  # a benchmark (docs/validation.md), built with the others
+  add_executable(augtask-render-bench render_bench_main.cc)
+  target_link_libraries(augtask-render-bench PRIVATE augtask_render CLI11::CLI11)
+endif()

@@ -47,7 +47,9 @@ target_link_libraries(case_studies_test PRIVATE augtask_ideal_run)
 
 # The mutation test runs on its own copy of the core, config, analysis and ideal run, compiled
 # with the deliberate faults' branches (AUGTASK_SOLVER_FAULTS, core/testing/solver_fault.h);
-# the augtask_core that the processes link and users install has none.
+# the augtask_core that the processes link and users install has none. Not in the sanitizer
+# build (docs/validation.md, "What the sanitizer pass runs"): every test of the core runs there.
+if(NOT AUGTASK_SANITIZE)
 augtask_test(paper_claims_mutation_test analysis/paper_claims_mutation_test.cc
              ${AUGTASK_CORE_SOURCES} ${CMAKE_SOURCE_DIR}/core/testing/solver_fault.cc
              ${AUGTASK_CONFIG_SOURCES} ${AUGTASK_ANALYSIS_SOURCES}
@@ -56,6 +58,7 @@ target_compile_definitions(paper_claims_mutation_test PRIVATE AUGTASK_SOLVER_FAU
 target_link_libraries(paper_claims_mutation_test PRIVATE augtask_transport Eigen3::Eigen
                       ${urdfdom_LIBRARIES} yaml-cpp nlohmann_json::nlohmann_json)
 set_tests_properties(${paper_claims_mutation_test_TESTS} PROPERTIES TIMEOUT 600)
+endif()
 
 augtask_test(scenario_test config/scenario_test.cc)
 target_link_libraries(scenario_test PRIVATE augtask_config)
@@ -141,7 +144,11 @@ add_subdirectory(processes)
 add_subdirectory(render)
 add_subdirectory(scripts)
 add_subdirectory(faults)
-add_subdirectory(jitter)
 add_subdirectory(two_hosts)
-add_subdirectory(demo)
+# Timing (the jitter suite) and the demo's page and figures (their processes are in the process
+# and render tests): not in the sanitizer build (docs/validation.md).
+if(NOT AUGTASK_SANITIZE)
+  add_subdirectory(jitter)
+  add_subdirectory(demo)
+endif()
 add_subdirectory(downstream)

@@ -9,10 +9,14 @@ if(AUGTASK_SANITIZE)
                   OUTPUT_VARIABLE ubsan_rt OUTPUT_STRIP_TRAILING_WHITESPACE)
   set(python_env "LD_PRELOAD=${asan_rt} ${ubsan_rt};ASAN_OPTIONS=detect_leaks=0")
 endif()
-add_test(NAME core_install_find_package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/downstream_test.sh)
-set_tests_properties(core_install_find_package PROPERTIES
-  ENVIRONMENT "AUGTASK_SOURCE_DIR=${CMAKE_SOURCE_DIR};AUGTASK_BUILD=${CMAKE_BINARY_DIR};AUGTASK_PYTHON_ENV=${python_env}"
-  LABELS library TIMEOUT 300)
+# The install and a downstream Release build of its own: packaging, not repeated in the
+# sanitizer build (docs/validation.md).
+if(NOT AUGTASK_SANITIZE)
+  add_test(NAME core_install_find_package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/downstream_test.sh)
+  set_tests_properties(core_install_find_package PROPERTIES
+    ENVIRONMENT "AUGTASK_SOURCE_DIR=${CMAKE_SOURCE_DIR};AUGTASK_BUILD=${CMAKE_BINARY_DIR}"
+    LABELS library TIMEOUT 300)
+endif()
 if(TARGET augtask_python)
   add_test(NAME python_solver_matches_cpp_tick
            COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/python/solver_test.py

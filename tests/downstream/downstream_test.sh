@@ -47,9 +47,7 @@ cmake --build "$tmp/examples" > "$tmp/exbuild.log" || { cat "$tmp/exbuild.log"; 
 
 echo "== examples/python/loop.py with the module of this build"
 if [ -d "$build/python" ] && ls "$build"/python/augtask*.so > /dev/null 2>&1; then
-  # (In the sanitizer build AUGTASK_PYTHON_ENV preloads the sanitizer runtimes, see CMakeLists.)
-  IFS=';' read -r -a python_env <<< "${AUGTASK_PYTHON_ENV:-}"
-  env ${python_env[@]+"${python_env[@]}"} PYTHONPATH="$build/python" /usr/bin/python3 "$src/examples/python/loop.py"
+  PYTHONPATH="$build/python" /usr/bin/python3 "$src/examples/python/loop.py"
 else
   echo "FAIL: no Python module in $build/python"; exit 1
 fi

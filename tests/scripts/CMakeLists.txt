@@ -7,6 +7,8 @@ function(augtask_scripts_test name script)
     ENVIRONMENT "AUGTASK_SOURCE_DIR=${CMAKE_SOURCE_DIR};AUGTASK_BUILD=${CMAKE_BINARY_DIR}"
     LABELS scripts TIMEOUT 60)
 endfunction()
-augtask_scripts_test(plot_scripts_bad_input plot_bad_input_test.sh)
+if(NOT AUGTASK_SANITIZE)  # Python only: nothing of ours for the sanitizers to check
+  augtask_scripts_test(plot_scripts_bad_input plot_bad_input_test.sh)
+endif()
 augtask_scripts_test(plot_all_planar2_line plot_all_test.sh)
 augtask_scripts_test(scenario_json_loader scenario_json_test.sh)
