@@ -7,6 +7,7 @@
 #include <memory>
 #include <stdexcept>
 
+#include "analysis/log_to_csv_iiwa.h"
 #include "analysis/output_file.h"
 #include "core/augmented_task_solver.h"
 #include "transport/event_log.h"
@@ -58,8 +59,12 @@ LogContents ReadRunLog(const Scenario& s, const std::string& prefix, const std::
   augtask_msgs::joint_command_t command{};
   augtask_msgs::plant_status_t plant{};
   int64_t last_session = 0;
+  // driver drake_iiwa: the arm's states are IIWA_STATUS, keyed by utime (log_to_csv_iiwa.h).
+  const bool iiwa = s.driver == DriverKind::kDrakeIiwa;
+  std::map<int64_t, VectorQ> q_by_utime;
   LogEvent event;
   while (log.Next(&event)) {
+    if (iiwa && ReadIiwaEvent(event, n, states_out, commands_out, &q_by_utime, &out)) continue;
     const std::string& channel = event.channel;
     const uint8_t* data = event.data.data();
     const auto size = static_cast<uint32_t>(event.data.size());
@@ -128,14 +133,21 @@ LogContents ReadRunLog(const Scenario& s, const std::string& prefix, const std::
   int64_t seq0 = 0;
   int64_t previous = -1;
   for (const auto& st : statuses) {
-    const auto it = q_by_seq.find({session_of_seq[st.seq_answered], st.seq_answered});
-    if (it == q_by_seq.end()) continue;
+    const VectorQ* q = nullptr;
+    if (iiwa) {
+      const auto it = q_by_utime.find(st.utime_sim);
+      if (it != q_by_utime.end()) q = &it->second;
+    } else {
+      const auto it = q_by_seq.find({session_of_seq[st.seq_answered], st.seq_answered});
+      if (it != q_by_seq.end()) q = &it->second;
+    }
+    if (q == nullptr) continue;
     if (first || st.seq_answered < previous) seq0 = st.seq_answered;  // start or restart
     first = false;
     previous = st.seq_answered;
     RunRecord r;
     r.t = static_cast<double>(st.seq_answered - seq0) * s.timing.period;
-    r.q = it->second;
+    r.q = *q;
     r.x_desired.resize(rows);
     r.x_actual.resize(rows);
     r.error.resize(rows);

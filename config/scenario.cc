@@ -165,7 +165,9 @@ Scenario ReadScenarioFile(const std::string& path) {
   ReadRobot(top, &s);
   s.initial_q = top.Numbers("initial_q");
   ReadTasks(top, &s);
+  ReadDriver(top, &s);
   ReadSolver(top, &s);
+  CheckDriverPeriod(top, s);
   ReadRun(top, &s);
   ReadPlant(top, &s);
   ReadLcm(top, &s);

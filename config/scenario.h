@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "config/reference_stream_spec.h"
+#include "config/scenario_driver.h"
 #include "config/scenario_modes.h"
 #include "core/reference.h"
 #include "core/solver_params.h"
@@ -63,6 +64,9 @@ struct Scenario {
   SolverParams solver;    ///< the solver's parameters; its δt is timing.period
   double duration = 1.0;  ///< s
   ScenarioTiming timing;
+  /// driver: the arm the controller drives (augtask-plant or a real arm's driver); a driver
+  /// with its own status period fixes timing.period (config/scenario_driver.h).
+  DriverKind driver = DriverKind::kAugtask;
   ServoMode servo = ServoMode::kIdeal;
   std::vector<double> kp;  ///< N·m/rad (pd servo), size n
   std::vector<double> kd;  ///< N·m·s/rad (pd servo), size n

@@ -52,6 +52,11 @@ void CheckPlantOnChain(MapReader& top, const KinematicChain& chain, Scenario* s)
 // scenario_stream.cc: reference_stream.
 void ReadReferenceStream(MapReader& top, Scenario* s);
 
+// scenario_driver.cc: driver (before the solver: its period is solver.period's default), and
+// the check that solver.period is the driver's.
+void ReadDriver(MapReader& top, Scenario* s);
+void CheckDriverPeriod(MapReader& top, const Scenario& s);
+
 // scenario_bounds.cc: bounds.
 void ReadBounds(MapReader& top, Scenario* s);
 

@@ -62,8 +62,8 @@ void ControllerNode::CheckPlantSilence() noexcept {
   bound_ = false;
   ++c_.plant_losses;
   if (!o_.quiet) {
-    log_.Printf("augtask-controller: plant silent for %.1f s; waiting for a plant",
-                o_.plant_silence);
+    log_.Printf("augtask-controller: %s silent for %.2g s: stopped commanding; waiting for %s",
+                io_->PeerName(), o_.plant_silence, io_->PeerName());
   }
 }
 
@@ -130,8 +130,21 @@ void ControllerNode::HandleState(const void* data, uint32_t size) noexcept {
     r = Reject::kBadTag;
     ++c_.states_bad_tag;
   }
-  if (r == Reject::kNone) r = CheckState(incoming_, n_);
   if (r != Reject::kNone) {
+    ++c_.states_rejected;
+    return;
+  }
+  AcceptIncoming();
+}
+
+void ControllerNode::HandleDecodedState(const augtask_msgs::joint_state_t& st) noexcept {
+  incoming_ = st;
+  AcceptIncoming();
+}
+
+// The checks after decoding: CheckState, session, seq, limits; keeps the newest valid state.
+void ControllerNode::AcceptIncoming() noexcept {
+  if (CheckState(incoming_, n_) != Reject::kNone) {
     ++c_.states_rejected;
     return;
   }
@@ -333,6 +346,7 @@ std::string ControllerNode::SummaryJson() const {
   j["affinity_ok"] = rt_.affinity.ok ? 1 : 0;
   j["rt_setup"] = rt_.Summary();
   j["loop_log_dropped"] = log_.dropped();
+  io_->AddToSummary(&j);  // the driver's own counters (controller/drivers/)
   if (stream_.enabled()) {  // the live reference_t rows (scenario reference_stream)
     j["reference_accepted"] = stream_.accepted();
     j["reference_rejected"] = stream_.rejected();

@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json_fwd.hpp>
+
 #include "analysis/run_record.h"
 #include "config/loop_options.h"
 #include "config/scenario.h"
@@ -42,6 +44,10 @@ class ControllerIo {
   virtual void PublishCommand(const augtask_msgs::joint_command_t& msg) noexcept = 0;
   /// Sends one controller_status_t.
   virtual void PublishStatus(const augtask_msgs::controller_status_t& msg) noexcept = 0;
+  /// What the states come from, as the loop's messages name it ("plant", "IIWA_STATUS").
+  virtual const char* PeerName() const noexcept { return "plant"; }
+  /// Off the real-time path: adds the driver's own counters to the summary JSON.
+  virtual void AddToSummary(nlohmann::ordered_json* /*summary*/) const {}
 };
 
 /// The controller's counters, as the summary JSON reports them.
@@ -110,6 +116,9 @@ class ControllerNode {
   /// Receive: one joint_state_t as it came off the wire (encoded; signed with a key). Checks it
   /// (decode, tag, CheckState, session, seq, limits) and keeps the newest valid one.
   void HandleState(const void* data, uint32_t size) noexcept;
+  /// Receive: one state a driver adapter made from its arm's own message (controller/drivers/:
+  /// no wire encoding, no tag); the same checks from CheckState on.
+  void HandleDecodedState(const augtask_msgs::joint_state_t& st) noexcept;
 
   /// Receive: one reference_t (the scenario's reference_stream), checked and kept by the
   /// ReferenceStream (tag, source, rows, bounds, seq); the next ticks use the newest valid one.
@@ -150,6 +159,7 @@ class ControllerNode {
   const LatencyHistogram& compute_histogram() const noexcept { return compute_; }
 
  private:
+  void AcceptIncoming() noexcept;
   void PrintProgress(long second) noexcept;
   void Initialise(const augtask_msgs::joint_state_t& st) noexcept;
   void FillCommandHeader(const augtask_msgs::joint_state_t& st) noexcept;

@@ -5,34 +5,13 @@
 #include <memory>
 #include <stdexcept>
 
+#include "controller/drivers/arm_driver.h"
 #include "transport/lcm_bus.h"
-#include "transport/loop_publisher.h"
-#include "transport/message_auth.h"
 #include "transport/stop_signal.h"
 #include "transport/timing_stats.h"
 
 namespace augtask {
 namespace {
-
-// The node's clock and publisher in the process: CLOCK_MONOTONIC and LCM (commands signed with
-// the key).
-class LcmControllerIo final : public ControllerIo {
- public:
-  LcmControllerIo(LcmBus& bus, const Channels& channels) : publisher_(bus), channels_(channels) {}
-  void set_auth(const MessageAuth& auth) { publisher_.set_auth(auth); }
-
-  int64_t NowNs() noexcept override { return MonotonicNs(); }
-  void PublishCommand(const augtask_msgs::joint_command_t& msg) noexcept override {
-    publisher_.Signed(channels_.command, msg);
-  }
-  void PublishStatus(const augtask_msgs::controller_status_t& msg) noexcept override {
-    publisher_.Unsigned(channels_.controller_status, msg);
-  }
-
- private:
-  LoopPublisher publisher_;
-  const Channels& channels_;
-};
 
 // The process: LCM, the loop's waiting, the exit code.
 class ControllerProcess {
@@ -40,12 +19,10 @@ class ControllerProcess {
   ControllerProcess(const Scenario& s, const ControllerOptions& o)
       : s_(s),
         o_(o),
-        channels_(o.channel_prefix),
         bus_(o.lcm_url),
-        io_(bus_, channels_),
-        node_(s, o, &io_) {
-    io_.set_auth(node_.auth());
-    bus_.Subscribe(channels_.state, &ControllerProcess::OnStateThunk, this);
+        driver_(MakeArmDriver(s, o, bus_)),
+        node_(s, o, driver_.get()) {
+    driver_->Attach(&node_);  // the arm's states to the node (controller/drivers/)
     if (node_.streams_reference()) {
       bus_.Subscribe(o.channel_prefix + "reference", &ControllerProcess::OnReferenceThunk, this);
     }
@@ -59,12 +36,13 @@ class ControllerProcess {
     }
     if (!o_.quiet) {
       std::printf(
-          "augtask-controller: %s, %d joints, %d task rows, LCM %s, channels %s*, "
-          "controller id %" PRId64 ", %s; waiting for the plant\n",
+          "augtask-controller: %s, %d joints, %d task rows, LCM %s, channels %s*, %s, "
+          "controller id %" PRId64 ", %s; waiting for %s\n",
           s_.name.c_str(), node_.num_joints(), node_.num_rows(), o_.lcm_url.c_str(),
-          o_.channel_prefix.c_str(), node_.controller_id(),
+          o_.channel_prefix.c_str(), driver_->Describe().c_str(), node_.controller_id(),
           node_.auth().enabled() ? "states and commands authenticated (key file)"
-                                 : "no authentication key");
+                                 : "no authentication key",
+          s_.driver == DriverKind::kAugtask ? "the plant" : driver_->PeerName());
       std::fflush(stdout);
     }
     while (!StopRequested()) {
@@ -89,10 +67,6 @@ class ControllerProcess {
   }
 
  private:
-  static void OnStateThunk(const lcm_recv_buf_t* rbuf, const char*, void* user) {
-    static_cast<ControllerProcess*>(user)->node_.HandleState(rbuf->data, rbuf->data_size);
-  }
-
   // A live reference (reference_t): checked and kept by the node. noexcept, no allocation.
   static void OnReferenceThunk(const lcm_recv_buf_t* rbuf, const char*, void* user) {
     static_cast<ControllerProcess*>(user)->node_.HandleReference(rbuf->data, rbuf->data_size);
@@ -100,9 +74,8 @@ class ControllerProcess {
 
   const Scenario& s_;
   ControllerOptions o_;
-  Channels channels_;
   LcmBus bus_;
-  LcmControllerIo io_;
+  std::unique_ptr<ArmDriver> driver_;  ///< the arm's protocol: the node's ControllerIo
   ControllerNode node_;
 };
 

@@ -53,3 +53,24 @@ if(JAVAC AND JAR AND EXISTS ${LCM_JAR})
 else()
   message(STATUS "javac or ${LCM_JAR} missing: no Java messages (lcm-spy cannot decode them)")
 endif()
+
+# Drake's iiwa driver messages (lcmtypes/drake/README.md: copied from Drake, BSD-3): C++ headers
+# <drake/lcmt_iiwa_*.hpp> for the controller's drake_iiwa adapter and augtask-log2csv. (Python
+# scripts use pydrake's own module `drake`, tests/drivers/.)
+file(GLOB AUGTASK_IIWA_LCM_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/drake/*.lcm)
+set(iiwa_dir ${CMAKE_CURRENT_BINARY_DIR}/iiwa_cpp)
+set(iiwa_headers)
+foreach(f ${AUGTASK_IIWA_LCM_FILES})
+  get_filename_component(base ${f} NAME_WE)
+  list(APPEND iiwa_headers ${iiwa_dir}/drake/${base}.hpp)
+endforeach()
+add_custom_command(
+  OUTPUT ${iiwa_headers}
+  COMMAND ${LCM_GEN} --cpp --cpp-hpath ${iiwa_dir} ${AUGTASK_IIWA_LCM_FILES}
+  DEPENDS ${AUGTASK_IIWA_LCM_FILES} ${LCM_GEN}
+  COMMENT "lcm-gen: Drake's iiwa messages")
+add_custom_target(augtask_iiwa_lcmtypes_gen DEPENDS ${iiwa_headers})
+add_library(augtask_iiwa_lcmtypes INTERFACE)
+add_dependencies(augtask_iiwa_lcmtypes augtask_iiwa_lcmtypes_gen)
+target_include_directories(augtask_iiwa_lcmtypes SYSTEM INTERFACE ${iiwa_dir})
+target_link_libraries(augtask_iiwa_lcmtypes INTERFACE lcm)

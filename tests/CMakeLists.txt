@@ -53,7 +53,8 @@ augtask_test(paper_claims_mutation_test analysis/paper_claims_mutation_test.cc
              ${AUGTASK_CONFIG_SOURCES} ${AUGTASK_ANALYSIS_SOURCES}
              ${CMAKE_SOURCE_DIR}/controller/ideal_run.cc)
 target_compile_definitions(paper_claims_mutation_test PRIVATE AUGTASK_SOLVER_FAULTS)
-target_link_libraries(paper_claims_mutation_test PRIVATE augtask_transport Eigen3::Eigen
+target_link_libraries(paper_claims_mutation_test PRIVATE augtask_transport augtask_iiwa_lcmtypes
+                      Eigen3::Eigen
                       ${urdfdom_LIBRARIES} yaml-cpp nlohmann_json::nlohmann_json)
 set_tests_properties(${paper_claims_mutation_test_TESTS} PROPERTIES TIMEOUT 600)
 
@@ -119,6 +120,14 @@ if(NOT AUGTASK_SANITIZE)  # the malloc interposer and ASan both replace malloc
   endforeach()
 endif()
 
+# controller/drivers/: the drake_iiwa adapter on the real node (LCM port 8261).
+augtask_test(drake_iiwa_driver_test controller/drivers/drake_iiwa_driver_test.cc)
+target_link_libraries(drake_iiwa_driver_test PRIVATE augtask_arm_drivers)
+if(NOT AUGTASK_SANITIZE)  # the malloc interposer and ASan both replace malloc
+  target_link_libraries(drake_iiwa_driver_test PRIVATE augtask_malloc_counter)
+  target_compile_definitions(drake_iiwa_driver_test PRIVATE AUGTASK_MALLOC_COUNTER)
+endif()
+
 augtask_test(joint_servo_test plant/joint_servo_test.cc plant/computed_torque_test.cc
              plant/servo_gains_test.cc)
 target_link_libraries(joint_servo_test PRIVATE augtask_plant)
@@ -133,11 +142,13 @@ augtask_test(tick_alloc_test core/tick_alloc_test.cc
              ${AUGTASK_CORE_SOURCES} ${AUGTASK_CONFIG_SOURCES} ${AUGTASK_ANALYSIS_SOURCES}
              ${CMAKE_SOURCE_DIR}/controller/reference_stream.cc)
 target_compile_definitions(tick_alloc_test PRIVATE EIGEN_RUNTIME_NO_MALLOC)
-target_link_libraries(tick_alloc_test PRIVATE augtask_malloc_counter augtask_transport Eigen3::Eigen
+target_link_libraries(tick_alloc_test PRIVATE augtask_malloc_counter augtask_transport
+                      augtask_iiwa_lcmtypes Eigen3::Eigen
                       ${urdfdom_LIBRARIES} yaml-cpp nlohmann_json::nlohmann_json)
 endif()
 add_subdirectory(layout)
 add_subdirectory(processes)
+add_subdirectory(drivers)
 add_subdirectory(render)
 add_subdirectory(scripts)
 add_subdirectory(faults)
