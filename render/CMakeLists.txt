@@ -16,7 +16,8 @@ add_library(augtask_render
   log_scan.cc
   render_run.cc)
 target_link_libraries(augtask_render PUBLIC
-  augtask_config augtask_transport augtask_sim augtask_lcmtypes PkgConfig::OSMESA PkgConfig::LIBPNG)
+  augtask_config augtask_transport augtask_sim augtask_lcmtypes PkgConfig::OSMESA PkgConfig::LIBPNG
+  PRIVATE augtask_iiwa_lcmtypes)
 
 add_executable(augtask-render render_main.cc)
 target_link_libraries(augtask-render PRIVATE augtask_render CLI11::CLI11)

@@ -2,11 +2,31 @@
 
 #include <cmath>
 
+#include <drake/lcmt_iiwa_status.hpp>
+
+#include "transport/iiwa_messages.h"
+
 namespace augtask {
+namespace {
+
+// An IIWA_STATUS (driver drake_iiwa, docs/real-arm.md): its utime and measured positions.
+bool DecodeIiwaState(const void* data, int size, int num_joints, StateSample* sample) {
+  drake::lcmt_iiwa_status msg;
+  if (size < 0 || !DecodeIiwa(data, static_cast<uint32_t>(size), num_joints, &msg)) return false;
+  if (msg.utime < 0) return false;
+  for (int j = 0; j < num_joints; ++j) {
+    if (!std::isfinite(msg.joint_position_measured[j])) return false;
+  }
+  sample->utime_sim = msg.utime;
+  sample->q.assign(msg.joint_position_measured.begin(), msg.joint_position_measured.end());
+  return true;
+}
+
+}  // namespace
 
 bool DecodeState(const void* data, int size, int num_joints, StateSample* sample) {
   augtask_msgs::joint_state_t msg;
-  if (msg.decode(data, 0, size) != size) return false;
+  if (msg.decode(data, 0, size) != size) return DecodeIiwaState(data, size, num_joints, sample);
   if (msg.num_joints != num_joints || num_joints < 1 || num_joints > 16) return false;
   if (msg.utime_sim < 0) return false;
   for (int j = 0; j < num_joints; ++j) {

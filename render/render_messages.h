@@ -26,7 +26,8 @@ struct StatusSample {
 };
 
 /// Decodes and checks a joint_state_t: it must decode, have num_joints == n, a non-negative
-/// sim time and finite positions. Returns false (sample untouched) otherwise.
+/// sim time and finite positions. Returns false (sample untouched) otherwise. An
+/// lcmt_iiwa_status (driver drake_iiwa: IIWA_STATUS) is taken too, its utime as the sim time.
 bool DecodeState(const void* data, int size, int num_joints, StateSample* sample);
 
 /// Decodes and checks a controller_status_t: it must decode, have 1 ≤ num_rows ≤ 16 and

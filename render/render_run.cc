@@ -360,7 +360,9 @@ RenderSummary RunRender(const RenderOptions& options) {
   const Scenario scenario = LoadScenario(options.scenario_path);
   const std::string prefix =
       options.channel_prefix_set ? options.channel_prefix : scenario.channel_prefix;
-  const std::string state_channel = prefix + "state";
+  // driver drake_iiwa: the arm's states are IIWA_STATUS (docs/real-arm.md).
+  const std::string state_channel =
+      scenario.driver == DriverKind::kDrakeIiwa ? "IIWA_STATUS" : prefix + "state";
   const std::string status_channel = prefix + "controller_status";
 
   // A dying ffmpeg must show as a write error, not kill us.

@@ -121,7 +121,7 @@ void DrakeIiwaDriver::PublishCommand(const augtask_msgs::joint_command_t& msg) n
     command_.joint_position[i] = q;
   }
   if (limited) ++limited_;
-  if (bus_.Publish(kCommandChannel, command_, buffer_, kMaxMessageBytes)) ++commands_;
+  if (bus_.Publish(command_channel_, command_, buffer_, kMaxMessageBytes)) ++commands_;
 }
 
 void DrakeIiwaDriver::PublishStatus(const augtask_msgs::controller_status_t& msg) noexcept {

@@ -78,6 +78,7 @@ class DrakeIiwaDriver final : public ArmDriver {
 
   LcmBus& bus_;
   Channels channels_;
+  const std::string command_channel_{kCommandChannel};
   LoopPublisher publisher_;
   LoopLog log_;
   ControllerNode* node_ = nullptr;

@@ -67,6 +67,7 @@ class Peer:
         self.status_wall = {}  # utime -> wall time the status was seen published
         self.positions = []    # [utime, q...] per status
         self.first_status_wall = None
+        self.first_answer = self.last_answer = None  # time.monotonic(): CLOCK_MONOTONIC
         self.commands = 0
         self.answered = set()
         self.latency = []
@@ -110,6 +111,8 @@ class Peer:
         elif msg.utime not in self.answered:
             self.answered.add(msg.utime)
             self.latency.append(now - self.status_wall[msg.utime])
+            self.first_answer = self.first_answer or now
+            self.last_answer = now
         if any(abs(q) > lim + 1e-12 for q, lim in zip(msg.joint_position, self.limit)):
             self.errors["outside_limits"] += 1
 
@@ -160,7 +163,8 @@ def run(args):
     report = {
         "pace": args.pace, "statuses": len(peer.status_wall), "commands": peer.commands,
         "answered": len(peer.answered),
-        "first_answered_utime": min(peer.answered, default=None), "protocol_errors": sum(peer.errors.values()),
+        "first_answered_utime": min(peer.answered, default=None),
+        "first_answer_mono": peer.first_answer, "last_answer_mono": peer.last_answer, "protocol_errors": sum(peer.errors.values()),
         "errors": peer.errors, "sim_time_s": steps * PERIOD, "wall_s": wall,
         "status_rate_hz": len(peer.status_wall) / wall if wall > 0 else 0.0,
         "latency_p50_ms": 1e3 * percentile(peer.latency, 0.5),

@@ -7,9 +7,11 @@
 # one came, so no check depends on the machine's speed): after 0.5 s the tool stays within 2 mm
 # / 5 mrad of its reference, by Drake's kinematics of the status positions (check_iiwa_run.py);
 # no command outside the driver's limits less its margin; 0 protocol errors; the run logged by
-# lcm-logger, converted by augtask-log2csv (IIWA_STATUS and IIWA_COMMAND too) and reported.
-# Timing (a second run at Drake's real-time 200 Hz): the status rate and the status-to-command
-# latency, printed and judged through TimingChecks (skip on a noisy machine).
+# lcm-logger, converted by augtask-log2csv (IIWA_STATUS and IIWA_COMMAND too), reported and
+# rendered (a few frames).
+# Timing (a second run at Drake's real-time 200 Hz, logged): the status rate (the sim's, printed)
+# and the status-to-command latency (judged through TimingChecks: skip on a noisy machine); one
+# command per status (functional).
 # usage: drake_iiwa_test.sh PORT
 source "$(dirname "$0")/../processes/lib.sh"
 DRAKE_PY=$SRC/.deps/drake/bin/python
@@ -28,10 +30,19 @@ logger=$!
   --duration $((${duration%.*} + 3)) --pace lockstep --timeout 3 --report "$work/sim.json" \
   --positions "$work/positions.csv" > "$work/sim.log" 2>&1 &
 sim=$!
-# Stale-status timeout far above any stall: the sim steps only when answered (lockstep).
-"$BUILD/controller/augtask-controller" "${ctl_args[@]}" --status-timeout 10 \
+# Stale-status timeout far above any stall: the sim steps only when answered (lockstep). Under
+# the allocation trace (tests/common/alloc_trace.cc: the main thread's allocations per 100 ms).
+trace=$BUILD/tests/libaugtask_alloc_trace.so
+[ -f "$trace" ] || fail "$trace not built"
+LD_PRELOAD=$trace AUGTASK_ALLOC_TRACE=$work/alloc.csv \
+  "$BUILD/controller/augtask-controller" "${ctl_args[@]}" --status-timeout 10 \
   --summary-json "$work/summary.json" > "$work/controller.log" 2>&1 &
 ctl=$!
+# Its start on CLOCK_MONOTONIC (the trace's buckets count from it; the sim's times are on it).
+$PY -c 'import os, sys, time
+t = int(open(f"/proc/{sys.argv[1]}/stat").read().rsplit(")", 1)[1].split()[19]) / os.sysconf("SC_CLK_TCK")
+print(t - (time.clock_gettime(time.CLOCK_BOOTTIME) - time.monotonic()))' $ctl > "$work/ctl_start" ||
+  fail "no start time of the controller"
 wait $ctl || fail "controller exited $?: $(tail -5 "$work/controller.log")"
 wait $sim || fail "sim exited $?: $(tail -5 "$work/sim.log")"
 kill -INT $logger; wait $logger 2>/dev/null || true
@@ -39,6 +50,23 @@ cat "$work/sim.log"
 grep -E "driver drake_iiwa|finished|max \|e_pos\|" "$work/controller.log"
 "$DRAKE_PY" "$SRC/tests/drivers/check_iiwa_run.py" "$urdf" "$work/positions.csv" "$work/sim.json" \
   "$work/summary.json" "$duration" || fail "the run on Drake's iiwa (above)"
+# No allocation on the loop: the main thread's 100 ms buckets (from the controller's start)
+# that lie wholly inside the answering (the sim's first to last answer, CLOCK_MONOTONIC, less
+# 0.1 s either side for the start time's 10 ms resolution) must all be empty.
+$PY - "$work/alloc.csv" "$work/sim.json" "$work/ctl_start" <<'PY' || fail "the controller's loop allocated"
+import csv, json, sys
+main = [int(r["main"]) for r in csv.DictReader(open(sys.argv[1]))]
+sim = json.load(open(sys.argv[2]))
+start = float(open(sys.argv[3]).read())
+lo, hi = sim["first_answer_mono"] - start + 0.1, sim["last_answer_mono"] - start - 0.1
+inside = [b for b in range(len(main)) if b * 0.1 >= lo and (b + 1) * 0.1 <= hi]
+loop = sum(main[b] for b in inside)
+print(f"allocations: main thread {loop} in the {len(inside)} buckets ({len(inside) / 10:.1f} s) "
+      f"inside the answering ({hi - lo + 0.2:.2f} s), {sum(main)} in the whole run (set-up, exit)")
+assert sum(main) > 0, "the trace counted nothing"
+assert len(inside) >= 3, "the answering was too short to judge"
+assert loop == 0, f"{loop} allocations on the loop: {[(b, main[b]) for b in inside if main[b]]}"
+PY
 "$BUILD/tools/augtask-log2csv" --scenario "$scenario" --log "$work/log.lcm" --csv "$work/run.csv" \
   --states-csv "$work/states.csv" || fail "augtask-log2csv"
 rows=$(( $(wc -l < "$work/run.csv") - 1 ))
@@ -46,6 +74,13 @@ echo "augtask-log2csv: run.csv has $rows rows (the controller ran $(( ${duration
 [ "$rows" -gt 1000 ] || fail "run.csv has $rows rows"
 "$BUILD/tools/augtask-report" --scenario "$scenario" --csv "$work/run.csv" > "$work/report.md" ||
   fail "augtask-report: $(cat "$work/report.md")"
+# Rendered like any run (the renderer reads IIWA_STATUS for this driver): a few small frames.
+"$BUILD/render/augtask-render" --scenario "$scenario" --log "$work/log.lcm" --out "$work/render" \
+  --fps 2 --width 160 --height 120 --workers 1 --quiet > "$work/render.log" 2>&1 ||
+  fail "augtask-render: $(tail -3 "$work/render.log")"
+frames=$(ls "$work/render/frames" | wc -l)
+echo "augtask-render: $frames frames of the logged run"
+[ "$frames" -ge 12 ] || fail "augtask-render made $frames frames"
 
 # 2. Real time (Drake's realtime rate 1), logged: the status rate and the status-to-command
 # latency as a third process (lcm-logger) received them, from augtask-log2csv's CSVs.
@@ -85,8 +120,14 @@ print(f"realtime: {len(times)} statuses logged, status rate {rate:.1f} Hz; {len(
       f"max {lat[-1]:.2f} ms; controller tick compute p99.9 {summary['compute_p999_ns'] / 1e3:.1f} us")
 assert sim["protocol_errors"] == 0, f"protocol errors {sim['errors']}"
 assert summary["finished"] and summary["iiwa_commands_limited"] == 0
+# One command per status from the first answered to the last (the final hold answers the
+# status after the last tick); the rate is the sim's own: printed.
+answered = sorted(u for u, _ in commands)
+assert len(set(answered)) == len(answered) and all(u in status_at for u in answered), \
+    "commands do not answer the statuses one each"
+span = [u for u in status_at if answered[0] <= u <= answered[-1]]
+assert len(span) == len(answered), f"{len(span)} statuses, {len(answered)} answered"
 timing = TimingChecks.from_probe(f"{w}/stalls.hist")
-timing.check(190 <= rate <= 210, f"status rate {rate:.1f} Hz, not 200 +- 10")
 timing.check(p99 <= 2.5, f"latency p99 {p99:.2f} ms > half a period")
 timing.finish()
 PY

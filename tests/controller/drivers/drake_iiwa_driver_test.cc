@@ -165,8 +165,10 @@ TEST_F(DrakeIiwaDriverTest, DropsBadStatusesAndStopsOnAStaleStatus) {
   for (int k = 0; k < 40; ++k, utime += 5000) Deliver(Status(utime, 7, q));
   EXPECT_EQ(driver_->episodes(), 2);
   EXPECT_EQ(driver_->commands(), sent);  // 0.2 s < the guard
-  for (int k = 0; k < 40; ++k, utime += 5000) Deliver(Status(utime, 7, q));
-  EXPECT_GT(driver_->commands(), sent);
+  for (int k = 0; k < 40 && driver_->commands() == sent; ++k, utime += 5000) {
+    Deliver(Status(utime, 7, q));
+  }
+  EXPECT_EQ(driver_->commands(), sent + 1);  // the first command after the new guard
   for (int i = 0; i < 7; ++i) EXPECT_NEAR(driver_->last_command().joint_position[i], q[i], 2e-3);
   EXPECT_EQ(node_->counters().initialisations, 2);
   nlohmann::ordered_json j = nlohmann::ordered_json::parse(node_->SummaryJson());
