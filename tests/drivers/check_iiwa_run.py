@@ -1,26 +1,38 @@
 """Judges a run of the controller on Drake's simulated iiwa (drake_iiwa_test.sh) from what the
 arm reported, not from what the controller says: the tool pose is Drake's own forward kinematics
 (MultibodyPlant on the scenario's URDF) of the positions in each IIWA_STATUS; the reference is
-the scenario's circle recomputed here (y = y0 - r + r cos wt, z = z0 + r sin wt, x and the
-orientation held), t from the first status the controller answered. Also: no command outside
+the scenario's circle recomputed here from its radius and period (y = y0 - r + r cos wt,
+z = z0 + r sin wt, x and the orientation held), t from the first status the controller answered. Also: no command outside
 the driver's limits less its margin and no protocol error (the sim's report), the controller's
 own counters (summary). Prints the numbers; exits non-zero with the first failure.
 
-usage: check_iiwa_run.py URDF POSITIONS_CSV SIM_REPORT_JSON CONTROLLER_SUMMARY_JSON DURATION
+usage: check_iiwa_run.py SCENARIO URDF POSITIONS_CSV SIM_REPORT_JSON CONTROLLER_SUMMARY_JSON DURATION
 """
 import json
 import math
 import sys
 
 import numpy as np
+import yaml
 from pydrake.multibody.parsing import Parser
 from pydrake.multibody.plant import MultibodyPlant
 
-RADIUS, PERIOD = 0.05, 4.0        # the scenario's circle (tests/data/scenarios/iiwa14_circle.yaml)
 AFTER, POS_TOL, ROT_TOL = 0.5, 2e-3, 5e-3
 
 
-def main(urdf, positions_csv, sim_json, summary_json, duration):
+def circle_of(scenario):
+    """(radius, period) of the scenario's circle on y-z, everything else held (checked)."""
+    tasks = yaml.safe_load(open(scenario))["tasks"]
+    ref = [t["reference"] for t in tasks]
+    primary = [r for r in ref if r["type"] == "circle" and "radius" in r]
+    assert len(primary) == 1 and primary[0]["plane"] == ["y", "z"], "one circle on [y, z] expected"
+    assert all(r["type"] in ("circle", "constant") for r in ref), "other rows must be held"
+    assert "phase" not in primary[0] and "centre_offset" not in primary[0]
+    return primary[0]["radius"], primary[0]["period"]
+
+
+def main(scenario, urdf, positions_csv, sim_json, summary_json, duration):
+    RADIUS, PERIOD = circle_of(scenario)
     plant = MultibodyPlant(time_step=0.0)
     iiwa = Parser(plant).AddModels(urdf)[0]
     plant.WeldFrames(plant.world_frame(), plant.GetFrameByName("base", iiwa))
@@ -75,4 +87,4 @@ def main(urdf, positions_csv, sim_json, summary_json, duration):
 
 
 if __name__ == "__main__":
-    main(sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4], float(sys.argv[5]))
+    main(*sys.argv[1:6], float(sys.argv[6]))

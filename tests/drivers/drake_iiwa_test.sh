@@ -18,8 +18,9 @@ DRAKE_PY=$SRC/.deps/drake/bin/python
 [ -x "$DRAKE_PY" ] || fail "$DRAKE_PY: no pydrake (scripts/setup installs drake==1.51.1 into .deps/drake)"
 scenario=$SRC/tests/data/scenarios/iiwa14_circle.yaml
 urdf=$SRC/tests/data/urdf/iiwa14.urdf
-q0=(0.0 0.6 0.0 -1.2 0.0 0.8 0.0)  # the scenario's initial_q
-duration=6.0
+# The scenario's initial_q (the sim starts there) and duration (s of ticks the controller runs).
+read -r -a q0 <<< "$("$DRAKE_PY" -c 'import sys, yaml; print(*yaml.safe_load(open(sys.argv[1]))["initial_q"])' "$scenario")"
+duration=$("$DRAKE_PY" -c 'import sys, yaml; print(float(yaml.safe_load(open(sys.argv[1]))["duration"]))' "$scenario")
 url=$(url_for "$1")
 ctl_args=(--scenario "$scenario" --lcm-url "$url" --no-mlock --rt-priority 0 --cpu -1)
 
@@ -48,7 +49,7 @@ wait $sim || fail "sim exited $?: $(tail -5 "$work/sim.log")"
 kill -INT $logger; wait $logger 2>/dev/null || true
 cat "$work/sim.log"
 grep -E "driver drake_iiwa|finished|max \|e_pos\|" "$work/controller.log"
-"$DRAKE_PY" "$SRC/tests/drivers/check_iiwa_run.py" "$urdf" "$work/positions.csv" "$work/sim.json" \
+"$DRAKE_PY" "$SRC/tests/drivers/check_iiwa_run.py" "$scenario" "$urdf" "$work/positions.csv" "$work/sim.json" \
   "$work/summary.json" "$duration" || fail "the run on Drake's iiwa (above)"
 # No allocation on the loop: the main thread's 100 ms buckets (from the controller's start)
 # that lie wholly inside the answering (the sim's first to last answer, CLOCK_MONOTONIC, less
@@ -69,9 +70,12 @@ assert loop == 0, f"{loop} allocations on the loop: {[(b, main[b]) for b in insi
 PY
 "$BUILD/tools/augtask-log2csv" --scenario "$scenario" --log "$work/log.lcm" --csv "$work/run.csv" \
   --states-csv "$work/states.csv" || fail "augtask-log2csv"
+# Every tick's row (lcm-logger is a third process on UDP: a busy machine may cost it a datagram
+# or two, so 95 % at least; scripts/run re-runs a lockstep run instead).
 rows=$(( $(wc -l < "$work/run.csv") - 1 ))
-echo "augtask-log2csv: run.csv has $rows rows (the controller ran $(( ${duration%.*} * 200 )) ticks)"
-[ "$rows" -gt 1000 ] || fail "run.csv has $rows rows"
+ticks=$($PY -c 'import json, sys; print(json.load(open(sys.argv[1]))["ticks"])' "$work/summary.json")
+echo "augtask-log2csv: run.csv has $rows rows; the controller ran $ticks ticks"
+[ $((rows * 100)) -ge $((ticks * 95)) ] || fail "run.csv has $rows rows of $ticks ticks"
 "$BUILD/tools/augtask-report" --scenario "$scenario" --csv "$work/run.csv" > "$work/report.md" ||
   fail "augtask-report: $(cat "$work/report.md")"
 # Rendered like any run (the renderer reads IIWA_STATUS for this driver): a few small frames.
