@@ -61,6 +61,9 @@ set_tests_properties(${paper_claims_mutation_test_TESTS} PROPERTIES TIMEOUT 600)
 augtask_test(scenario_test config/scenario_test.cc)
 target_link_libraries(scenario_test PRIVATE augtask_config)
 
+augtask_test(scenario_driver_test config/scenario_driver_test.cc)
+target_link_libraries(scenario_driver_test PRIVATE augtask_config)
+
 augtask_test(scenario_solver_check_test config/scenario_solver_check_test.cc)
 target_link_libraries(scenario_solver_check_test PRIVATE augtask_config)
 
