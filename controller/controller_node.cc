@@ -60,6 +60,7 @@ void ControllerNode::CheckPlantSilence() noexcept {
   if (!bound_ || io_->NowNs() - last_bound_state_ns_ <= silence_ns_) return;
   // Plant gone: stop commanding; re-initialise on the next plant's first state.
   bound_ = false;
+  have_new_ = false;  // the newest was a repeat of the silent plant's (else it would be alive)
   ++c_.plant_losses;
   if (!o_.quiet) {
     log_.Printf("augtask-controller: plant silent for %.1f s; waiting for a plant",
@@ -73,16 +74,16 @@ ControllerStep ControllerNode::ActOnNewest() noexcept {
   const augtask_msgs::joint_state_t& st = newest_;
 
   // One controller at a time: the plant names the controller it obeys in every state.
-  // Another id in kOtherControllerStates states in a row: that one holds the plant; do not
-  // fight it (send nothing), say so and exit.
+  // Another id: do not fight it (send nothing). Once that has persisted (HandleState counts:
+  // kOtherControllerStates states over kOtherControllerNs, none naming us), say so and exit.
   if (st.controller_id != 0 && st.controller_id != controller_id_) {
-    if (++other_controller_states_ >= kOtherControllerStates) {
+    if (other_controller_states_ >= kOtherControllerStates &&
+        io_->NowNs() - other_controller_since_ns_ >= kOtherControllerNs) {
       other_controller_id_ = st.controller_id;
       return ControllerStep::kRefused;
     }
     return ControllerStep::kIgnored;
   }
-  other_controller_states_ = 0;
 
   // (Re)initialise on a new plant run or when its seq goes backwards.
   if (!bound_ || st.session_id != session_id_) {
@@ -135,9 +136,18 @@ void ControllerNode::HandleState(const void* data, uint32_t size) noexcept {
     ++c_.states_rejected;
     return;
   }
+  const int64_t now = io_->NowNs();
+  if (auth_.enabled() && !OrderRuns(incoming_)) return;
+  // The run we lost to silence may come back (a paused plant), but only with newer states: a
+  // replay of its last one must not bind it again.
+  if (!bound_ && c_.initialisations > 0 && incoming_.session_id == session_id_ &&
+      incoming_.seq <= seq_.last()) {
+    ++c_.states_rejected;
+    ++c_.states_bad_seq;
+    return;
+  }
   // Bound to one plant run: another session's states are ignored while ours is alive (a
   // restarted plant is taken on once the old one has been silent for plant_silence).
-  const int64_t now = io_->NowNs();
   if (bound_ && incoming_.session_id != session_id_) {
     if (now - last_bound_state_ns_ <= silence_ns_) {
       ++c_.states_rejected;
@@ -155,8 +165,13 @@ void ControllerNode::HandleState(const void* data, uint32_t size) noexcept {
       if (v == SeqVerdict::kHeld) ++c_.states_seq_held;
       return;
     }
-    if (v == SeqVerdict::kAdopted) ++c_.seq_jumps_adopted;
-    last_bound_state_ns_ = now;
+    if (v == SeqVerdict::kAdopted) {
+      ++(seq_.adopted_far() ? c_.seq_jumps_adopted : c_.seq_losses_confirmed);
+      c_.states_held_confirmed += seq_.adopted_held();
+    }
+    // A repeat is answered but is no sign of life: a replayed last state (signed or not) must
+    // not keep a dead plant bound.
+    if (v != SeqVerdict::kRepeat) last_bound_state_ns_ = now;
   }
   // Positions beyond the joint limits (more than the plant's clamping margin) are garbage.
   for (int i = 0; i < n_; ++i) {
@@ -167,9 +182,38 @@ void ControllerNode::HandleState(const void* data, uint32_t size) noexcept {
       return;
     }
   }
+  CountController(incoming_.controller_id, now);
   if (have_new_) ++c_.states_skipped;  // superseded before we acted on it
   newest_ = incoming_;
   have_new_ = true;
+}
+
+// Key set: plant runs ordered by their signed session_start. noexcept.
+bool ControllerNode::OrderRuns(const augtask_msgs::joint_state_t& st) noexcept {
+  if (st.session_start < newest_run_start_) {  // a run older than one seen: a dead run's replay
+    ++c_.states_rejected;
+    ++c_.states_old_run;
+    return false;
+  }
+  newest_run_start_ = st.session_start;
+  if (bound_ && st.session_id != session_id_ && st.session_start > bound_run_start_) {
+    // A newer run of the plant, signed with our key: the bound one has ended (restarted).
+    bound_ = false;
+    ++c_.newer_runs;
+    if (!o_.quiet) log_.Printf("augtask-controller: a newer plant run is speaking; leaving the old one");
+  }
+  return true;
+}
+
+// Who the valid states say is in control: another id counts towards giving up (ActOnNewest),
+// our id (we are being granted) starts the count again; 0 (none granted) neither.
+void ControllerNode::CountController(int64_t id, int64_t now_ns) noexcept {
+  if (id == controller_id_) {
+    other_controller_states_ = 0;
+  } else if (id != 0) {
+    ++c_.states_other_controller;
+    if (other_controller_states_++ == 0) other_controller_since_ns_ = now_ns;
+  }
 }
 
 void ControllerNode::Initialise(const augtask_msgs::joint_state_t& st) noexcept {
@@ -184,6 +228,7 @@ void ControllerNode::Initialise(const augtask_msgs::joint_state_t& st) noexcept 
   bound_ = true;
   last_bound_state_ns_ = io_->NowNs();
   session_id_ = st.session_id;
+  bound_run_start_ = st.session_start;
   seq0_ = st.seq;
   last_progress_s_ = 0;
   last_seq_ = st.seq - 1;
@@ -316,6 +361,8 @@ std::string ControllerNode::SummaryJson() const {
   j["states_out_of_limits"] = c_.states_out_of_limits;
   j["states_seq_held"] = c_.states_seq_held;
   j["seq_jumps_adopted"] = c_.seq_jumps_adopted;
+  j["seq_losses_confirmed"] = c_.seq_losses_confirmed;
+  j["states_held_confirmed"] = c_.states_held_confirmed;
   j["states_bad_tag"] = c_.states_bad_tag;
   j["auth"] = auth_.enabled();
   j["controller_id"] = controller_id_;
@@ -324,6 +371,9 @@ std::string ControllerNode::SummaryJson() const {
   j["seq_gaps"] = c_.seq_gaps;
   j["initialisations"] = c_.initialisations;
   j["plant_losses"] = c_.plant_losses;
+  j["states_old_run"] = c_.states_old_run;
+  j["newer_runs"] = c_.newer_runs;
+  j["states_other_controller"] = c_.states_other_controller;
   j["compute_p50_ns"] = compute_.PercentileNs(0.5);
   j["compute_p99_ns"] = compute_.PercentileNs(0.99);
   j["compute_p999_ns"] = compute_.PercentileNs(0.999);

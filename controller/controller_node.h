@@ -52,13 +52,18 @@ struct ControllerCounters {
   int64_t states_wrong_session = 0;  ///< another plant run's states while bound to ours
   int64_t states_bad_seq = 0;        ///< older states and jumps ahead not (yet) confirmed
   int64_t states_seq_held = 0;       ///< jumps ahead held and not acted on (in states_bad_seq)
-  int64_t seq_jumps_adopted = 0;     ///< jumps the plant's next states confirmed
+  int64_t seq_jumps_adopted = 0;     ///< far jumps (> kWindow) the plant's next states confirmed
+  int64_t seq_losses_confirmed = 0;  ///< small jumps (states lost on the link) confirmed so
+  int64_t states_held_confirmed = 0;  ///< held states a confirmation showed were the plant's
   int64_t states_out_of_limits = 0;  ///< positions beyond the joint limits (+0.1)
   int64_t states_bad_tag = 0;        ///< states with a missing or wrong tag (key set)
   int64_t states_skipped = 0;        ///< valid states superseded before they were acted on
   int64_t seq_gaps = 0;              ///< states never seen between acted-on ones (plant misses)
   int64_t initialisations = 0;       ///< times bound to a plant run and initialised from it
   int64_t plant_losses = 0;          ///< times the bound plant fell silent for plant_silence
+  int64_t states_old_run = 0;        ///< key set: signed states of an older plant run (replays)
+  int64_t newer_runs = 0;            ///< key set: a newer plant run's signed state ended the bound one
+  int64_t states_other_controller = 0;  ///< valid states naming another controller in control
 };
 
 /// What ActOnNewest() did.
@@ -67,7 +72,7 @@ enum class ControllerStep : int8_t {
   kActed,     ///< answered the newest state (a tick, or the cached command again)
   kIgnored,   ///< the state names another controller in control: nothing sent (yet)
   kFinished,  ///< the run's duration is over: a hold was commanded; stop
-  kRefused,   ///< another controller holds the plant (kOtherControllerStates in a row): stop
+  kRefused,   ///< another controller holds the plant (see kOtherControllerStates): stop
 };
 
 /// The controller, without its transport and its clock, so that its rules can be unit-tested.
@@ -84,8 +89,13 @@ enum class ControllerStep : int8_t {
 /// seq as the plant produces it (SeqFollower: older states and unconfirmed jumps ahead are
 /// dropped and counted), and positions must be within the joint limits (+0.1). Every command
 /// carries the controller id drawn at start; when the states name another controller as the one
-/// in control, it sends nothing and, after kOtherControllerStates such states in a row, gives
-/// up (kRefused). Rows the scenario streams (reference_stream) follow the newest valid
+/// in control, it sends nothing and gives up (kRefused) only once that has persisted: at least
+/// kOtherControllerStates such states over at least kOtherControllerNs, without a single state
+/// naming this controller meanwhile (a state granting us resets it).
+/// Repeats (the same seq again) answer but never count as the plant being alive. With a key,
+/// the plant runs are ordered by their signed session_start: a state of an older run than one
+/// already seen is a replay of a dead run (dropped, states_old_run), and a newer run's state
+/// ends the binding to the current one at once (a restarted plant, newer_runs). Rows the scenario streams (reference_stream) follow the newest valid
 /// reference_t given to HandleReference(), rate-limited, held when the stream goes stale. With a
 /// key, states without the right tag are dropped and counted (commands are signed by the
 /// ControllerIo). After `duration` it commands a hold (kFinished).
@@ -95,8 +105,10 @@ class ControllerNode {
  public:
   /// Capacity of the buffer a received message is copied to for its tag (= kMaxMessageBytes).
   static constexpr int kVerifyBytes = 2048;
-  /// States in a row naming another controller before this one gives up.
-  static constexpr int kOtherControllerStates = 3;
+  /// States naming another controller, with none naming this one, before this one gives up...
+  static constexpr int kOtherControllerStates = 50;
+  /// ... over at least this long (ns of the controller's clock; the plant's watchdog is 50 ms).
+  static constexpr int64_t kOtherControllerNs = 100000000;
   /// Positions further than this beyond a joint limit are garbage (the plant's clamp margin).
   static constexpr double kLimitMargin = 0.1;  // rad or m
 
@@ -152,6 +164,8 @@ class ControllerNode {
  private:
   void PrintProgress(long second) noexcept;
   void Initialise(const augtask_msgs::joint_state_t& st) noexcept;
+  bool OrderRuns(const augtask_msgs::joint_state_t& st) noexcept;
+  void CountController(int64_t id, int64_t now_ns) noexcept;
   void FillCommandHeader(const augtask_msgs::joint_state_t& st) noexcept;
   void SendHold(const augtask_msgs::joint_state_t& st) noexcept;
   void TickAndPublish(const augtask_msgs::joint_state_t& st, long k) noexcept;
@@ -176,7 +190,10 @@ class ControllerNode {
   SeqFollower seq_;                           ///< the bound plant's sequence as it produces it
   ProgressWindow progress_;                   ///< the ticks of the current second (progress line)
   uint8_t verify_buffer_[kVerifyBytes] = {};  ///< a state copied to check its tag
-  int other_controller_states_ = 0;           ///< states in a row naming another controller
+  int other_controller_states_ = 0;           ///< states naming another, none naming us since
+  int64_t other_controller_since_ns_ = 0;     ///< when the first of those arrived
+  int64_t newest_run_start_ = 0;              ///< key set: newest signed session_start seen
+  int64_t bound_run_start_ = 0;               ///< the bound run's session_start
   int64_t other_controller_id_ = 0;           ///< the controller in control when this one gave up
   long ticks_to_run_ = -1;                    ///< duration / period; -1: forever
   long ticks_per_second_ = 1000;

@@ -55,7 +55,7 @@ class ControllerProcess {
     node_.set_rt_report(rt);
     if (!o_.quiet) {
       std::printf("augtask-controller: real-time set-up: %s; %s\n", rt.Summary().c_str(),
-                  bus_.receive_thread_summary().c_str());
+                  bus_.receive_summary().c_str());
     }
     if (!o_.quiet) {
       std::printf(

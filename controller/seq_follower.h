@@ -16,18 +16,19 @@ enum class SeqVerdict : int8_t {
   kAdopted,     ///< confirms a candidate jump (the plant really went there): act on it
 };
 
-/// Follows the plant's seq as the plant produces it. A state in (last, last + kWindow] is
-/// accepted at once. A state further ahead does not move what the controller expects: it
-/// starts (or restarts) a candidate line. The candidate is adopted only once it has been
-/// continued (each state within kWindow of the candidate's newest) for at least kConfirmNs of
-/// the controller's clock without a single state on the followed line meanwhile: the plant's
-/// own states keep coming on the followed line, so a forged jump is never confirmed while the
-/// plant is there, whereas a real jump (states lost on the link) is confirmed within a few
-/// ticks. Pure, noexcept, allocation-free.
+/// Follows the plant's seq as the plant produces it. Only the next state (last + 1) is accepted
+/// at once. A state further ahead, by 2 or by a million, does not move what the controller
+/// expects: it starts (or restarts) a candidate line. The candidate is adopted only once it has
+/// been continued (each state within kWindow of the candidate's newest) for at least kConfirmNs
+/// of the controller's clock without a single state on the followed line meanwhile: the
+/// plant's own states keep coming on the followed line, so a forged jump (seq + 10 as much as
+/// seq + 1000) is never confirmed while the plant is there, whereas a real jump (states lost on
+/// the link) is confirmed by the plant's next states within kConfirmNs (those few states are
+/// not answered: the cost of the rule). Pure, noexcept, allocation-free.
 class SeqFollower {
  public:
-  /// Accept window of the followed line (states; losses of up to kWindow - 1 states in a row
-  /// pass at once).
+  /// Most a candidate line's next state may be ahead of its newest (states lost in a row while
+  /// the candidate is being confirmed).
   static constexpr int64_t kWindow = 10;
   /// Time a candidate line must run alone before it is adopted (ns of the controller's clock).
   static constexpr int64_t kConfirmNs = 3000000;
@@ -41,12 +42,21 @@ class SeqFollower {
 
   int64_t last() const noexcept { return last_; }
   bool has_candidate() const noexcept { return has_candidate_; }
+  /// After kAdopted: the states held on the adopted line before it (the plant's own, not
+  /// forged), and whether its first state was more than kWindow ahead (a far jump, not a few
+  /// states lost).
+  int64_t adopted_held() const noexcept { return adopted_held_; }
+  bool adopted_far() const noexcept { return adopted_far_; }
 
  private:
   int64_t last_ = -1;
   bool has_candidate_ = false;
   int64_t candidate_last_ = 0;      ///< newest seq of the candidate line
   int64_t candidate_start_ns_ = 0;  ///< when the candidate line's first state arrived
+  int64_t candidate_held_ = 0;      ///< states held on the candidate line
+  bool candidate_far_ = false;      ///< its first state was more than kWindow ahead of last_
+  int64_t adopted_held_ = 0;
+  bool adopted_far_ = false;
 };
 
 }  // namespace augtask

@@ -1,5 +1,7 @@
 #include "plant/plant_node.h"
 
+#include <time.h>
+
 #include <algorithm>
 #include <cinttypes>
 #include <cmath>
@@ -60,6 +62,9 @@ PlantNode::PlantNode(const Scenario& s, const PlantOptions& o, PlantIo* io)
   std::random_device rd;
   session_id_ = (static_cast<int64_t>(rd()) << 31) ^ static_cast<int64_t>(rd());
   if (session_id_ == 0) session_id_ = 1;
+  timespec wall{};
+  clock_gettime(CLOCK_REALTIME, &wall);
+  session_start_us_ = static_cast<int64_t>(wall.tv_sec) * 1000000 + wall.tv_nsec / 1000;
 }
 
 PlantNode::~PlantNode() = default;
@@ -193,6 +198,7 @@ void PlantNode::PublishState() noexcept {
   state_.utime_wall = state_publish_ns_ / 1000;
   state_.seq = seq_;
   state_.session_id = session_id_;
+  state_.session_start = session_start_us_;
   state_.num_joints = n_;
   state_.holding = holding_ ? 1 : 0;
   state_.controller_id = granted_id_;

@@ -161,6 +161,7 @@ class PlantNode {
   double lower_[kWireCapacity] = {};
   double upper_[kWireCapacity] = {};
   int64_t session_id_ = 1;
+  int64_t session_start_us_ = 0;  ///< CLOCK_REALTIME at start (µs), in every state
   MessageAuth auth_;        ///< the shared key, or none
   int64_t granted_id_ = 0;  ///< controller in control (the states say so), 0 = none
   uint8_t verify_buffer_[kVerifyBytes] = {};  ///< a command copied to check its tag

@@ -52,7 +52,7 @@ class PlantProcess {
     node_.set_rt_report(rt);
     if (!o_.quiet)
       std::printf("augtask-plant: real-time set-up: %s; %s\n", rt.Summary().c_str(),
-                  bus_.receive_thread_summary().c_str());
+                  bus_.receive_summary().c_str());
     if (!o_.quiet) {
       std::printf("augtask-plant: %s, %d joints, servo %s, %s, %.0f Hz, session %" PRId64
                   ", LCM %s, channels %s*, %s\n",

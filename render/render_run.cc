@@ -262,12 +262,12 @@ class LiveInbox {
 
 void RenderLive(const std::string& url, const std::string& state_channel,
                 const std::string& status_channel, const RenderOptions& options, RenderJob* job) {
-  LcmBus bus(url);
+  // A large socket buffer: a frame can take longer than the default buffer lasts at 1 kHz
+  // (the kernel drops the newest datagrams when it is full, and we want the newest).
+  LcmBus bus(url, kRenderReceiveBufferBytes);
   LiveInbox inbox(job->num_joints, job);
-  // Large queues: LCM drops the newest messages when a queue is full, and we want the newest
-  // (a frame can take longer than the loops' 1000-message queue lasts at 1 kHz).
-  bus.Subscribe(state_channel, &LiveInbox::OnState, &inbox, 5000);
-  bus.Subscribe(status_channel, &LiveInbox::OnStatus, &inbox, 5000);
+  bus.Subscribe(state_channel, &LiveInbox::OnState, &inbox);
+  bus.Subscribe(status_channel, &LiveInbox::OnStatus, &inbox);
 
   InstallStopHandlers();
   const double until = options.until >= 0 ? options.until : job->scenario.duration;

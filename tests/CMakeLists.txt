@@ -90,6 +90,8 @@ target_link_libraries(loop_log_test PRIVATE augtask_transport)
 
 augtask_test(lcm_bus_test transport/lcm_bus_test.cc)  # LCM ports 7906, 7907
 target_link_libraries(lcm_bus_test PRIVATE augtask_transport)
+augtask_test(udpm_receiver_test transport/udpm_receiver_test.cc)  # LCM ports 8220-8223
+target_link_libraries(udpm_receiver_test PRIVATE augtask_transport)
 
 augtask_test(message_auth_test transport/message_auth_test.cc)
 target_link_libraries(message_auth_test PRIVATE augtask_transport augtask_config)
@@ -110,7 +112,8 @@ target_link_libraries(seq_follower_test PRIVATE augtask_controller_node)
 # real-time entry points allocate nothing.
 augtask_test(plant_node_test plant/plant_node_test.cc)
 target_link_libraries(plant_node_test PRIVATE augtask_plant)
-augtask_test(controller_node_test controller/controller_node_test.cc)
+augtask_test(controller_node_test controller/controller_node_test.cc
+             controller/controller_authority_test.cc)
 target_link_libraries(controller_node_test PRIVATE augtask_controller_node)
 if(NOT AUGTASK_SANITIZE)  # the malloc interposer and ASan both replace malloc
   foreach(node_test plant_node_test controller_node_test)

@@ -1,6 +1,6 @@
 // augtask-attack: sends hostile raw UDP datagrams to an LCM multicast group, as a stranger on
-// the link would: malformed LCM fragments, fragment "bombs", junk channel names and a junk
-// flood. It is its own small program (plain sendto, no liblcm), so that it can send what LCM
+// the link would: malformed LCM fragments, fragment "bombs", junk channel names, a junk flood,
+// and forged or replayed copies of the plant's states (tools/attack_states.h). It is its own small program (plain sendto, no liblcm), so that it can send what LCM
 // itself never would. Loopback only: the packets leave through 127.0.0.1 with TTL 0.
 #include <arpa/inet.h>
 #include <netinet/in.h>
@@ -16,6 +16,8 @@
 #include <string>
 #include <thread>
 #include <vector>
+
+#include "tools/attack_states.h"
 
 namespace {
 
@@ -183,6 +185,22 @@ class Attacker {
     }
   }
 
+  /// Fragments of 256 MB messages on the run's state channel, 65,000 bytes each, sent whole but
+  /// for each message's last fragment (so it never completes): a receiver that reassembles
+  /// writes every page of its buffer (issue 24: LCM grew each process by ~260 MB).
+  void PageBombs() {
+    constexpr uint32_t kPayload = 65000;
+    const auto fragments = static_cast<uint16_t>((kBombMessageBytes + kPayload - 1) / kPayload);
+    for (int i = 0; Go(i); ++i) {
+      const uint32_t message = static_cast<uint32_t>(i) / (fragments - 1u);
+      const auto no = static_cast<uint16_t>(static_cast<uint32_t>(i) % (fragments - 1u));
+      auto b = LongHeader(0x70000000u + message, kBombMessageBytes, no * kPayload, no, fragments);
+      if (no == 0) PutChannel(&b, channels_[0]);
+      b.resize(b.size() + kPayload, static_cast<uint8_t>(0x44 + (i & 7)));
+      Send(fd_, b);
+    }
+  }
+
   /// Small LC02 messages on distinct junk channel names (one name per message; half under the
   /// run's prefix so that a prefix subscriber such as the logger gets them, half random).
   void JunkChannels() {
@@ -265,6 +283,9 @@ ModeDefaults DefaultsFor(const std::string& mode) {
   if (mode == "short-fragment") return {256, 0};
   if (mode == "fragment-bomb") return {200, 20};  // 20/s for 10 s
   if (mode == "junk-channels") return {100000, 50000};
+  if (mode == "page-bomb") return {2 * 4129, 5000};  // two 256 MB messages, ~1.6 s
+  if (mode == "other-controller-states") return {3, 20};
+  if (mode == "replay-last-state") return {4000, 100};  // 40 s at 100 Hz (or --duration)
   return {2000000, 0};  // flood: as fast as the socket takes them, until --duration
 }
 
@@ -285,17 +306,24 @@ int main(int argc, char** argv) {
   app.add_option("--mode", mode,
                  "wrapped-fragment (548-byte LC03, offset + size wraps 32 bits) | short-fragment "
                  "(19-byte LC03) | fragment-bomb (first fragments of 256 MB messages, a new source "
-                 "port each, 20/s) | junk-channels (10^5 distinct channel names) | flood (junk "
-                 "at line rate)")
+                 "port each, 20/s) | page-bomb (256 MB messages sent whole but for the last "
+                 "fragment: every page written) | junk-channels (10^5 distinct channel names) | "
+                 "flood (junk at line rate) | other-controller-states (sniffed states with seq + "
+                 "10..12 and another controller id, 3 per burst, 20 bursts/s) | replay-last-state "
+                 "(once the plant falls silent for 0.1 s, its last state verbatim, 100/s)")
       ->required()
       ->check(CLI::IsMember(
-          {"wrapped-fragment", "short-fragment", "fragment-bomb", "junk-channels", "flood"}));
+          {"wrapped-fragment", "short-fragment", "fragment-bomb", "page-bomb", "junk-channels",
+           "flood", "other-controller-states", "replay-last-state"}));
   app.add_option("--count", count, "datagrams at most (default: per mode)")
       ->check(CLI::Range(1, 10000000));
   app.add_option("--duration", duration, "seconds at most")->check(CLI::Range(0.0, 120.0));
   app.add_option("--rate", rate, "datagrams per second (0: as fast as possible; default: per mode)")
       ->check(CLI::Range(0.0, 1e7));
   app.add_option("--seed", seed, "random seed");
+  bool keep_controller = false;
+  app.add_flag("--keep-controller-id", keep_controller,
+               "other-controller-states: keep the sniffed controller id (the seq jump alone)");
   CLI11_PARSE(app, argc, argv);
 
   try {
@@ -309,12 +337,26 @@ int main(int argc, char** argv) {
                                          "random/" + std::to_string(seed),
                                          "",
                                          "Q"};
-    Attacker a(target, channels, seed, count > 0 ? count : d.count, duration,
-               rate >= 0 ? rate : d.rate);
+    const int n = count > 0 ? count : d.count;
+    const double r = rate >= 0 ? rate : d.rate;
     const auto t0 = Clock::now();
+    if (mode == "other-controller-states" || mode == "replay-last-state") {
+      const augtask_attack::Report rep =
+          mode == "replay-last-state"
+              ? augtask_attack::ReplayLastState(target.group, channels[0], n, r, duration)
+              : augtask_attack::ForgeOtherControllerStates(target.group, channels[0], n, r,
+                                                            duration, seed, keep_controller);
+      const double s = std::chrono::duration<double>(Clock::now() - t0).count();
+      std::printf("augtask-attack: %s: %d datagrams sent in %.2f s (%d failed)%s%s\n",
+                  mode.c_str(), rep.sent, s, rep.failed, rep.note.empty() ? "" : ": ",
+                  rep.note.c_str());
+      return rep.sent > 0 ? 0 : 1;
+    }
+    Attacker a(target, channels, seed, n, duration, r);
     if (mode == "wrapped-fragment") a.WrappedFragments();
     if (mode == "short-fragment") a.ShortFragments();
     if (mode == "fragment-bomb") a.FragmentBombs();
+    if (mode == "page-bomb") a.PageBombs();
     if (mode == "junk-channels") a.JunkChannels();
     if (mode == "flood") a.Flood();
     const double s = std::chrono::duration<double>(Clock::now() - t0).count();

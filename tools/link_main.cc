@@ -149,7 +149,7 @@ int main(int argc, char** argv) {
   std::printf("augtask-link: start_us %" PRId64 "\n", link.start_ns / 1000);
   std::fflush(stdout);
   const int64_t end = seconds > 0 ? link.start_ns + static_cast<int64_t>(seconds * 1e9) : 0;
-  pollfd fds[2] = {{lcm_get_fileno(a.get()), POLLIN, 0}, {lcm_get_fileno(b.get()), POLLIN, 0}};
+  pollfd fds[2] = {{a.fd(), POLLIN, 0}, {b.fd(), POLLIN, 0}};
   int64_t wait_ns = 0;
   while (!augtask::StopRequested() && (end == 0 || augtask::MonotonicNs() < end)) {
     // Wait for traffic or until the next packet is due (at most 10 ms, to notice the end).

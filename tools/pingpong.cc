@@ -52,7 +52,7 @@ class Ping {
     rt_ = rt;
     if (!o_.quiet) {
       std::printf("augtask-pingpong: ping: real-time set-up: %s; %s\n", rt.Summary().c_str(),
-                  bus_.receive_thread_summary().c_str());
+                  bus_.receive_summary().c_str());
       std::printf("augtask-pingpong: ping: %d joints, 1 kHz, %.3g s, LCM %s, channels %s*\n",
                   kPingPongJoints, o_.duration, o_.lcm_url.c_str(), o_.channel_prefix.c_str());
       std::fflush(stdout);
@@ -195,7 +195,7 @@ class Pong {
   int Run(const RtReport& rt) {
     if (!o_.quiet) {
       std::printf("augtask-pingpong: pong: real-time set-up: %s; %s\n", rt.Summary().c_str(),
-                  bus_.receive_thread_summary().c_str());
+                  bus_.receive_summary().c_str());
       std::printf("augtask-pingpong: pong: LCM %s, channels %s*; waiting for the ping\n",
                   o_.lcm_url.c_str(), o_.channel_prefix.c_str());
       std::fflush(stdout);

@@ -3,7 +3,10 @@
 #include <lcm/lcm.h>
 
 #include <cstdint>
+#include <memory>
 #include <string>
+
+#include "transport/udpm_receiver.h"
 
 namespace augtask {
 
@@ -21,53 +24,57 @@ struct Channels {
   std::string plant_status;
 };
 
-/// Thin owner of an lcm_t (LCM's C API, so that receiving and publishing allocate nothing:
-/// the C++ API builds a std::string per callback and news a buffer per publish).
+/// Thin owner of an lcm_t for publishing (LCM's C API, so that publishing allocates nothing:
+/// the C++ API news a buffer per publish) and of the process's own receive path
+/// (UdpmReceiver: one socket on the same group, read in the caller's thread).
 ///
-/// LCM's udpm provider reads the socket in its own thread, started by the first Subscribe(),
-/// which inherits the caller's scheduling policy and CPU affinity. A caller running SCHED_FIFO
-/// at priority p (a real-time loop) gets that thread moved to SCHED_FIFO p - 1 on the same
-/// CPUs: it still reads the socket as soon as the loop sleeps, but a flood of datagrams cannot
-/// take the CPU from the loop (see docs/hostile-input-transport.md).
+/// LCM's own receive path is not used (no lcm_subscribe, no lcm_handle): it runs a thread that
+/// reassembles fragments of up to 256 MB and caches every channel name it ever sees, which a
+/// stranger on the link turns into memory (docs/hostile-input-transport.md, issue 24).
 class LcmBus {
  public:
+  /// `receive_buffer_bytes`: the receive socket's kernel buffer (SO_RCVBUF) unless the URL's
+  /// recv_buf_size says otherwise; 0: the system's default.
   /// @throws std::runtime_error naming the URL if LCM cannot start on it.
-  explicit LcmBus(const std::string& url);
+  explicit LcmBus(const std::string& url, int receive_buffer_bytes = 0);
   ~LcmBus();
   LcmBus(const LcmBus&) = delete;
   LcmBus& operator=(const LcmBus&) = delete;
 
   lcm_t* get() const { return lcm_; }
   const std::string& url() const { return url_; }
+  /// The receive socket (readable when a datagram is queued), for poll().
+  int fd() const noexcept;
+  /// The own receive path (udpm URLs); null for other providers (memq://), which use LCM's.
+  const UdpmReceiver* receiver() const noexcept { return receiver_.get(); }
 
-  /// Raw subscription; `handler` gets the undecoded bytes (decode and validate yourself).
-  /// `queue_capacity`: messages LCM keeps for this channel between drains (it drops the newest
-  /// when full): the loops drain every tick; the renderer, which drains between frames, keeps
-  /// more.
-  void Subscribe(const std::string& channel, lcm_msg_handler_t handler, void* user,
-                 int queue_capacity = 1000);
+  /// Raw subscription to exactly `channel` (not a regex); `handler` gets the undecoded bytes
+  /// (decode and validate yourself). What waits between drains is the kernel's socket buffer
+  /// (the URL's recv_buf_size, else the system's default): the loops drain every tick, the
+  /// renderer between frames.
+  /// @throws std::runtime_error past UdpmReceiver::kMaxSubscriptions channels.
+  void Subscribe(const std::string& channel, lcm_msg_handler_t handler, void* user);
 
   /// Handles the messages already queued, without waiting, at most kMaxMessagesPerDrain of
-  /// them (a flood on a subscribed channel cannot hold the caller longer; the rest stays
-  /// queued, the socket stays readable). Returns how many. noexcept.
+  /// them and kMaxDatagramsPerDrain datagrams read (a flood cannot hold the caller longer; the
+  /// rest stays queued, the socket stays readable). Returns the messages handled. noexcept.
   int Drain() noexcept;
 
-  /// Waits up to timeout_ms for one message and handles it (then drains the rest, as Drain()).
-  /// Returns false on timeout. noexcept.
+  /// Waits up to timeout_ms for a datagram, then drains as Drain(). Returns false on timeout
+  /// (true if something was read, even junk). noexcept.
   bool WaitAndDrain(int timeout_ms) noexcept;
 
   /// Handles messages as they arrive until `deadline_ns` (CLOCK_MONOTONIC): ppoll on LCM's
   /// descriptor, woken by each message, returning at the deadline (the 1 kHz loops' wait:
   /// plant, augtask-pingpong's ping). Woken past the deadline already (the caller was late or
   /// stalled), it still takes what is queued: a message that arrived while the caller was not
-  /// running is not the sender's fault. Under a flood (more than kBatchAfterMessages messages
+  /// running is not the sender's fault. Under a flood (more than kBatchAfterDatagrams datagrams
   /// before the deadline) it sleeps kBatchSleepNs between drains instead of waking for each.
   /// Returns the messages handled. noexcept, no allocation.
   int DrainUntil(int64_t deadline_ns) noexcept;
 
-  /// What was done to LCM's receive thread, one line for the log, e.g. "LCM receive thread
-  /// 1234: SCHED_FIFO 79 (the caller's 80 - 1)". Empty before the first Subscribe().
-  const std::string& receive_thread_summary() const { return receive_thread_summary_; }
+  /// How messages are received, one line for the log (the own socket, its kernel buffer).
+  std::string receive_summary() const;
 
   /// Encodes `msg` into `buffer` (capacity bytes) and publishes it. No allocation.
   /// Returns false if it does not fit or LCM refuses.
@@ -79,22 +86,31 @@ class LcmBus {
   }
 
  private:
+  int DrainSome(int* datagrams) noexcept;
+  int DrainLcm(int* datagrams) noexcept;
+
   lcm_t* lcm_ = nullptr;
   std::string url_;
-  std::string receive_thread_summary_;
+  std::unique_ptr<UdpmReceiver> receiver_;
 };
 
 /// Most messages one Drain() handles: a tick normally gets one to three; a burst after a stall
 /// a few tens.
 inline constexpr int kMaxMessagesPerDrain = 64;
+/// Most datagrams one Drain() reads, junk included (about 1 us each).
+inline constexpr int kMaxDatagramsPerDrain = 256;
 
 /// DrainUntil's flood batching: a controller's tick brings one command (a re-send or a second
-/// controller two or three); past this many in one wait, DrainUntil drains every
+/// controller two or three) and the group's other messages a few datagrams; past this many
+/// datagrams in one wait, DrainUntil drains every
 /// kBatchSleepNs (0.1 ms: 10% of the period, far below the deadline).
-inline constexpr int kBatchAfterMessages = 4;
+inline constexpr int kBatchAfterDatagrams = 8;
 inline constexpr int64_t kBatchSleepNs = 100000;
 
 /// Capacity of the encode buffers (every project message fits: the largest is ~500 bytes).
 inline constexpr int kMaxMessageBytes = 2048;
+
+/// The live renderer's receive buffer (it drains between frames): 8 MB, ~2 s of a 1 kHz run.
+inline constexpr int kRenderReceiveBufferBytes = 8 << 20;
 
 }  // namespace augtask

@@ -11,83 +11,14 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "tests/controller/controller_node_fixture.h"
+
 #ifdef AUGTASK_MALLOC_COUNTER
 #include "tests/common/malloc_counter.h"
 #endif
 
 namespace augtask {
 namespace {
-
-constexpr int64_t kSessionA = 1001;
-constexpr int64_t kSessionB = 2002;
-constexpr int64_t kMs = 1000000;
-
-// The node's world in a test: a clock moved by hand, the messages it sent kept in fixed slots.
-class FakeControllerIo : public ControllerIo {
- public:
-  int64_t NowNs() noexcept override { return now_ns; }
-  void PublishCommand(const augtask_msgs::joint_command_t& msg) noexcept override {
-    command = msg;
-    ++commands;
-  }
-  void PublishStatus(const augtask_msgs::controller_status_t& msg) noexcept override {
-    status = msg;
-    ++statuses;
-  }
-  int64_t now_ns = 5000000000;
-  augtask_msgs::joint_command_t command{};
-  augtask_msgs::controller_status_t status{};
-  int commands = 0, statuses = 0;
-};
-
-class ControllerNodeTest : public ::testing::Test {
- protected:
-  void SetUp() override { MakeNode(ControllerOptions{}); }
-
-  void MakeNode(ControllerOptions options, const std::string& name = "") {
-    scenario_ = LoadScenario(std::string(AUGTASK_SOURCE_DIR) + "/scenarios/puma7_kinematic.yaml");
-    if (!name.empty()) scenario_.name = name;
-    options.plant_silence = 0.5;
-    options.quiet = true;
-    node_.reset();
-    node_ = std::make_unique<ControllerNode>(scenario_, options, &io_);
-    n_ = node_->num_joints();
-  }
-
-  // The plant's state `seq` of run `session` (at the scenario's initial q), naming `in_control`.
-  augtask_msgs::joint_state_t State(int64_t session, int64_t seq, int64_t in_control = 0) const {
-    augtask_msgs::joint_state_t st{};
-    st.seq = seq;
-    st.utime_sim = seq * 1000;
-    st.session_id = session;
-    st.controller_id = in_control;
-    st.num_joints = n_;
-    for (int i = 0; i < n_; ++i) st.position[i] = scenario_.initial_q[i];
-    return st;
-  }
-
-  // Encodes (and, with `auth`, signs) a state and hands it to the node as received bytes.
-  void Send(const augtask_msgs::joint_state_t& st, const MessageAuth* auth = nullptr) {
-    uint8_t buffer[2048];
-    const int size = st.getEncodedSize();
-    ASSERT_EQ(st.encode(buffer, 0, sizeof buffer), size);
-    if (auth != nullptr) auth->Sign(buffer, size);
-    node_->HandleState(buffer, static_cast<uint32_t>(size));
-  }
-
-  // One period as the process runs it: the state arrives, the silence check, the node acts.
-  ControllerStep Deliver(const augtask_msgs::joint_state_t& st) {
-    io_.now_ns += kMs;
-    Send(st);
-    node_->CheckPlantSilence();
-    return node_->ActOnNewest();
-  }
-
-  Scenario scenario_;
-  FakeControllerIo io_;
-  std::unique_ptr<ControllerNode> node_;
-  int n_ = 0;
-};
 
 TEST_F(ControllerNodeTest, BindsToTheFirstPlantRunAndAnswersEveryState) {
   EXPECT_EQ(Deliver(State(kSessionA, 40)), ControllerStep::kActed);
@@ -164,16 +95,25 @@ TEST_F(ControllerNodeTest, FollowsTheSeqDroppingOldStatesAndHoldingJumps) {
 TEST_F(ControllerNodeTest, GivesUpWhenAnotherControllerHoldsThePlant) {
   Deliver(State(kSessionA, 0));
   const int64_t other = node_->controller_id() + 1;
-  EXPECT_EQ(Deliver(State(kSessionA, 1, other)), ControllerStep::kIgnored);
-  EXPECT_EQ(Deliver(State(kSessionA, 2, other)), ControllerStep::kIgnored);
+  int64_t seq = 1;
+  EXPECT_EQ(Deliver(State(kSessionA, seq++, other)), ControllerStep::kIgnored);
+  EXPECT_EQ(Deliver(State(kSessionA, seq++, other)), ControllerStep::kIgnored);
   // One state naming this controller again resets the count.
-  EXPECT_EQ(Deliver(State(kSessionA, 3, node_->controller_id())), ControllerStep::kActed);
-  EXPECT_EQ(Deliver(State(kSessionA, 4, other)), ControllerStep::kIgnored);
-  EXPECT_EQ(Deliver(State(kSessionA, 5, other)), ControllerStep::kIgnored);
-  EXPECT_EQ(io_.commands, 2);  // nothing sent while the plant named the other one
-  EXPECT_EQ(Deliver(State(kSessionA, 6, other)), ControllerStep::kRefused);
+  EXPECT_EQ(Deliver(State(kSessionA, seq++, node_->controller_id())), ControllerStep::kActed);
+  // Persisting: kOtherControllerStates states over kOtherControllerNs, none naming us.
+  ControllerStep step = ControllerStep::kIgnored;
+  int ignored = 0;
+  while (step == ControllerStep::kIgnored && ignored < 1000) {
+    step = Deliver(State(kSessionA, seq++, other));
+    if (step == ControllerStep::kIgnored) ++ignored;
+  }
+  EXPECT_EQ(step, ControllerStep::kRefused);
+  // Deliver moves the clock 1 ms per state: the time bound (100 ms) is the later one here.
+  EXPECT_GE(ignored + 1, ControllerNode::kOtherControllerStates);
+  EXPECT_GE((ignored) * kMs, ControllerNode::kOtherControllerNs);
+  EXPECT_LE(ignored * kMs, ControllerNode::kOtherControllerNs + kMs);
   EXPECT_EQ(node_->other_controller_id(), other);
-  EXPECT_EQ(io_.commands, 2);
+  EXPECT_EQ(io_.commands, 2);  // nothing sent while the plant named the other one
 }
 
 TEST_F(ControllerNodeTest, CommandsAHoldWhenTheDurationIsOver) {
@@ -219,19 +159,13 @@ TEST_F(ControllerNodeTest, RejectsAndCountsInvalidStates) {
 }
 
 TEST_F(ControllerNodeTest, WithAKeyDropsStatesWithoutTheRightTag) {
-  char path[] = "/tmp/augtask_controller_node_keyXXXXXX";
-  const int fd = mkstemp(path);
-  ASSERT_GE(fd, 0);
-  uint8_t key[32];
-  for (int i = 0; i < 32; ++i) key[i] = static_cast<uint8_t>(5 * i + 3);
-  ASSERT_EQ(write(fd, key, sizeof key), 32);
-  close(fd);
-  chmod(path, 0600);
+  const std::string path = WriteTestKey();
+  ASSERT_FALSE(path.empty());
   ControllerOptions options;
   options.auth_key_file = path;
   MakeNode(options);
   const MessageAuth auth = MessageAuth::FromKeyFile(path);
-  unlink(path);
+  unlink(path.c_str());
   Send(State(kSessionA, 0));  // unsigned
   EXPECT_EQ(node_->ActOnNewest(), ControllerStep::kIdle);
   EXPECT_EQ(node_->counters().states_bad_tag, 1);
@@ -272,6 +206,11 @@ TEST_F(ControllerNodeTest, SummaryJsonEscapesTheNameAndKeepsEveryKey) {
                         "seq_gaps",
                         "initialisations",
                         "plant_losses",
+                        "states_old_run",
+                        "seq_losses_confirmed",
+                        "states_held_confirmed",
+                        "newer_runs",
+                        "states_other_controller",
                         "compute_p50_ns",
                         "compute_p99_ns",
                         "compute_p999_ns",

@@ -9,6 +9,25 @@ namespace {
 
 constexpr int64_t kMs = 1000000;
 
+bool Acted(SeqVerdict v) { return v == SeqVerdict::kAccept || v == SeqVerdict::kAdopted; }
+
+// The plant's states reset + 1 .. end - 1, 1 ms apart; before each, forge(seq, now) may send
+// forged states and returns how many of them were acted on. Counts both sides.
+struct Tally {
+  int real_rejected = 0, forged_acted = 0;
+};
+template <typename Forge>
+Tally AmongThePlantsStates(SeqFollower* f, int64_t reset, int64_t end, Forge forge) {
+  Tally t;
+  f->Reset(reset);
+  for (int64_t s = reset + 1; s < end; ++s) {
+    const int64_t now = (s - reset) * kMs;
+    t.forged_acted += forge(s, now);
+    if (f->Next(s, now + kMs / 2) != SeqVerdict::kAccept) ++t.real_rejected;
+  }
+  return t;
+}
+
 TEST(SeqFollower, FollowsConsecutiveStatesAndRepeats) {
   SeqFollower f;
   f.Reset(100);
@@ -19,11 +38,43 @@ TEST(SeqFollower, FollowsConsecutiveStatesAndRepeats) {
   EXPECT_EQ(f.last(), 199);
 }
 
-TEST(SeqFollower, LossesWithinTheWindowPassAtOnce) {
+// Issue 24: a jump of 2 or of 10 is held like a far one (forged states at seq + 10..+12 were
+// taken at once before); the plant's next state on the followed line cancels it.
+TEST(SeqFollower, EvenASmallJumpIsHeldUntilConfirmed) {
   SeqFollower f;
   f.Reset(0);
-  EXPECT_EQ(f.Next(SeqFollower::kWindow, kMs), SeqVerdict::kAccept);
-  EXPECT_EQ(f.Next(2 * SeqFollower::kWindow + 1, 2 * kMs), SeqVerdict::kHeld);
+  EXPECT_EQ(f.Next(2, kMs), SeqVerdict::kHeld);
+  EXPECT_EQ(f.Next(1, kMs), SeqVerdict::kAccept);
+  EXPECT_FALSE(f.has_candidate());
+  EXPECT_EQ(f.Next(1 + SeqFollower::kWindow, 2 * kMs), SeqVerdict::kHeld);
+  EXPECT_EQ(f.last(), 1);
+}
+
+// The issue's three forged states (seq + 10, + 11, + 12 of the newest real one) among the
+// plant's own states: none acted on, every real state accepted, nothing lost.
+TEST(SeqFollower, ForgedStatesTenAheadAmongThePlantsAreNeverAdopted) {
+  SeqFollower f;
+  const Tally t = AmongThePlantsStates(&f, 1000, 1400, [&f](int64_t, int64_t now) {
+    int acted = 0;
+    for (int k = 10; k <= 12; ++k) acted += Acted(f.Next(f.last() + k, now + k));
+    return acted;
+  });
+  EXPECT_EQ(t.forged_acted, 0);
+  EXPECT_EQ(t.real_rejected, 0);
+  EXPECT_EQ(f.last(), 1399);
+}
+
+// One real state lost: the plant's next ones confirm the jump after kConfirmNs.
+TEST(SeqFollower, OneLostStateIsAdoptedAfterTheConfirmTime) {
+  SeqFollower f;
+  f.Reset(0);
+  int64_t s = 2;
+  for (; f.Next(s, (s - 2) * kMs) == SeqVerdict::kHeld; ++s) {
+  }
+  EXPECT_EQ(s - 2, SeqFollower::kConfirmNs / kMs);
+  EXPECT_EQ(f.last(), s);
+  EXPECT_EQ(f.adopted_held(), s - 2);
+  EXPECT_FALSE(f.adopted_far());
 }
 
 // The issue's attack: seven states with seq + 1000, + 2000, ... 2 ms apart, between the
@@ -31,21 +82,15 @@ TEST(SeqFollower, LossesWithinTheWindowPassAtOnce) {
 // is accepted.
 TEST(SeqFollower, ForgedJumpsBetweenThePlantsStatesAreNeverAdopted) {
   SeqFollower f;
-  f.Reset(5000);
-  int real_rejected = 0, forged_acted = 0;
   int64_t forged = 0;
-  for (int64_t s = 5001; s < 5100; ++s) {
-    const int64_t now = (s - 5000) * kMs;
-    if (s % 2 == 0 && forged < 7) {
-      ++forged;
-      // The forger copies the newest state it saw (the last one accepted).
-      const SeqVerdict v = f.Next(f.last() + forged * 1000, now);
-      if (v == SeqVerdict::kAccept || v == SeqVerdict::kAdopted) ++forged_acted;
-    }
-    if (f.Next(s, now + kMs / 2) != SeqVerdict::kAccept) ++real_rejected;
-  }
-  EXPECT_EQ(forged_acted, 0);
-  EXPECT_EQ(real_rejected, 0);
+  const Tally t = AmongThePlantsStates(&f, 5000, 5100, [&](int64_t s, int64_t now) {
+    if (s % 2 != 0 || forged >= 7) return 0;
+    ++forged;
+    // The forger copies the newest state it saw (the last one accepted).
+    return static_cast<int>(Acted(f.Next(f.last() + forged * 1000, now)));
+  });
+  EXPECT_EQ(t.forged_acted, 0);
+  EXPECT_EQ(t.real_rejected, 0);
   EXPECT_EQ(f.last(), 5099);
 }
 
@@ -80,6 +125,8 @@ TEST(SeqFollower, ARealJumpIsAdoptedOnceThePlantsNextStatesConfirmIt) {
   EXPECT_EQ(v, SeqVerdict::kAdopted);
   EXPECT_EQ(held, SeqFollower::kConfirmNs / kMs);
   EXPECT_EQ(f.last(), s);
+  EXPECT_EQ(f.adopted_held(), held);
+  EXPECT_TRUE(f.adopted_far());
   EXPECT_EQ(f.Next(s + 1, now + kMs), SeqVerdict::kAccept);
   EXPECT_EQ(f.Next(1, now + kMs), SeqVerdict::kOld);
 }

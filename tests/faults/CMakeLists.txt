@@ -20,6 +20,9 @@ augtask_fault_test(fault_second_controller second_controller_test.sh 7942)
 augtask_fault_test(fault_controllers_start_together controllers_start_together_test.sh 7948)
 augtask_fault_test(fault_forged_seq_jumps forged_seq_test.sh 7943)
 augtask_fault_test(fault_bad_tags_and_replays auth_test.sh 7944)
+augtask_fault_test(fault_forged_controller_states forged_controller_states_test.sh 8225)
+augtask_fault_test(fault_replayed_dead_run replayed_dead_run_test.sh 8226)
+augtask_fault_test(fault_memory_bombs memory_bombs_test.sh 8227)
 # Forged log files against every reader of a log: no LCM, no timing, so not serial.
 add_test(NAME fault_forged_logs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/forged_logs_test.sh)
 set_tests_properties(fault_forged_logs PROPERTIES

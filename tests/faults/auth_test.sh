@@ -87,7 +87,9 @@ assert c["states_bad_tag"] >= 0.98 * 400, "forged states not dropped as bad tags
 assert p["rejected_stale"] + p["late_commands"] >= 0.98 * 50, "replayed commands not refused"
 # A replayed state (valid tag, old seq) is older than the followed seq.
 assert c["states_bad_seq"] >= 0.98 * 50, "replayed states not refused"
-assert c["states_seq_held"] == 0 and c["seq_jumps_adopted"] == 0
+# (a real state lost on the link makes the next few held until they confirm the loss: those are
+# counted as states_held_confirmed; none else may be held)
+assert c["states_seq_held"] == c["states_held_confirmed"] and c["seq_jumps_adopted"] == 0
 assert c["initialisations"] == 1, "a forged or replayed state re-initialised the controller"
 assert forged >= 400, "the injector did not record its forged commands"
 assert hits == 0, f"{hits} plant states at a forged command's position: it was applied"

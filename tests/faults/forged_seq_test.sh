@@ -33,8 +33,11 @@ print(f"controller: bad seq {c['states_bad_seq']} (held jumps {c['states_seq_hel
       f"jumps adopted {c['seq_jumps_adopted']}, initialisations {c['initialisations']}, plant losses "
       f"{c['plant_losses']}; plant: watchdog trips {p['watchdog_trips']}, ticks holding {p['ticks_holding']}")
 print(describe(stalls))
-# Every state dropped for its seq was a forged one (7 sent; UDP may lose one): no real state.
-assert c["states_bad_seq"] <= 7, f"{c['states_bad_seq']} states dropped as bad seq: real ones among them"
+# Every state dropped for its seq was a forged one (7 sent; UDP may lose one): no real state
+# (a real state lost on the link holds the next few until they confirm the loss, ~3 ms:
+# states_held_confirmed, acted on from then on; issue 24).
+assert c["states_bad_seq"] - c["states_held_confirmed"] <= 7, \
+    f"{c['states_bad_seq']} states dropped as bad seq: real ones among them"
 assert c["states_bad_seq"] == c["states_seq_held"], "states dropped as older than the followed seq"
 assert c["seq_jumps_adopted"] == 0, "a forged jump was adopted"
 assert c["initialisations"] == 1 and c["plant_losses"] == 0, "the controller lost its plant run"

@@ -16,27 +16,6 @@ ATTACK=$BUILD/tools/augtask-attack
 scenario=$SRC/scenarios/puma7_kinematic.yaml
 url=$(url_for "$1")
 procs=()  # "name pid" of every process under attack
-alive() {  # every process under attack still runs
-  for entry in "${procs[@]}"; do
-    set -- $entry
-    kill -0 "$2" 2>/dev/null || fail "$1 (pid $2) died: $(tail -3 "$work/$1.log" 2>/dev/null)"
-  done
-}
-memory() {  # label: one line per process, "label name VmRSS_kB VmLck_kB", into memory.txt
-  for entry in "${procs[@]}"; do
-    set -- $entry
-    awk -v l="$label" -v n="$1" '/^VmRSS/ {r=$2} /^VmLck/ {k=$2} END {print l, n, r, k}' \
-      "/proc/$2/status" >> "$work/memory.txt" 2>/dev/null || true
-  done
-}
-attack() {  # mode [args]: sends, samples memory every 0.25 s meanwhile, checks every process
-  "$ATTACK" --lcm-url "$url" --mode "$@" >> "$work/attack.log" 2>&1 & local a=$!
-  label=$1
-  while kill -0 $a 2>/dev/null; do memory; sleep 0.25; done
-  wait $a || fail "augtask-attack --mode $1 failed: $(tail -2 "$work/attack.log")"
-  sleep 0.3; memory; alive
-}
-
 start_logger "$url"; procs+=("logger $logger")
 "$BUILD/render/augtask-render" --scenario "$scenario" --lcm-url "$url" --out "$work/render" \
   --width 64 --height 48 --fps 5 --until 31 --idle-timeout 5 --wait-timeout 20 --quiet \

@@ -99,3 +99,26 @@ udp_drops() {  # pid
   awk -v list="$inodes" 'BEGIN { n = split(list, a, " "); for (i = 1; i <= n; i++) want[a[i]] = 1 }
     NR > 1 && ($10 in want) { s += $13 } END { print s + 0 }' /proc/net/udp
 }
+# The hostile-input tests (hostile_datagrams, memory_bombs): `procs` holds "name pid" of every
+# process under attack; memory() samples each (labelled $label) into memory.txt.
+memory() {  # label: one line per process, "label name VmRSS_kB VmLck_kB", into memory.txt
+  for entry in "${procs[@]}"; do
+    set -- $entry
+    awk -v l="$label" -v n="$1" '/^VmRSS/ {r=$2} /^VmLck/ {k=$2} END {print l, n, r, k}' \
+      "/proc/$2/status" >> "$work/memory.txt" 2>/dev/null || true
+  done
+}
+alive() {  # every process under attack still runs
+  for entry in "${procs[@]}"; do
+    set -- $entry
+    kill -0 "$2" 2>/dev/null || fail "$1 (pid $2) died: $(tail -3 "$work/$1.log" 2>/dev/null)"
+  done
+}
+attack() {  # mode [args]: augtask-attack ($ATTACK) on $url; sends, samples memory every 0.25 s meanwhile, checks every process
+  "$ATTACK" --lcm-url "$url" --mode "$@" >> "$work/attack.log" 2>&1 & local a=$!
+  label=$1
+  while kill -0 $a 2>/dev/null; do memory; sleep 0.25; done
+  wait $a || fail "augtask-attack --mode $1 failed: $(tail -2 "$work/attack.log")"
+  sleep 0.3; memory; alive
+}
+

@@ -1,0 +1,60 @@
+#!/usr/bin/env bash
+# Memory that stays bounded under attack (issue 24, item 3). A stranger sends (augtask-attack)
+# two 256 MB LCM messages whole but for their last fragment, 65,000-byte fragments on the state
+# channel (page-bomb: a reassembling receiver writes every page), then 800,000 distinct channel
+# names (junk-channels). Before, with LCM's receive path in every process: +256 MB resident per
+# process during the bombs, +86-87 MB for the names, never released. The project's processes
+# now receive with their own socket (transport/udpm_receiver.h): fragments are dropped unread,
+# unknown channels are not remembered. lcm-logger is LCM's own program: it only has to survive
+# (its growth is printed, and documented in docs/hostile-input-transport.md).
+# Functional only (plain asserts): every process alive after each attack and ending normally
+# on SIGINT (0 or 130);
+# VmRSS of the plant, the controller and the live renderer at most 16 MB above its own figure
+# before the attacks (sampled every 0.25 s during each attack).
+source "$(dirname "$0")/lib.sh"
+ATTACK=$BUILD/tools/augtask-attack
+scenario=$SRC/scenarios/puma7_kinematic.yaml
+url=$(url_for "$1")
+procs=()
+start_logger "$url"; procs+=("logger $logger")
+"$BUILD/render/augtask-render" --scenario "$scenario" --lcm-url "$url" --out "$work/render" \
+  --width 64 --height 48 --fps 5 --until 40 --idle-timeout 5 --wait-timeout 20 --quiet \
+  > "$work/render.log" 2>&1 &
+render=$!; procs+=("render $render")
+start_plant "$scenario" "$url" 41; procs+=("plant $plant")
+start_controller "$scenario" "$url"; procs+=("controller $controller")
+wait_for_plant_control granted
+# The renderer's steady set comes with its first frames (OSMesa's buffers): wait for a few.
+for i in $(seq 400); do
+  [ "$(find "$work/render" -name 'frame_*.png' 2>/dev/null | wc -l)" -ge 3 ] && break
+  sleep 0.05
+done
+[ "$(find "$work/render" -name 'frame_*.png' 2>/dev/null | wc -l)" -ge 3 ] || fail "the renderer wrote no frames in 20 s"
+label=before
+for i in $(seq 8); do memory; sleep 0.25; done
+alive
+attack page-bomb
+attack junk-channels --count 800000 --rate 50000 --duration 30
+label=after; memory
+# Stopped early on SIGINT (the run is as long as the attacks take): 0, or 130 for "stopped".
+for entry in "render $render" "plant $plant" "controller $controller"; do
+  set -- $entry
+  kill -INT "$2"; rc=0; wait "$2" || rc=$?
+  [ $rc = 0 ] || [ $rc = 130 ] || fail "$1 exited $rc on SIGINT: $(tail -3 "$work/$1.log")"
+done
+stop_logger
+cat "$work/attack.log"
+$PY - "$work" <<'PY'
+import sys
+w = sys.argv[1]
+mem = {}
+for line in open(f"{w}/memory.txt"):
+    label, name, rss, _ = line.split()
+    mem.setdefault(name, {}).setdefault(label, []).append(int(rss))
+for name, by in sorted(mem.items()):
+    rss0 = max(by["before"]); peak = max(r for v in by.values() for r in v)
+    per_mode = ", ".join(f"{m} {(max(v) - rss0) / 1024:+.1f} MB" for m, v in by.items() if m != "before")
+    print(f"{name}: VmRSS {rss0 / 1024:.1f} MB before; growth {per_mode}")
+    if name != "logger":
+        assert peak - rss0 <= 16 * 1024, f"{name}: resident memory grew by {(peak - rss0) / 1024:.1f} MB"
+PY
