@@ -205,7 +205,7 @@ for name in ("plant", "controller"):
     steady_main = total("main", lo, hi)
     print(f"{name}: loop thread allocations: 0-{lo} ms (set-up) {total('main', 0, lo)}, "
           f"{lo}-{hi} ms (steady, the stop at {stop[0]:.0f}-{stop[1]:.0f} ms inside) {steady_main}, "
-          f"after {total('main', hi, 10**9)}; other threads (LCM's receiver, the log printer) "
+          f"after {total('main', hi, 10**9)}; other threads (the log printer) "
           f"{lo}-{hi} ms {total('other', lo, hi)}")
     assert total("main", 0, lo) > 0, f"{name}: the trace counted nothing (not preloaded?)"
     assert rows[-1]["t_ms"] >= hi, f"{name}: the trace ends at {rows[-1]['t_ms']} ms, before the window's end"
