@@ -61,6 +61,7 @@ void ControllerNode::CheckPlantSilence() noexcept {
   // Plant gone: stop commanding; re-initialise on the next plant's first state.
   bound_ = false;
   have_new_ = false;  // the newest was a repeat of the silent plant's (else it would be alive)
+  lost_run_contested_ = other_run_seen_;
   ++c_.plant_losses;
   if (!o_.quiet) {
     log_.Printf("augtask-controller: plant silent for %.1f s; waiting for a plant",
@@ -138,9 +139,10 @@ void ControllerNode::HandleState(const void* data, uint32_t size) noexcept {
   }
   const int64_t now = io_->NowNs();
   if (auth_.enabled() && !OrderRuns(incoming_)) return;
-  // The run we lost to silence may come back (a paused plant), but only with newer states: a
-  // replay of its last one must not bind it again.
-  if (!bound_ && c_.initialisations > 0 && incoming_.session_id == session_id_ &&
+  // The run we lost to silence may come back with newer states (a paused plant); with its last
+  // state again only if no other run spoke meanwhile (a lockstep plant re-sends it while it
+  // waits for us, e.g. after we were stalled): else that is a dead run's replay.
+  if (!bound_ && lost_run_contested_ && incoming_.session_id == session_id_ &&
       incoming_.seq <= seq_.last()) {
     ++c_.states_rejected;
     ++c_.states_bad_seq;
@@ -152,6 +154,7 @@ void ControllerNode::HandleState(const void* data, uint32_t size) noexcept {
     if (now - last_bound_state_ns_ <= silence_ns_) {
       ++c_.states_rejected;
       ++c_.states_wrong_session;
+      other_run_seen_ = true;
       return;
     }
   } else if (bound_) {
@@ -229,6 +232,8 @@ void ControllerNode::Initialise(const augtask_msgs::joint_state_t& st) noexcept 
   last_bound_state_ns_ = io_->NowNs();
   session_id_ = st.session_id;
   bound_run_start_ = st.session_start;
+  other_run_seen_ = false;
+  lost_run_contested_ = false;
   seq0_ = st.seq;
   last_progress_s_ = 0;
   last_seq_ = st.seq - 1;

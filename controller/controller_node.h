@@ -194,6 +194,8 @@ class ControllerNode {
   int64_t other_controller_since_ns_ = 0;     ///< when the first of those arrived
   int64_t newest_run_start_ = 0;              ///< key set: newest signed session_start seen
   int64_t bound_run_start_ = 0;               ///< the bound run's session_start
+  bool other_run_seen_ = false;               ///< another run's state came while bound
+  bool lost_run_contested_ = false;           ///< ... before the binding was lost to silence
   int64_t other_controller_id_ = 0;           ///< the controller in control when this one gave up
   long ticks_to_run_ = -1;                    ///< duration / period; -1: forever
   long ticks_per_second_ = 1000;

@@ -73,6 +73,18 @@ TEST_F(ControllerNodeTest, ARepeatedStateDoesNotKeepADeadPlantBound) {
   EXPECT_EQ(node_->session_id(), kSessionB);
 }
 
+// A lockstep plant re-sends its state while it waits for us; after the controller was stalled
+// past plant_silence (no other run on the link), that repeat binds the run again and is answered.
+TEST_F(ControllerNodeTest, AfterAStallTheSameRunsRepeatIsTakenOnIfNoOtherRunSpoke) {
+  for (int64_t k = 0; k < 10; ++k) Deliver(State(kSessionA, k));
+  io_.now_ns += 800 * kMs;  // stalled
+  node_->CheckPlantSilence();
+  EXPECT_FALSE(node_->bound());
+  EXPECT_EQ(Deliver(State(kSessionA, 9)), ControllerStep::kActed);
+  EXPECT_EQ(node_->session_id(), kSessionA);
+  EXPECT_EQ(io_.command.seq_answered, 9);
+}
+
 class ControllerNodeKeyTest : public ControllerNodeTest {
  protected:
   void SetUp() override {
