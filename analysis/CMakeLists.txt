@@ -1,7 +1,6 @@
 # Analysis layer, off the real-time path: the run record, LCM log to CSV, the paper's claims and
 # the run analysis behind augtask-report (tools/).
 set(AUGTASK_ANALYSIS_SOURCES
-  ${CMAKE_CURRENT_SOURCE_DIR}/output_file.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/run_record.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/run_analysis.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/paper_claims.cc

@@ -7,7 +7,7 @@
 #include <memory>
 #include <stdexcept>
 
-#include "analysis/output_file.h"
+#include "core/output_file.h"
 #include "core/augmented_task_solver.h"
 #include "transport/event_log.h"
 #include "transport/lcm_bus.h"

@@ -1,5 +1,7 @@
 #include "analysis/paper_claims.h"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -8,6 +10,7 @@
 #include <stdexcept>
 
 #include "analysis/run_analysis.h"
+#include "core/bounded_file.h"
 
 namespace augtask {
 namespace {
@@ -356,6 +359,8 @@ std::vector<ClaimResult> CheckPaperClaims(const Scenario& scenario,
 }
 
 std::vector<RunRecord> ReadRunCsv(const Scenario& scenario, const std::string& path) {
+  // A regular file of at most kMaxCsvBytes (core/bounded_file.h): not a FIFO or /dev/zero.
+  ::close(OpenBoundedFile(path, kMaxCsvBytes, "run CSV"));
   std::ifstream in(path);
   if (!in) throw std::runtime_error(path + ": cannot open the run CSV");
   std::string line;

@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "core/augmented_task_solver.h"
+#include "core/output_file.h"
 
 namespace augtask {
 
@@ -116,8 +117,7 @@ DampingErrorSplit CalcDampingErrorSplit(const std::vector<TickAnalysis>& analysi
 }
 
 void WriteAnalysisCsv(const std::vector<TickAnalysis>& analysis, const std::string& path) {
-  std::unique_ptr<FILE, int (*)(FILE*)> file(std::fopen(path.c_str(), "w"), &std::fclose);
-  if (!file) throw std::runtime_error(path + ": cannot write the CSV: " + std::strerror(errno));
+  OutputFile file(path);  // temporary name, checked, renamed: never a partial CSV
   FILE* f = file.get();
   const std::size_t p = analysis.empty() ? 0 : analysis.front().sigma.size();
   std::fprintf(f, "t");
@@ -132,9 +132,7 @@ void WriteAnalysisCsv(const std::vector<TickAnalysis>& analysis, const std::stri
     std::fprintf(f, ",%.15g,%.15g,%.15g,%.15g,%.15g,%d\n", a.predicted_e_E, a.predicted_e_C,
                  a.realised_e_E, a.realised_e_C, a.joint_speed, a.damped ? 1 : 0);
   }
-  if (std::fflush(f) != 0 || std::ferror(f)) {
-    throw std::runtime_error(path + ": error while writing the CSV: " + std::strerror(errno));
-  }
+  file.Commit();
 }
 
 }  // namespace augtask

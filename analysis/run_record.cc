@@ -6,7 +6,7 @@
 #include <memory>
 #include <stdexcept>
 
-#include "analysis/output_file.h"
+#include "core/output_file.h"
 
 namespace augtask {
 

@@ -12,6 +12,9 @@ set(AUGTASK_CORE_SOURCES
   ${core_dir}/solver_params.cc
   ${core_dir}/augmented_task_solver.cc
   ${core_dir}/demand.cc
+  ${core_dir}/bounded_file.cc
+  ${core_dir}/urdf_shape.cc
+  ${core_dir}/output_file.cc
   CACHE INTERNAL "core sources")
 set(AUGTASK_CORE_HEADERS
   ${core_dir}/notation.h

@@ -11,6 +11,7 @@ set(AUGTASK_CONFIG_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/scenario_stream.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/scenario_tasks.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/yaml_reader.cc
+  ${CMAKE_CURRENT_SOURCE_DIR}/yaml_hygiene.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/scenario_json.cc
   CACHE INTERNAL "configuration sources")
 add_library(augtask_config ${AUGTASK_CONFIG_SOURCES})

@@ -2,16 +2,16 @@
 // its sections in the file's order (scenario_sections.h), then the checks against the robot.
 #include "config/scenario.h"
 
-#include <sys/stat.h>
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
-#include <fstream>
 #include <sstream>
 #include <stdexcept>
 
 #include "config/scenario_limits.h"
 #include "config/scenario_sections.h"
+#include "config/yaml_hygiene.h"
+#include "core/bounded_file.h"
 #include "core/kinematic_chain.h"
 
 namespace augtask {
@@ -19,28 +19,23 @@ namespace {
 
 // The file as YAML, or a message naming it: missing, a folder, unreadable, bad YAML, empty.
 YAML::Node LoadYamlFile(const std::string& path) {
-  struct stat info {};
-  if (stat(path.c_str(), &info) != 0) throw std::runtime_error(path + ": no such scenario file");
-  if (S_ISDIR(info.st_mode))
-    throw std::runtime_error(path + ": is a directory, not a scenario file");
-  std::ifstream file(path);
-  if (!file) throw std::runtime_error(path + ": cannot open the scenario file for reading");
+  // Bounded (1 MiB) and a regular file before the YAML parser sees a byte (core/bounded_file.h).
+  const std::string text = ReadBoundedFile(path, kMaxScenarioBytes, "scenario");
   YAML::Node root;
   try {
-    root = YAML::Load(file);
+    root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw std::runtime_error(path + ": not valid YAML: " + e.what());
   }
   if (!root.IsDefined() || root.IsNull()) throw std::runtime_error(path + ": the file is empty");
+  CheckYamlHygiene(root, path);  // duplicate keys, UTF-8, scalar sizes (yaml_hygiene.h)
   return root;
 }
 
 // name, description, claims.
 void ReadHeader(MapReader& top, const YAML::Node& root, Scenario* s) {
   s->name = top.String("name");
-  if (s->name.empty() || s->name.find_first_of("/ \t") != std::string::npos) {
-    top.Fail("name", "must be a non-empty word without '/' or spaces", root["name"]);
-  }
+  if (!IsSafeFileName(s->name)) top.Fail("name", kSafeFileNameRule, root["name"]);
   s->description = top.String("description", "");
   s->claims = top.String("claims", "");
   if (s->claims == "none") s->claims.clear();  // a task of one's own: the generic checks only

@@ -12,6 +12,11 @@ int main(int argc, char** argv) {
   augtask::ProcessFlags f;
   f.Add(app, /*default_cpu=*/1);
   std::string csv, variant, sigma_of;
+  double plant_timeout = 30.0;
+  app.add_option("--plant-timeout", plant_timeout,
+                 "seconds without a plant (none came, or it fell silent) after which a finite "
+                 "run gives up with exit 4, [0.1, 3600] (default 30; --forever waits on)")
+      ->check(CLI::Range(0.1, 3600.0));
   app.add_option("--csv", csv, "write the run CSV of this controller's ticks here at exit");
   app.add_option("--solver-variant", variant,
                  "wdls (eq. 12), dls (w = 1), task_priority (eq. 6, damped) or pinv (eq. 4, "
@@ -28,5 +33,6 @@ int main(int argc, char** argv) {
   augtask::ControllerOptions o;
   f.FillLoopOptions(s, &o);
   o.csv = csv;
+  o.plant_timeout = plant_timeout;
   return augtask::RunController(s, o);
 }

@@ -4,9 +4,9 @@
 #include <cinttypes>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <random>
 
+#include "core/output_file.h"
 #include "transport/json_line.h"
 #include "transport/lcm_bus.h"
 
@@ -286,8 +286,8 @@ void ControllerNode::TickAndPublish(const augtask_msgs::joint_state_t& st, long 
   progress_.Add(result_.sigma_hat, result_.lambda, e.position, e.orientation, e.constraint);
 }
 
-void ControllerNode::WriteCsv() {
-  if (o_.csv.empty()) return;
+bool ControllerNode::WriteCsv() {
+  if (o_.csv.empty()) return true;
   // Exact sigma_n per record (diagnostics), off the real-time path.
   MatrixJ J(rows_, n_);
   for (RunRecord& r : records_) {
@@ -297,8 +297,10 @@ void ControllerNode::WriteCsv() {
   try {
     WriteRunCsv(s_, records_, o_.csv);
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "augtask-controller: %s\n", e.what());
+    std::fprintf(stderr, "augtask-controller: error: %s\n", e.what());
+    return false;
   }
+  return true;
 }
 
 std::string ControllerNode::SummaryJson() const {
@@ -346,11 +348,11 @@ std::string ControllerNode::SummaryJson() const {
   return DumpJsonLine(j);
 }
 
-void ControllerNode::WriteSummary() {
-  WriteCsv();
-  if (!o_.histograms_csv.empty() &&
-      !WriteHistogramsCsv(o_.histograms_csv, {{"compute", &compute_}})) {
-    std::fprintf(stderr, "augtask-controller: cannot write %s\n", o_.histograms_csv.c_str());
+bool ControllerNode::WriteSummary() {
+  bool written = WriteCsv();
+  if (!o_.histograms_csv.empty()) {
+    written &= WriteWholeFileOrSay("augtask-controller", o_.histograms_csv,
+                                   HistogramsCsv({{"compute", &compute_}}));
   }
   const std::string text = SummaryJson();
   if (!o_.quiet) {
@@ -373,12 +375,9 @@ void ControllerNode::WriteSummary() {
                 stream_.limited_ticks());
   }
   if (!o_.summary_json.empty()) {
-    std::ofstream out(o_.summary_json);
-    out << text << "\n";
-    if (!out) {
-      std::fprintf(stderr, "augtask-controller: cannot write %s\n", o_.summary_json.c_str());
-    }
+    written &= WriteWholeFileOrSay("augtask-controller", o_.summary_json, text + "\n");
   }
+  return written;
 }
 
 }  // namespace augtask

@@ -24,6 +24,9 @@ namespace augtask {
 /// histogram is the tick's compute time.
 struct ControllerOptions : LoopOptions {
   double plant_silence = 0.5;  ///< s without a state before the plant counts as gone
+  /// A finite run (duration > 0) without a plant for this long (none came, or the bound one
+  /// fell silent and none took its place) gives up: message, exit 4. Forever: waits on.
+  double plant_timeout = 30.0;
   /// Write the run CSV of this controller's own ticks here at exit (optional): the same rows
   /// augtask-log2csv makes from a complete log (records are kept in storage reserved at start).
   std::string csv;
@@ -128,7 +131,8 @@ class ControllerNode {
 
   /// Off the real-time path, at exit: the run CSV and histograms (if asked), the summary
   /// printed (unless quiet) and written to options.summary_json.
-  void WriteSummary();
+  /// @return false if an output could not be written (the message is printed).
+  bool WriteSummary();
   /// The summary JSON of the run so far, one line (every key the summaries have had).
   std::string SummaryJson() const;
   /// Prints what the loop log holds (off the real-time path).
@@ -155,7 +159,7 @@ class ControllerNode {
   void FillCommandHeader(const augtask_msgs::joint_state_t& st) noexcept;
   void SendHold(const augtask_msgs::joint_state_t& st) noexcept;
   void TickAndPublish(const augtask_msgs::joint_state_t& st, long k) noexcept;
-  void WriteCsv();
+  bool WriteCsv();
 
   const Scenario& s_;
   ControllerOptions o_;

@@ -67,22 +67,42 @@ class ControllerProcess {
                                  : "no authentication key");
       std::fflush(stdout);
     }
+    // A finite run gives up after plant_timeout s without a plant (none came, or it died).
+    const auto timeout_ns = static_cast<int64_t>(o_.plant_timeout * 1e9);
+    int64_t plantless_since = MonotonicNs();
+    bool gave_up = false;
     while (!StopRequested()) {
       const bool got = bus_.WaitAndDrain(50);
       node_.CheckPlantSilence();
-      if (!got) continue;
-      const ControllerStep step = node_.ActOnNewest();
-      if (step == ControllerStep::kFinished || step == ControllerStep::kRefused) break;
+      if (got) {
+        const ControllerStep step = node_.ActOnNewest();
+        if (step == ControllerStep::kFinished || step == ControllerStep::kRefused) break;
+      }
+      const int64_t now = MonotonicNs();
+      if (node_.bound()) {
+        plantless_since = now;
+      } else if (o_.duration > 0 && now - plantless_since > timeout_ns) {
+        gave_up = true;
+        break;
+      }
     }
     node_.FlushLog();
+    if (gave_up) {
+      std::fprintf(stderr,
+                   "augtask-controller: error: no plant for %.1f s (--plant-timeout) on %s "
+                   "before the end of the run (%.1f s); giving up\n",
+                   o_.plant_timeout, o_.lcm_url.c_str(), o_.duration);
+    }
     if (node_.other_controller_id() != 0) {
       std::fprintf(stderr,
                    "augtask-controller: the plant is controlled by another controller (id %" PRId64
                    "); exiting\n",
                    node_.other_controller_id());
     }
-    node_.WriteSummary();
+    const bool written = node_.WriteSummary();
     if (node_.other_controller_id() != 0) return 3;
+    if (gave_up) return 4;
+    if (!written) return 1;  // an output that could not be written (named on stderr)
     // Interrupted before the end of a finite run: 130 (SIGINT) or 143 (SIGTERM), as a shell;
     // with --forever a signal is the normal end.
     return StopRequested() && !node_.finished() && o_.duration > 0 ? 128 + StopSignal() : 0;

@@ -1,13 +1,14 @@
 #include "core/kinematic_chain.h"
 
-#include <sys/stat.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include <cmath>
-#include <fstream>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
+
+#include "core/bounded_file.h"
+#include "core/urdf_shape.h"
 
 namespace augtask {
 namespace {
@@ -29,16 +30,9 @@ Eigen::Isometry3d ToIsometry(const urdf::Pose& pose) {
 KinematicChain KinematicChain::FromUrdfFile(const std::string& urdf_path,
                                             const std::string& base_link,
                                             const std::string& tip_link) {
-  struct stat info {};
-  if (stat(urdf_path.c_str(), &info) == 0 && S_ISDIR(info.st_mode)) {
-    Fail(urdf_path, "is a directory, not a URDF file");
-  }
-  std::ifstream file(urdf_path);
-  if (!file) Fail(urdf_path, "cannot open the URDF file for reading");
-  std::stringstream text;
-  text << file.rdbuf();
-  if (file.bad()) Fail(urdf_path, "cannot read the URDF file (is it a directory?)");
-  return FromUrdfString(text.str(), base_link, tip_link, urdf_path);
+  // Bounded, regular files only (core/bounded_file.h); the shape is checked in FromUrdfString.
+  return FromUrdfString(ReadBoundedFile(urdf_path, kMaxUrdfBytes, "URDF"), base_link, tip_link,
+                        urdf_path);
 }
 
 KinematicChain KinematicChain::FromUrdfString(const std::string& urdf_xml,
@@ -46,6 +40,7 @@ KinematicChain KinematicChain::FromUrdfString(const std::string& urdf_xml,
                                               const std::string& tip_link,
                                               const std::string& source_name) {
   if (urdf_xml.empty()) Fail(source_name, "the URDF is empty");
+  CheckUrdfShape(urdf_xml, source_name);  // depth and counts, before urdfdom's recursion
   const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(urdf_xml);
   if (!model) Fail(source_name, "urdfdom could not parse the URDF (malformed XML or model)");
 

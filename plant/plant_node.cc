@@ -4,11 +4,11 @@
 #include <cinttypes>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <limits>
 #include <random>
 #include <vector>
 
+#include "core/output_file.h"
 #include "plant/joint_servo.h"
 #include "plant/servo_gains.h"
 #include "transport/json_line.h"
@@ -314,21 +314,20 @@ std::string PlantNode::SummaryJson(int exit_code) const {
   return DumpJsonLine(j);
 }
 
-void PlantNode::WriteSummary(int exit_code) {
+bool PlantNode::WriteSummary(int exit_code) {
   const std::string text = SummaryJson(exit_code);
   if (!o_.quiet) std::printf("augtask-plant: summary %s\n", text.c_str());
+  bool written = true;
   if (!o_.summary_json.empty()) {
-    std::ofstream out(o_.summary_json);
-    out << text << "\n";
-    if (!out) std::fprintf(stderr, "augtask-plant: cannot write %s\n", o_.summary_json.c_str());
+    written &= WriteWholeFileOrSay("augtask-plant", o_.summary_json, text + "\n");
   }
-  if (!o_.histograms_csv.empty() &&
-      !WriteHistogramsCsv(o_.histograms_csv, {{"period", &book_.period()},
-                                              {"wakeup", &book_.wakeup()},
-                                              {"rtt", &book_.rtt()},
-                                              {"step", &step_}})) {
-    std::fprintf(stderr, "augtask-plant: cannot write %s\n", o_.histograms_csv.c_str());
+  if (!o_.histograms_csv.empty()) {
+    written &= WriteWholeFileOrSay(
+        "augtask-plant", o_.histograms_csv,
+        HistogramsCsv({{"period", &book_.period()}, {"wakeup", &book_.wakeup()},
+                       {"rtt", &book_.rtt()}, {"step", &step_}}));
   }
+  return written;
 }
 
 }  // namespace augtask

@@ -119,7 +119,8 @@ class PlantNode {
 
   /// Off the real-time path, at exit: the summary JSON (one line), printed (unless quiet) and
   /// written to options.summary_json; the histograms CSV. `exit_code` is reported in it.
-  void WriteSummary(int exit_code);
+  /// @return false if an output could not be written (the message is printed).
+  bool WriteSummary(int exit_code);
   /// The summary JSON of the run so far, one line (every key the summaries have had).
   std::string SummaryJson(int exit_code) const;
   /// Prints what the loop log holds (off the real-time path).

@@ -107,7 +107,8 @@ class PlantProcess {
     }
     node_.PublishStatus();
     node_.FlushLog();
-    node_.WriteSummary(code);
+    // An output that could not be written (full disk): named on stderr, and not exit 0.
+    if (!node_.WriteSummary(code) && code == 0) code = 1;
     return code;
   }
 

@@ -9,6 +9,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/urdf_shape.h"
+
 namespace augtask {
 namespace {
 
@@ -98,7 +100,7 @@ ServoGains MakeServoGains(const Scenario& s, const mjModel* m, mjData* d,
 
 std::vector<double> UrdfEfforts(const std::string& urdf_path,
                                 const std::vector<std::string>& joints) {
-  const urdf::ModelInterfaceSharedPtr model = urdf::parseURDFFile(urdf_path);
+  const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(ReadUrdfFile(urdf_path));
   if (!model) throw std::runtime_error(urdf_path + ": cannot parse the URDF");
   std::vector<double> out;
   for (const std::string& name : joints) {

@@ -1,5 +1,7 @@
 #include "render/offline_plan.h"
 
+#include "core/output_file.h"
+
 #include <cstdio>
 #include <fstream>
 #include <stdexcept>
@@ -37,13 +39,13 @@ void WriteRow(std::FILE* f, const std::string& label, const PlannedFrame& frame,
 }  // namespace
 
 void WriteFramesCsv(const OfflinePlan& plan, const std::string& path) {
-  std::FILE* f = std::fopen(path.c_str(), "w");
-  if (f == nullptr) throw std::runtime_error(path + ": cannot write the frames table");
+  OutputFile file(path);  // temporary name, checked, renamed
+  std::FILE* f = file.get();
   std::fprintf(f, "frame,t,utime_status,sigma_hat,epsilon,lambda,w,status\n");
   for (size_t k = 0; k < plan.frames.size(); ++k)
     WriteRow(f, std::to_string(k), plan.frames[k], plan.epsilon);
   if (plan.has_singular) WriteRow(f, "singular", plan.singular, plan.epsilon);
-  if (std::fclose(f) != 0) throw std::runtime_error(path + ": cannot write the frames table");
+  file.Commit();
 }
 
 }  // namespace augtask

@@ -8,7 +8,10 @@
 #include <cstdio>
 #include <cstring>
 #include <stdexcept>
+#include <memory>
 #include <vector>
+
+#include "core/output_file.h"
 
 namespace augtask {
 namespace {
@@ -63,18 +66,22 @@ bool WritePngFile(std::FILE* file, const unsigned char* rgb, int width, int heig
 
 void WritePng(const std::string& path, const unsigned char* rgb, int width, int height,
               int compression_level) {
-  std::FILE* file = std::fopen(path.c_str(), "wb");
-  if (file == nullptr) {
-    throw std::runtime_error(path + ": cannot write PNG: " + std::strerror(errno));
+  // Temporary name, checked, renamed (core/output_file.h): never a partial PNG.
+  std::unique_ptr<OutputFile> file;
+  try {
+    file = std::make_unique<OutputFile>(path);
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(std::string(e.what()) + " (PNG)");
   }
   std::vector<png_bytep> rows(static_cast<size_t>(height));
   PngErrorState error;
-  const bool ok = WritePngFile(file, rgb, width, height, compression_level, rows.data(), &error);
-  const bool closed = std::fclose(file) == 0;
-  if (!ok || !closed) {
-    std::remove(path.c_str());
-    throw std::runtime_error(path + ": cannot write PNG: " +
-                             (ok ? std::string(std::strerror(errno)) : std::string(error.message)));
+  if (!WritePngFile(file->get(), rgb, width, height, compression_level, rows.data(), &error)) {
+    throw std::runtime_error(path + ": cannot write PNG: " + std::string(error.message));
+  }
+  try {
+    file->Commit();
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(std::string(e.what()) + " (PNG)");
   }
 }
 

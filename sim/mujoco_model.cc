@@ -1,18 +1,18 @@
 #include "sim/mujoco_model.h"
 
-#include <sys/stat.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <climits>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
-#include <iterator>
 #include <mutex>
 #include <stdexcept>
 
+#include "core/bounded_file.h"
 #include "sim/urdf_for_mujoco.h"
 
 namespace augtask {
@@ -65,14 +65,12 @@ MjModelPtr LoadMujocoModel(const std::string& urdf_path,
                            const std::vector<std::string>& package_path,
                            const std::vector<std::string>& chain_joints) {
   InstallMujocoMessageHandlers();
-  struct stat info {};
-  if (stat(urdf_path.c_str(), &info) == 0 && S_ISDIR(info.st_mode)) {
-    throw std::runtime_error(urdf_path + ": is a directory, not a model file");
-  }
   char error[1024] = "";
   const bool urdf =
       urdf_path.size() >= 5 && urdf_path.compare(urdf_path.size() - 5, 5, ".urdf") == 0;
   if (!urdf) {
+    // MuJoCo opens it itself: first the same checks as for a URDF (a regular file, bounded).
+    ::close(OpenBoundedFile(urdf_path, kMaxUrdfBytes, "model file"));
     // MJCF (or anything else MuJoCo reads) as it is; problems land in the error buffer.
     MjModelPtr m(mj_loadXML(urdf_path.c_str(), nullptr, error, sizeof(error)));
     if (!m) {
@@ -116,19 +114,29 @@ MjModelPtr LoadMujocoModel(const std::string& urdf_path,
   };
   std::unique_ptr<mjVFS, VfsDeleter> vfs(new mjVFS);
   mj_defaultVFS(vfs.get());
-  auto add = [&](const std::string& name, const std::string& text) {
+  // Every file is bounded (kMaxUrdfBytes, kMaxMeshBytes) well below MuJoCo's int sizes.
+  static_assert(kMaxMeshBytes < INT_MAX && kMaxUrdfBytes < kMaxMeshBytes);
+  auto add = [&](const std::string& name, const std::string& text, const std::string& file) {
+    if (text.empty() || text.size() > kMaxMeshBytes) {
+      throw std::runtime_error(urdf_path + ": " + file + " is " + std::to_string(text.size()) +
+                               " bytes: MuJoCo's virtual file system takes 1 to " +
+                               DescribeBytes(kMaxMeshBytes) + " per file");
+    }
     if (mj_makeEmptyFileVFS(vfs.get(), name.c_str(), static_cast<int>(text.size())) != 0) {
       throw std::runtime_error(urdf_path + ": MuJoCo's virtual file system is full (" + name + ")");
     }
     const int i = mj_findFileVFS(vfs.get(), name.c_str());
     std::memcpy(vfs->filedata[i], text.data(), text.size());
   };
-  add("model.urdf", prepared.xml);
+  add("model.urdf", prepared.xml, "the prepared URDF");
   for (const auto& [name, file] : prepared.meshes) {
-    std::ifstream in(file, std::ios::binary);
-    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    if (!in && !in.eof()) throw std::runtime_error(urdf_path + ": cannot read mesh " + file);
-    add(name, bytes);
+    std::string bytes;
+    try {
+      bytes = ReadBoundedFile(file, kMaxMeshBytes, "mesh");
+    } catch (const std::runtime_error& e) {
+      throw std::runtime_error(urdf_path + ": mesh " + e.what());
+    }
+    add(name, bytes, "mesh " + file);
   }
   MjModelPtr m(mj_loadXML("model.urdf", vfs.get(), error, sizeof(error)));
   if (!m) {

@@ -11,6 +11,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/urdf_shape.h"
+
 namespace augtask {
 namespace {
 
@@ -19,10 +21,6 @@ using tinyxml2::XMLElement;
 bool IsFile(const std::string& path) {
   struct stat info {};
   return stat(path.c_str(), &info) == 0 && S_ISREG(info.st_mode);
-}
-bool IsDir(const std::string& path) {
-  struct stat info {};
-  return stat(path.c_str(), &info) == 0 && S_ISDIR(info.st_mode);
 }
 
 std::string DirName(const std::string& path) {
@@ -144,9 +142,9 @@ MujocoUrdf PrepareUrdfForMujoco(const std::string& urdf_path,
   auto fail = [&](const std::string& problem) -> void {
     throw std::runtime_error(urdf_path + ": " + problem);
   };
-  if (IsDir(urdf_path)) fail("is a directory, not a URDF file");
+  const std::string text = ReadUrdfFile(urdf_path);  // bounded, shape pre-scanned
   tinyxml2::XMLDocument doc;
-  if (doc.LoadFile(urdf_path.c_str()) != tinyxml2::XML_SUCCESS) {
+  if (doc.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS) {
     fail(std::string("cannot read it as XML: ") + doc.ErrorStr());
   }
   XMLElement* robot = doc.FirstChildElement("robot");

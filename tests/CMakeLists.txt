@@ -21,6 +21,10 @@ endfunction()
 augtask_test(kinematic_chain_test core/kinematic_chain_test.cc)
 target_link_libraries(kinematic_chain_test PRIVATE augtask_core)
 
+# The bounded loader, the URDF pre-scan and the checked output file (issue 24).
+augtask_test(bounded_file_test core/bounded_file_test.cc)
+target_link_libraries(bounded_file_test PRIVATE augtask_core)
+
 augtask_test(wdls_test core/wdls_test.cc)
 target_link_libraries(wdls_test PRIVATE augtask_core)
 
@@ -59,6 +63,9 @@ set_tests_properties(${paper_claims_mutation_test_TESTS} PROPERTIES TIMEOUT 600)
 
 augtask_test(scenario_test config/scenario_test.cc)
 target_link_libraries(scenario_test PRIVATE augtask_config)
+
+augtask_test(yaml_hygiene_test config/yaml_hygiene_test.cc)
+target_link_libraries(yaml_hygiene_test PRIVATE augtask_config)
 
 augtask_test(scenario_solver_check_test config/scenario_solver_check_test.cc)
 target_link_libraries(scenario_solver_check_test PRIVATE augtask_config)

@@ -5,11 +5,11 @@
 #include <climits>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <memory>
 #include <random>
 #include <stdexcept>
 
+#include "core/output_file.h"
 #include "transport/deadline_book.h"
 #include "transport/json_line.h"
 #include "transport/lcm_bus.h"
@@ -24,12 +24,6 @@ namespace {
 
 int32_t Ns32(int64_t ns) { return static_cast<int32_t>(std::min<int64_t>(ns, INT32_MAX)); }
 
-bool WriteText(const std::string& path, const std::string& text) {
-  if (path.empty()) return true;
-  std::ofstream out(path);
-  out << text << "\n";
-  return static_cast<bool>(out);
-}
 
 // The plant's loop without MuJoCo (plant_process.cc, plant_node.cc).
 class Ping {
@@ -85,16 +79,15 @@ class Ping {
     const int code = StopRequested() && seq_ < last_seq ? 128 + StopSignal() : 0;
     const std::string text = SummaryJson(code);
     if (!o_.quiet) std::printf("augtask-pingpong: ping: summary %s\n", text.c_str());
-    if (!WriteText(o_.summary_json, text)) {
-      std::fprintf(stderr, "augtask-pingpong: cannot write %s\n", o_.summary_json.c_str());
+    bool written = o_.summary_json.empty() ||
+                   WriteWholeFileOrSay("augtask-pingpong", o_.summary_json, text + "\n");
+    if (!o_.histograms_csv.empty()) {
+      written &= WriteWholeFileOrSay(
+          "augtask-pingpong", o_.histograms_csv,
+          HistogramsCsv({{"period", &book_.period()}, {"wakeup", &book_.wakeup()},
+                         {"rtt", &book_.rtt()}}));
     }
-    if (!o_.histograms_csv.empty() &&
-        !WriteHistogramsCsv(
-            o_.histograms_csv,
-            {{"period", &book_.period()}, {"wakeup", &book_.wakeup()}, {"rtt", &book_.rtt()}})) {
-      std::fprintf(stderr, "augtask-pingpong: cannot write %s\n", o_.histograms_csv.c_str());
-    }
-    return code;
+    return code == 0 && !written ? 1 : code;
   }
 
  private:

@@ -4,7 +4,7 @@
 add_library(augtask_transport lcm_bus.cc messages.cc message_auth.cc rt_setup.cc loop_log.cc
             timing_stats.cc deadline_book.cc event_log.cc stop_signal.cc loop_publisher.cc)
 find_package(Threads REQUIRED)
-target_link_libraries(augtask_transport PUBLIC augtask_lcmtypes lcm Threads::Threads
+target_link_libraries(augtask_transport PUBLIC augtask_core augtask_lcmtypes lcm Threads::Threads
                       PkgConfig::SODIUM)
 
 # One-line JSON for the processes' summaries (nlohmann-json; off the real-time path).

@@ -1,5 +1,9 @@
 #include "transport/event_log.h"
 
+#include "core/bounded_file.h"
+
+#include <unistd.h>
+
 #include <cerrno>
 #include <cstring>
 
@@ -21,8 +25,21 @@ std::string Hex(uint32_t v) {
 }  // namespace
 
 EventLogReader::EventLogReader(const std::string& path)
-    : path_(path), file_(std::fopen(path.c_str(), "rb"), &std::fclose) {
-  if (!file_) throw LogFormatError(path + ": cannot open the LCM log: " + std::strerror(errno));
+    : path_(path), file_(nullptr, &std::fclose) {
+  // Without blocking, regular files only, bounded (core/bounded_file.h): a FIFO or a device
+  // given as the log is an error, not a wait or an endless read.
+  int fd = -1;
+  try {
+    fd = OpenBoundedFile(path, kMaxLogBytes, "LCM log");
+  } catch (const std::runtime_error& e) {
+    throw LogFormatError(e.what());
+  }
+  file_.reset(fdopen(fd, "rb"));
+  if (!file_) {
+    const int error = errno;
+    ::close(fd);
+    throw LogFormatError(path + ": cannot open the LCM log: " + std::strerror(error));
+  }
 }
 
 void EventLogReader::FailAt(const std::string& problem) const {

@@ -52,7 +52,8 @@ constexpr int64_t kMaxLogTimestampStepBack = 1000000;
 class EventLogReader {
  public:
   /// Opens `path` for reading.
-  /// @throws LogFormatError "PATH: cannot open the LCM log: REASON".
+  /// @throws LogFormatError "PATH: cannot open the LCM log: REASON" (or "PATH: cannot open the
+  /// file: ...", "PATH: is a FIFO (named pipe), not a regular file (LCM log)": OpenBoundedFile).
   explicit EventLogReader(const std::string& path);
 
   /// Reads the next event into `event` (reusing its buffers). Returns false at the end of the

@@ -9,6 +9,8 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "core/bounded_file.h"
+
 namespace augtask {
 namespace {
 
@@ -48,19 +50,21 @@ MessageAuth MessageAuth::FromKey(const uint8_t* key) {
 }
 
 MessageAuth MessageAuth::FromKeyFile(const std::string& path) {
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) KeyError(path, std::string("cannot open: ") + std::strerror(errno));
-  struct stat st {};
-  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
-    ::close(fd);
-    KeyError(path, "not a regular file");
+  // Without blocking (a FIFO), regular files only, bounded (core/bounded_file.h).
+  int fd = -1;
+  try {
+    fd = OpenBoundedFile(path, kMaxKeyFileBytes, "key file");
+  } catch (const std::runtime_error& e) {
+    KeyError(path, std::string(e.what()).substr(path.size() + 2));
   }
-  if (st.st_mode & (S_IROTH | S_IWOTH)) {
+  struct stat st {};
+  if (::fstat(fd, &st) != 0 || (st.st_mode & (S_IRWXG | S_IRWXO)) != 0) {
     ::close(fd);
     char mode[8];
     std::snprintf(mode, sizeof mode, "%04o", static_cast<unsigned>(st.st_mode & 07777));
     KeyError(path, std::string("permissions ") + mode +
-                       " let other users read or write it (a shared secret must not)");
+                       " let the group or other users use it (a shared secret must be readable "
+                       "by its owner only)");
   }
   uint8_t key[kAuthKeyBytes + 1] = {};
   ssize_t total = 0;

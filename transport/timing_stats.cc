@@ -38,20 +38,17 @@ void LatencyHistogram::Clear() {
   max_ns_ = 0;
 }
 
-bool WriteHistogramsCsv(const std::string& path,
-                        const std::vector<std::pair<std::string, const LatencyHistogram*>>& hists) {
-  FILE* f = std::fopen(path.c_str(), "w");
-  if (!f) return false;
-  std::fprintf(f, "name,bin_us,count\n");
+std::string HistogramsCsv(
+    const std::vector<std::pair<std::string, const LatencyHistogram*>>& hists) {
+  std::string text = "name,bin_us,count\n";
   for (const auto& [name, h] : hists) {
     for (int i = 0; i < LatencyHistogram::kBins; ++i) {
       if (h->bins()[i] != 0) {
-        std::fprintf(f, "%s,%d,%lld\n", name.c_str(), i, static_cast<long long>(h->bins()[i]));
+        text += name + "," + std::to_string(i) + "," + std::to_string(h->bins()[i]) + "\n";
       }
     }
   }
-  const bool ok = std::ferror(f) == 0;
-  return std::fclose(f) == 0 && ok;
+  return text;
 }
 
 int64_t MonotonicNs() noexcept {

@@ -38,11 +38,10 @@ class LatencyHistogram {
   int64_t max_ns_ = 0;
 };
 
-/// Writes histograms as CSV, one row per non-empty bin: name,bin_us,count (bin_us = lower edge
-/// in µs; the last bin holds everything ≥ 100 ms). Not for the real-time path.
-/// @return false if the file cannot be written.
-bool WriteHistogramsCsv(const std::string& path,
-                        const std::vector<std::pair<std::string, const LatencyHistogram*>>& hists);
+/// Histograms as CSV, one row per non-empty bin: name,bin_us,count (bin_us = lower edge in µs;
+/// the last bin holds everything ≥ 100 ms). Not for the real-time path. The processes write it
+/// with WriteWholeFile (core/output_file.h: temporary name, checked, renamed).
+std::string HistogramsCsv(const std::vector<std::pair<std::string, const LatencyHistogram*>>& hists);
 
 /// CLOCK_MONOTONIC now, in ns and µs.
 int64_t MonotonicNs() noexcept;

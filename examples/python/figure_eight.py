@@ -58,10 +58,12 @@ def load_key(path):
         sys.exit(f"figure_eight.py: error: {path}: auth key: {e.strerror} {make}")
     if not stat.S_ISREG(st.st_mode):
         sys.exit(f"figure_eight.py: error: {path}: auth key: not a regular file {make}")
-    if st.st_mode & 0o066:
+    if st.st_mode & 0o077:
         sys.exit(f"figure_eight.py: error: {path}: auth key: permissions {st.st_mode & 0o777:04o} "
-                 f"let other users read or write it (a shared secret must not) {make}")
-    key = open(path, "rb").read()
+                 f"let the group or other users use it (a shared secret must be readable by its "
+                 f"owner only) {make}")
+    with open(path, "rb") as f:  # a regular file (checked above): at most 33 bytes read
+        key = f.read(TAG_BYTES + 1)
     if len(key) != 32:
         sys.exit(f"figure_eight.py: error: {path}: auth key: {len(key)} bytes, not 32 {make}")
     if not any(key):

@@ -20,6 +20,10 @@ augtask_fault_test(fault_second_controller second_controller_test.sh 7942)
 augtask_fault_test(fault_controllers_start_together controllers_start_together_test.sh 7948)
 augtask_fault_test(fault_forged_seq_jumps forged_seq_test.sh 7943)
 augtask_fault_test(fault_bad_tags_and_replays auth_test.sh 7944)
+# Issue 24, the file half: hostile files against every loader; outputs on a full disk and a
+# controller without a plant.
+augtask_fault_test(fault_hostile_files hostile_files_test.sh 8200)
+augtask_fault_test(fault_lost_outputs lost_outputs_test.sh 8201)
 # Forged log files against every reader of a log: no LCM, no timing, so not serial.
 add_test(NAME fault_forged_logs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/forged_logs_test.sh)
 set_tests_properties(fault_forged_logs PROPERTIES

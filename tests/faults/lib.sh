@@ -2,6 +2,15 @@
 # this test's own LCM port.
 source "$(dirname "${BASH_SOURCE[0]}")/../processes/lib.sh"
 INJECT=$BUILD/tools/augtask-inject
+# A small tmpfs mounted on DIR (a disk to fill); exits 77 (skip) where mounting is not allowed.
+# The caller's trap unmounts it.
+mount_small_tmpfs() {  # dir size
+  mkdir -p "$1"
+  if ! mount -t tmpfs -o "size=$2" tmpfs "$1" 2> /dev/null; then
+    echo "SKIP: cannot mount a small tmpfs here (needs root outside a restricted container)"
+    exit 77
+  fi
+}
 start_logger() {  # url
   lcm-logger -q -f --lcm-url="$1&recv_buf_size=16777216" --channel="augtask/.*" "$work/log.lcm" &
   logger=$!

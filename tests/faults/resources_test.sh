@@ -11,11 +11,7 @@ source "$(dirname "$0")/lib.sh"
 scenario=$SRC/scenarios/puma7_kinematic.yaml
 url=$(url_for "$1")
 full=$work/full
-mkdir -p "$full"
-if ! mount -t tmpfs -o size=200k tmpfs "$full" 2> /dev/null; then
-  echo "SKIP: cannot mount a small tmpfs here (needs root outside a restricted container)"
-  exit 77
-fi
+mount_small_tmpfs "$full" 200k
 trap 'kill $(jobs -p) 2>/dev/null || true; umount "$full" "$work/ro" 2>/dev/null || true; [ -n "${KEEP_WORK:-}" ] || rm -rf "$work"' EXIT
 # Disk full under the logger while the loop runs.
 lcm-logger -f --lcm-url="$url" --channel="augtask/.*" "$full/log.lcm" > "$work/logger.log" 2>&1 & logger=$!

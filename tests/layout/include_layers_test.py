@@ -61,6 +61,8 @@ CONFIG_CORE_HEADERS = {
     "core/task.h",
     "core/reference.h",
     "core/kinematic_chain.h",
+    "core/bounded_file.h",
+    "core/urdf_shape.h",
 }
 SOURCE_EXTENSIONS = (".h", ".hpp", ".cc", ".cpp", ".inc")
 SKIP_DIRS = {"models", "scenarios", "docs", "scripts", "cmake", "out"}

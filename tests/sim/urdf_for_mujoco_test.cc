@@ -179,9 +179,9 @@ TEST(UrdfForMujoco, WhatCannotBeSimulatedIsAClearLoadError) {
             kData +
                 "floating.urdf: joint 'slide' is floating: only fixed, revolute, continuous "
                 "and prismatic joints are supported (a floating base is not)");
-  EXPECT_EQ(LoadError(kData), kData + ": is a directory, not a model file");
-  EXPECT_EQ(LoadError(kData + "absent.urdf").rfind(kData + "absent.urdf: cannot read it as XML", 0),
-            0u);
+  EXPECT_EQ(LoadError(kData), kData + ": is a directory, not a regular file (model file)");
+  EXPECT_EQ(LoadError(kData + "absent.urdf"),
+            kData + "absent.urdf: cannot open the file: No such file or directory (URDF)");
 }
 
 TEST(UrdfForMujoco, ShippedModelsLoadExactlyAsBefore) {

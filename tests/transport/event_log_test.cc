@@ -124,7 +124,7 @@ TEST(EventLog, EmptyFileHasNoEvents) { EXPECT_EQ(CheckEventLog(WriteLog("empty",
 TEST(EventLog, MissingFileNamesIt) {
   const std::string path = ::testing::TempDir() + "event_log_test_none.lcm";
   std::remove(path.c_str());
-  EXPECT_EQ(ReadError(path), path + ": cannot open the LCM log: No such file or directory");
+  EXPECT_EQ(ReadError(path), path + ": cannot open the file: No such file or directory (LCM log)");
 }
 
 TEST(EventLog, GoodEventsThenOneMoreAreRead) {

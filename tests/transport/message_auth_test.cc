@@ -160,6 +160,18 @@ TEST(MessageAuth, BadKeyFilesAreClearErrors) {
   ExpectKeyError(WriteKeyFile("world_writable", std::string(32, 'k'), 0602), "permissions 0602");
   ExpectKeyError(WriteKeyFile("zero", std::string(32, '\0'), 0600), "zero");
   ExpectKeyError(::testing::TempDir(), "not a regular file");
+  // Owner only (issue 24): the group may not read or write it either.
+  ExpectKeyError(WriteKeyFile("group_readable", std::string(32, 'k'), 0640), "permissions 0640");
+  ExpectKeyError(WriteKeyFile("group_writable", std::string(32, 'k'), 0660), "permissions 0660");
+  EXPECT_TRUE(MessageAuth::FromKeyFile(WriteKeyFile("owner_read_only", std::string(32, 'k'), 0400))
+                  .enabled());
+  // A FIFO and a device are refused at once (no writer: a blocking open would wait forever).
+  const std::string fifo = ::testing::TempDir() + "message_auth_test_fifo";
+  std::remove(fifo.c_str());
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  ExpectKeyError(fifo, "is a FIFO (named pipe), not a regular file");
+  ExpectKeyError("/dev/zero", "is a character device, not a regular file");
+  std::remove(fifo.c_str());
 }
 
 // The scenario names the key file as lcm.auth_key_file, relative to the scenario's folder.
