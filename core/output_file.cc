@@ -13,7 +13,7 @@
 
 namespace augtask {
 
-OutputFile::OutputFile(const std::string& path) : path_(path) {
+OutputFile::OutputFile(const std::string& path, bool durable) : path_(path), durable_(durable) {
   // Not a regular file (/dev/null, /dev/full, /dev/stdout, a FIFO): written in place, never
   // replaced by a rename (as root that would replace the device node).
   struct stat info {};
@@ -56,7 +56,9 @@ void OutputFile::Commit() {
   if (std::fflush(file_) != 0 || std::ferror(file_)) error = errno != 0 ? errno : EIO;
   // On the disk before the rename (a crash leaves the old file or the whole new one); devices
   // and pipes cannot fsync (EINVAL, EROFS): nothing to wait for there.
-  if (error == 0 && fsync(fileno(file_)) != 0 && errno != EINVAL && errno != EROFS) error = errno;
+  if (error == 0 && durable_ && fsync(fileno(file_)) != 0 && errno != EINVAL && errno != EROFS) {
+    error = errno;
+  }
   if (std::fclose(file_) != 0 && error == 0) error = errno;
   file_ = nullptr;
   if (error == 0 && !temp_path_.empty() && std::rename(temp_path_.c_str(), path_.c_str()) != 0) {

@@ -12,7 +12,8 @@ namespace augtask {
 class OutputFile {
  public:
   /// Creates the temporary file. @throws std::runtime_error "PATH: cannot write: REASON".
-  explicit OutputFile(const std::string& path);
+  /// `durable` false: Commit() does not fsync() (the renderer's PNG frames, many a second).
+  explicit OutputFile(const std::string& path, bool durable = true);
   ~OutputFile();
   OutputFile(const OutputFile&) = delete;
   OutputFile& operator=(const OutputFile&) = delete;
@@ -31,6 +32,7 @@ class OutputFile {
   std::string path_;
   std::string temp_path_;
   FILE* file_ = nullptr;
+  bool durable_ = true;
 };
 
 /// `text` as the whole file at `path` through an OutputFile.

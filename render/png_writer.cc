@@ -69,7 +69,7 @@ void WritePng(const std::string& path, const unsigned char* rgb, int width, int 
   // Temporary name, checked, renamed (core/output_file.h): never a partial PNG.
   std::unique_ptr<OutputFile> file;
   try {
-    file = std::make_unique<OutputFile>(path);
+    file = std::make_unique<OutputFile>(path, /*durable=*/false);  // frames: checked, no fsync
   } catch (const std::runtime_error& e) {
     throw std::runtime_error(std::string(e.what()) + " (PNG)");
   }

@@ -226,10 +226,9 @@ class Pong {
     j["rt_setup"] = rt.Summary();
     const std::string text = DumpJsonLine(j);
     if (!o_.quiet) std::printf("augtask-pingpong: pong: summary %s\n", text.c_str());
-    if (!WriteText(o_.summary_json, text)) {
-      std::fprintf(stderr, "augtask-pingpong: cannot write %s\n", o_.summary_json.c_str());
-    }
-    return 0;
+    const bool written = o_.summary_json.empty() ||
+                         WriteWholeFileOrSay("augtask-pingpong", o_.summary_json, text + "\n");
+    return written ? 0 : 1;
   }
 
  private:

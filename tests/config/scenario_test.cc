@@ -87,7 +87,7 @@ TEST(ScenarioErrors, BadTaskComponent) {
 }
 
 TEST(ScenarioErrors, MissingFileAndDirectory) {
-  ExpectError("/nonexistent/s.yaml", {"/nonexistent/s.yaml", "no such"});
+  ExpectError("/nonexistent/s.yaml", {"/nonexistent/s.yaml", "No such file or directory"});
   ExpectError(::testing::TempDir(), {"directory"});
 }
 
@@ -105,7 +105,9 @@ TEST(ScenarioErrors, MissingUrdfNamesIt) {
 TEST(ScenarioErrors, BadPiExpressionNamesKeyAndValue) {
   const std::string path = Edited("pi", "initial_q: [0,", "initial_q: [\".*pi\",");
   ExpectError(path, {path, "key 'initial_q[0]': '.*pi' is not a number or a multiple of pi"});
-  const std::string long_text = "\"" + std::string(100000, '1') + "*pi\"";
+  // (4000 characters: under the 4096-byte bound on one value, yaml_hygiene_test, so that the
+  // number parser's own length guard is what answers.)
+  const std::string long_text = "\"" + std::string(4000, '1') + "*pi\"";
   for (const char* bad :
        {long_text.c_str(), "\"2*pi/0\"", "\"1x\"", "\".\"", "\"pi*2\"", ".nan", "1e999"}) {
     const std::string p =
@@ -116,14 +118,14 @@ TEST(ScenarioErrors, BadPiExpressionNamesKeyAndValue) {
 
 TEST(ScenarioErrors, HugeScalarGivesAShortMessage) {
   const std::string path =
-      Edited("huge", "initial_q: [0,", "initial_q: [\"" + std::string(100000, '1') + "*pi\",");
+      Edited("huge", "initial_q: [0,", "initial_q: [\"" + std::string(4000, '1') + "*pi\",");
   try {
     LoadScenario(path);
     FAIL() << "no error";
   } catch (const std::runtime_error& e) {
     const std::string msg = e.what();
     EXPECT_LT(msg.size(), 400u) << msg.substr(0, 400);
-    EXPECT_NE(msg.find("(100003 characters)"), std::string::npos) << msg.substr(0, 400);
+    EXPECT_NE(msg.find("(4003 characters)"), std::string::npos) << msg.substr(0, 400);
   }
 }
 

@@ -1,13 +1,11 @@
-// LatencyHistogram, WriteHistogramsCsv and MonotonicNs (transport/timing_stats.h): 1 µs bins,
+// LatencyHistogram, HistogramsCsv and MonotonicNs (transport/timing_stats.h): 1 µs bins,
 // exact percentiles to the bin, the last bin for everything beyond 100 ms, the CSV's rows.
 #include "transport/timing_stats.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
 
-#include <fstream>
 #include <memory>
-#include <sstream>
 #include <string>
 
 namespace augtask {
@@ -39,20 +37,14 @@ TEST(LatencyHistogram, NegativeCountsAsZeroHugeGoesToTheLastBinClearEmpties) {
   EXPECT_EQ(h->CountAbove(0), 0);
 }
 
-TEST(WriteHistogramsCsv, OneRowPerNonEmptyBinAndFalseWhenUnwritable) {
+TEST(HistogramsCsv, OneRowPerNonEmptyBin) {
   auto a = std::make_unique<LatencyHistogram>();
   auto b = std::make_unique<LatencyHistogram>();
   a->Add(2500);
   a->Add(2700);
   b->Add(7000);
-  const std::string path = testing::TempDir() + "/hist_" + std::to_string(getpid()) + ".csv";
-  ASSERT_TRUE(WriteHistogramsCsv(path, {{"a", a.get()}, {"b", b.get()}}));
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  EXPECT_EQ(text.str(), "name,bin_us,count\na,2,2\nb,7,1\n");
-  std::remove(path.c_str());
-  EXPECT_FALSE(WriteHistogramsCsv("/nonexistent-dir/x.csv", {{"a", a.get()}}));
+  // (Written by the processes with WriteWholeFile: tests/core/bounded_file_test.cc.)
+  EXPECT_EQ(HistogramsCsv({{"a", a.get()}, {"b", b.get()}}), "name,bin_us,count\na,2,2\nb,7,1\n");
 }
 
 TEST(MonotonicNs, NeverGoesBackAndAgreesWithMicroseconds) {
