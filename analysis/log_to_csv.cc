@@ -8,7 +8,7 @@
 #include <stdexcept>
 
 #include "analysis/log_to_csv_iiwa.h"
-#include "analysis/output_file.h"
+#include "core/output_file.h"
 #include "core/augmented_task_solver.h"
 #include "transport/event_log.h"
 #include "transport/lcm_bus.h"

@@ -23,6 +23,9 @@ augtask_fault_test(fault_bad_tags_and_replays auth_test.sh 7944)
 augtask_fault_test(fault_forged_controller_states forged_controller_states_test.sh 8225)
 augtask_fault_test(fault_replayed_dead_run replayed_dead_run_test.sh 8226)
 augtask_fault_test(fault_memory_bombs memory_bombs_test.sh 8227)
+# Hostile files against every loader; outputs on a full disk and a controller without a plant.
+augtask_fault_test(fault_hostile_files hostile_files_test.sh 8200)
+augtask_fault_test(fault_lost_outputs lost_outputs_test.sh 8201)
 # Forged log files against every reader of a log: no LCM, no timing, so not serial.
 add_test(NAME fault_forged_logs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/forged_logs_test.sh)
 set_tests_properties(fault_forged_logs PROPERTIES
