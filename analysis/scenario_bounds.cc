@@ -69,4 +69,16 @@ std::vector<ClaimResult> CheckScenarioBounds(const Scenario& s,
   return out;
 }
 
+int BoundsExitCode(const char* who, const Scenario& scenario,
+                   const std::vector<RunRecord>& records) {
+  int code = 0;
+  for (const ClaimResult& c : CheckScenarioBounds(scenario, records)) {
+    if (c.pass) continue;
+    std::fprintf(stderr, "%s: bound exceeded: %s: %s (bound %s)\n", who, c.claim.c_str(),
+                 c.measured.c_str(), c.bound.c_str());
+    code = 4;
+  }
+  return code;
+}
+
 }  // namespace augtask

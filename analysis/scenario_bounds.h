@@ -15,4 +15,10 @@ namespace augtask {
 std::vector<ClaimResult> CheckScenarioBounds(const Scenario& scenario,
                                              const std::vector<RunRecord>& records);
 
+/// The exit code of a run by its bounds, as augtask-report gives it: 4 when a bound is exceeded
+/// (each such bound printed to stderr as "WHO: bound exceeded: KEY: MEASURED (bound BOUND)"),
+/// else 0. augtask-offline and augtask-controller end with it.
+int BoundsExitCode(const char* who, const Scenario& scenario,
+                   const std::vector<RunRecord>& records);
+
 }  // namespace augtask

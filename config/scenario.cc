@@ -60,6 +60,38 @@ void ReadRobot(MapReader& top, Scenario* s) {
     s->urdf_path = DirName(top.file()) + "/" + s->urdf_path;
   s->base_link = robot.String("base_link");
   s->tip_link = robot.String("tip_link");
+  if (robot.Has("package_dirs")) {
+    // Folders for package://NAME meshes (holding NAME, or named NAME), relative to this file.
+    const YAML::Node dirs = robot.Get("package_dirs");
+    if (!dirs.IsSequence()) robot.Fail(robot.Key("package_dirs"), "must be a list of folders", dirs);
+    for (std::size_t i = 0; i < dirs.size(); ++i) {
+      const std::string key = robot.Key("package_dirs") + "[" + std::to_string(i) + "]";
+      if (!dirs[i].IsScalar()) robot.Fail(key, "must be a folder", dirs[i]);
+      std::string dir = dirs[i].as<std::string>();
+      if (!dir.empty() && dir[0] != '/') dir = DirName(top.file()) + "/" + dir;
+      struct stat info {};
+      if (stat(dir.c_str(), &info) != 0 || !S_ISDIR(info.st_mode)) {
+        robot.Fail(key, "no such folder: " + dir, dirs[i]);
+      }
+      s->package_dirs.push_back(dir);
+    }
+  }
+  if (robot.Has("tool")) {
+    // The tool frame: the end effector at xyz (m), rpy (rad, URDF's roll-pitch-yaw) in tip_link.
+    MapReader tool = robot.Map("tool");
+    const std::vector<double> xyz = tool.Has("xyz") ? tool.Numbers("xyz") : std::vector<double>(3);
+    const std::vector<double> rpy = tool.Has("rpy") ? tool.Numbers("rpy") : std::vector<double>(3);
+    if (xyz.size() != 3) tool.Fail(tool.Key("xyz"), "must be 3 numbers (m)");
+    if (rpy.size() != 3) tool.Fail(tool.Key("rpy"), "must be 3 numbers (rad)");
+    for (double v : xyz) Require(std::abs(v) <= 10.0, tool, "xyz", "each in [-10, 10] m", v);
+    tool.CheckNoUnknownKeys();
+    s->tool = Eigen::Isometry3d::Identity();
+    s->tool.translation() = Eigen::Vector3d(xyz[0], xyz[1], xyz[2]);
+    s->tool.linear() = (Eigen::AngleAxisd(rpy[2], Eigen::Vector3d::UnitZ()) *
+                        Eigen::AngleAxisd(rpy[1], Eigen::Vector3d::UnitY()) *
+                        Eigen::AngleAxisd(rpy[0], Eigen::Vector3d::UnitX()))
+                           .toRotationMatrix();
+  }
   robot.CheckNoUnknownKeys();
 }
 

@@ -58,6 +58,11 @@ struct Scenario {
   std::string urdf_path;  ///< absolute or relative to the current directory
   std::string base_link;
   std::string tip_link;
+  /// robot.tool: the end effector's pose in tip_link's frame (identity: the tip link itself).
+  Eigen::Isometry3d tool = Eigen::Isometry3d::Identity();
+  /// robot.package_dirs: folders for the URDF's package:// meshes, relative to the scenario's
+  /// folder (sim/package_path.h; besides --package-path and the URDF's own location).
+  std::vector<std::string> package_dirs;
   std::vector<double> initial_q;  ///< rad or m, size n
   std::vector<ScenarioTask> tasks;
   SolverParams solver;    ///< the solver's parameters; its δt is timing.period

@@ -36,6 +36,7 @@ std::string ScenarioToJson(const Scenario& s) {
         {{"component", t.row.name},
          {"priority", t.row.priority == TaskPriority::kConstraint ? "constraint" : "end_effector"},
          {"joint", t.row.joint},
+         {"frame", t.row.tool_frame ? "tool" : "world"},
          {"gain", t.gain},
          {"reference",
           {{"type", ToString(r.type)},
@@ -83,6 +84,10 @@ std::string ScenarioToJson(const Scenario& s) {
                                              ? finite(s.velocity_limit[i])
                                              : json(nullptr)}});
   }
+  std::vector<std::vector<double>> tool_rotation(3, std::vector<double>(3));
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) tool_rotation[r][c] = s.tool.linear()(r, c);
+  }
   // Unset bounds are null.
   auto bound = [](double v) { return v < 0 ? json(nullptr) : json(v); };
   const json bounds = {{"max_e_pos", bound(s.bounds.max_e_pos)},
@@ -99,6 +104,10 @@ std::string ScenarioToJson(const Scenario& s) {
        {{"urdf", s.urdf_path},
         {"base_link", s.base_link},
         {"tip_link", s.tip_link},
+        {"tool",
+         {{"xyz", {s.tool.translation().x(), s.tool.translation().y(), s.tool.translation().z()}},
+          {"rotation", tool_rotation}}},
+        {"package_dirs", s.package_dirs},
         {"joints", joints}}},
       {"initial_q", s.initial_q},
       {"tasks", tasks},

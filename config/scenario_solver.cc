@@ -82,6 +82,7 @@ void ReadSolver(MapReader& top, Scenario* s) {
 // Throws std::runtime_error as MakeSolver.
 KinematicChain CheckedChain(const Scenario& s) {
   KinematicChain chain = KinematicChain::FromUrdfFile(s.urdf_path, s.base_link, s.tip_link);
+  chain.SetTool(s.tool);
   try {
     AugmentedTask task(s.TaskRows(), chain.num_joints());
     task.BindLinks(chain);
@@ -113,6 +114,7 @@ SolverSetup Scenario::solver_setup() const {
   setup.urdf_path = urdf_path;
   setup.base_link = base_link;
   setup.tip_link = tip_link;
+  setup.tool = tool;
   setup.rows = TaskRows();
   setup.params = solver;
   setup.period = timing.period;

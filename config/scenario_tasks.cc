@@ -33,6 +33,17 @@ TaskRow ReadRow(MapReader& t) {
     }
     row.name = row.link + "." + component;
   }
+  const std::string frame = t.String("frame", "world");
+  if (frame != "world" && frame != "tool") {
+    t.Fail(t.Key("frame"), "must be world or tool (value '" + frame + "')");
+  }
+  const bool orientation = row.component >= TaskComponent::kOrientationX &&
+                           row.component <= TaskComponent::kOrientationZ;
+  if (frame == "tool" && !orientation) {
+    t.Fail(t.Key("frame"), "only orientation rows (rx, ry, rz) can be in the tool frame "
+                           "(component '" + component + "')");
+  }
+  row.tool_frame = frame == "tool";
   return row;
 }
 

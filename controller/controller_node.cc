@@ -1,5 +1,7 @@
 #include "controller/controller_node.h"
 
+#include "analysis/scenario_bounds.h"
+
 #include <algorithm>
 #include <cinttypes>
 #include <cmath>
@@ -51,7 +53,7 @@ ControllerNode::ControllerNode(const Scenario& s, const ControllerOptions& o, Co
   sample_.value.setZero(rows_);
   sample_.rate.setZero(rows_);
   record_.error.setZero(rows_);
-  if (!o.csv.empty() && o.duration > 0) {
+  if ((!o.csv.empty() || s.bounds.any()) && o.duration > 0) {  // the CSV, the bounds at exit
     records_.reserve(static_cast<std::size_t>(s.num_ticks()) + 1);
   }
 }
@@ -344,6 +346,10 @@ std::string ControllerNode::SummaryJson() const {
     j["reference_limited_ticks"] = stream_.limited_ticks();
   }
   return DumpJsonLine(j);
+}
+
+int ControllerNode::BoundsExitCode() const {
+  return augtask::BoundsExitCode("augtask-controller", s_, records_);
 }
 
 void ControllerNode::WriteSummary() {

@@ -129,6 +129,9 @@ class ControllerNode {
   /// Off the real-time path, at exit: the run CSV and histograms (if asked), the summary
   /// printed (unless quiet) and written to options.summary_json.
   void WriteSummary();
+  /// At exit of a finished run: 4 if it exceeded a bound of the scenario's `bounds` (each
+  /// printed, BoundsExitCode in analysis/scenario_bounds.h, as augtask-report judges), else 0.
+  int BoundsExitCode() const;
   /// The summary JSON of the run so far, one line (every key the summaries have had).
   std::string SummaryJson() const;
   /// Prints what the loop log holds (off the real-time path).

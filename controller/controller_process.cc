@@ -85,7 +85,9 @@ class ControllerProcess {
     if (node_.other_controller_id() != 0) return 3;
     // Interrupted before the end of a finite run: 130 (SIGINT) or 143 (SIGTERM), as a shell;
     // with --forever a signal is the normal end.
-    return StopRequested() && !node_.finished() && o_.duration > 0 ? 128 + StopSignal() : 0;
+    if (StopRequested() && !node_.finished() && o_.duration > 0) return 128 + StopSignal();
+    // A finished run's exit follows the scenario's bounds (4: one exceeded), as augtask-report.
+    return node_.finished() ? node_.BoundsExitCode() : 0;
   }
 
  private:

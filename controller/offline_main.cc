@@ -6,12 +6,14 @@
 
 #include <CLI/CLI.hpp>
 
+#include "analysis/scenario_bounds.h"
 #include "controller/ideal_run.h"
 
 int main(int argc, char** argv) {
   CLI::App app{
       "augtask-offline: run a scenario's ideal kinematic simulation in-process "
-      "(q += dq at the scenario's period, no plant, no LCM) and write the run CSV."};
+      "(q += dq at the scenario's period, no plant, no LCM) and write the run CSV. Exit: 0 done, "
+      "1 an error, 4 a bound of the scenario's `bounds` exceeded (as augtask-report)."};
   std::string scenario_path;
   std::string csv_path;
   std::string variant, sigma_of;
@@ -40,6 +42,7 @@ int main(int argc, char** argv) {
     augtask::WriteRunCsv(scenario, records, csv_path);
     std::printf("augtask-offline: %s: %zu ticks -> %s\n", scenario.name.c_str(), records.size(),
                 csv_path.c_str());
+    return augtask::BoundsExitCode("augtask-offline", scenario, records);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "augtask-offline: error: %s\n", e.what());
     return 1;

@@ -154,6 +154,7 @@ void AugmentedTaskSolver::CalcTaskJacobian(const Eigen::Ref<const VectorQ>& q, M
 AugmentedTaskSolver MakeSolver(const SolverSetup& setup) {
   KinematicChain chain =
       KinematicChain::FromUrdfFile(setup.urdf_path, setup.base_link, setup.tip_link);
+  chain.SetTool(setup.tool);
   const int n = chain.num_joints();
   try {
     AugmentedTask task(setup.rows, n);

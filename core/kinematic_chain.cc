@@ -120,6 +120,7 @@ KinematicChain KinematicChain::FromUrdfString(const std::string& urdf_xml,
   if (chain.n_ == 0)
     Fail(source_name,
          "the chain from '" + base_link + "' to '" + tip_link + "' has no movable joint");
+  chain.X_LT_ = X_pending;
   chain.X_LE_ = X_pending;
   return chain;
 }
@@ -195,6 +196,7 @@ void KinematicChain::CalcPoseAndJacobian(const Eigen::Ref<const VectorQ>& q,
     frames->X_WL[i] = X_WL;
   }
   *X_WE = X_WL * X_LE_;
+  frames->X_WE = *X_WE;
 
   // Columns: revolute [z × (p_WE − p_WJ); z], prismatic [z; 0].
   const Eigen::Vector3d p_WE = X_WE->translation();

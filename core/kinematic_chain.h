@@ -32,6 +32,7 @@ struct ChainFrames {
   std::array<Eigen::Vector3d, kMaxJoints> z_W;
   std::array<Eigen::Vector3d, kMaxJoints> p_WJ;
   std::array<Eigen::Isometry3d, kMaxJoints> X_WL;
+  Eigen::Isometry3d X_WE = Eigen::Isometry3d::Identity();  ///< the end effector (tool) pose
 };
 
 /// The serial chain between a base link and a tip link of a URDF, with forward kinematics and
@@ -62,6 +63,11 @@ class KinematicChain {
   const JointLimits& limits(int i) const { return limits_[i]; }
   /// Type of movable joint i.
   JointType joint_type(int i) const { return segments_[i].type; }
+
+  /// The tool frame: the end effector E sits at the fixed pose X_TE in the tip link's frame T
+  /// (a tool centre point on a flange). Every later pose and Jacobian is E's. Identity (the
+  /// default) makes E the tip link itself. Call at set-up (it replaces an earlier tool).
+  void SetTool(const Eigen::Isometry3d& X_TE) { X_LE_ = X_LT_ * X_TE; }
 
   /// The link `name` on the base-to-tip path (the base itself and links before the first movable
   /// joint have joint = -1). @throws std::invalid_argument if the link is not on the path.
@@ -104,7 +110,8 @@ class KinematicChain {
   int n_ = 0;
   std::array<Segment, kMaxJoints> segments_{};
   std::array<JointLimits, kMaxJoints> limits_{};
-  Eigen::Isometry3d X_LE_ = Eigen::Isometry3d::Identity();  // last joint's child → tip
+  Eigen::Isometry3d X_LT_ = Eigen::Isometry3d::Identity();  // last joint's child → tip link
+  Eigen::Isometry3d X_LE_ = Eigen::Isometry3d::Identity();  // last joint's child → tool (E)
   std::vector<std::string> joint_names_;
   std::vector<std::pair<std::string, ChainLink>> links_;  // every link on the path, base first
 };

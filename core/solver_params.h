@@ -64,6 +64,8 @@ struct SolverSetup {
   std::string urdf_path;
   std::string base_link;
   std::string tip_link;
+  /// The tool frame: the end effector's pose in the tip link's frame (KinematicChain::SetTool).
+  Eigen::Isometry3d tool = Eigen::Isometry3d::Identity();
   std::vector<TaskRow> rows;
   SolverParams params;
   double period = 0.0;  ///< δt (s): the loop's period (Scenario::timing.period)

@@ -82,9 +82,12 @@ AugmentedTask::AugmentedTask(std::vector<TaskRow> rows, int num_joints)
     AUGTASK_DEMAND(r.component != TaskComponent::kJoint || joint_on_chain,
                    "task row '" + r.name + "' names joint " + std::to_string(r.joint + 1) +
                        " but the chain has " + std::to_string(num_joints) + " joints");
-    if (r.component >= TaskComponent::kOrientationX &&
-        r.component <= TaskComponent::kOrientationZ) {
+    if (IsOrientation(r.component)) {
+      AUGTASK_DEMAND(!has_orientation_ || r.tool_frame == orientation_in_tool_,
+                     "task row '" + r.name + "': the orientation rows must all be in the tool "
+                     "frame or all in the world frame");
       has_orientation_ = true;
+      orientation_in_tool_ = r.tool_frame;
     }
     constraint_mask_[i] = r.priority == TaskPriority::kConstraint ? 1.0 : 0.0;
   }
@@ -110,6 +113,19 @@ void AugmentedTask::BindLinks(const KinematicChain& chain) {
 
 void AugmentedTask::CalcLinkRows(const KinematicChain& chain, const ChainFrames& frames, MatrixJ* J,
                                  VectorX* x) const noexcept {
+  if (orientation_in_tool_) {
+    // The tool's angular velocity in E: R_WEᵀ z_Wi per revolute joint, 0 per prismatic one.
+    const Eigen::Matrix3d R_EW = frames.X_WE.linear().transpose();
+    for (int i = 0; i < num_rows(); ++i) {
+      if (!IsOrientation(rows_[i].component)) continue;
+      const int axis = static_cast<int>(rows_[i].component) - 3;
+      for (int j = 0; j < num_joints_; ++j) {
+        (*J)(i, j) = chain.joint_type(j) == JointType::kRevolute
+                         ? R_EW.row(axis).dot(frames.z_W[j])
+                         : 0.0;
+      }
+    }
+  }
   if (!has_link_rows_) return;
   for (int i = 0; i < num_rows(); ++i) {
     const TaskRow& r = rows_[i];
@@ -137,7 +153,10 @@ void AugmentedTask::CalcValues(const Eigen::Isometry3d& X_WE, const Eigen::Quate
                                const Eigen::Quaterniond& q_W0, const Eigen::Ref<const VectorQ>& q,
                                VectorX* x) const noexcept {
   Eigen::Vector3d r_W0E = Eigen::Vector3d::Zero();
-  if (has_orientation_) r_W0E = LogRotation(q_WE * q_W0.conjugate());
+  if (has_orientation_) {
+    r_W0E = orientation_in_tool_ ? LogRotation(q_W0.conjugate() * q_WE)
+                                 : LogRotation(q_WE * q_W0.conjugate());
+  }
   CalcValues(X_WE, r_W0E, q, x);
 }
 
@@ -166,7 +185,9 @@ void AugmentedTask::CalcErrors(const Eigen::Quaterniond& q_WE, const Eigen::Quat
     if (IsOrientation(rows_[i].component))
       r_d[static_cast<int>(rows_[i].component) - 3] = x_desired[i];
   }
-  const Eigen::Vector3d e_R = LogRotation(ExpRotation(r_d) * q_W0 * q_WE.conjugate());
+  const Eigen::Vector3d e_R =
+      orientation_in_tool_ ? LogRotation(q_WE.conjugate() * q_W0 * ExpRotation(r_d))
+                           : LogRotation(ExpRotation(r_d) * q_W0 * q_WE.conjugate());
   for (int i = 0; i < num_rows(); ++i) {
     if (IsOrientation(rows_[i].component)) (*e)[i] = e_R[static_cast<int>(rows_[i].component) - 3];
   }

@@ -35,6 +35,9 @@ struct TaskRow {
   /// by AugmentedTask::BindLinks.
   std::string link;
   ChainLink link_frame;  ///< where `link` sits on the chain (set by BindLinks)
+  /// Orientation rows only: expressed in the tool frame E instead of the world frame W (see
+  /// AugmentedTask); all orientation rows of a task agree.
+  bool tool_frame = false;
 };
 
 /// Parses a component name: x y z rx ry rz, or q1..q16 (1-based joint, as in the paper).
@@ -49,10 +52,16 @@ TaskRow ParseTaskRow(const std::string& component, TaskPriority priority);
 /// orientation R_W0 (the end-effector orientation at start) to the current one, and the
 /// orientation error is e_R = log(R_WD R_WEᵀ) with R_WD = exp(r_d) R_W0, whose rate is the
 /// angular velocity: hence its Jacobian rows are the angular rows of J_WE.
+///
+/// Orientation rows in the tool frame (TaskRow::tool_frame): r = log(R_W0ᵀ R_WE), the rotation
+/// from the start orientation expressed in the start tool frame, R_WD = R_W0 exp(r_d) (a
+/// `rotation` reference turns about an axis fixed in the tool), e_R = log(R_WEᵀ R_WD) in E, and
+/// the Jacobian rows are R_WEᵀ times the angular rows of J_WE (the tool's angular velocity in E;
+/// filled by CalcLinkRows, from the forward pass's frames).
 class AugmentedTask {
  public:
-  /// @throws std::invalid_argument if rows is empty or longer than kMaxTaskRows, or a joint row
-  ///   names a joint ≥ num_joints.
+  /// @throws std::invalid_argument if rows is empty or longer than kMaxTaskRows, a joint row
+  ///   names a joint ≥ num_joints, or orientation rows disagree on tool_frame.
   AugmentedTask(std::vector<TaskRow> rows, int num_joints);
 
   int num_rows() const { return static_cast<int>(rows_.size()); }
@@ -68,14 +77,17 @@ class AugmentedTask {
   ///   with any of its joints, or the row is not a position row (x, y, z).
   void BindLinks(const KinematicChain& chain);
   bool has_link_rows() const { return has_link_rows_; }
+  /// Whether the orientation rows are in the tool frame (TaskRow::tool_frame).
+  bool orientation_in_tool_frame() const { return orientation_in_tool_; }
 
   /// Augmented Jacobian rows×n from the geometric Jacobian J_WE (6×n). Rows on other links
   /// are left for CalcLinkRows. Allocates nothing.
   void CalcJacobian(const Jacobian6& J_WE, MatrixJ* J) const noexcept;
 
   /// The rows on other links (after BindLinks): their Jacobian rows into J and their values
-  /// (the link point's position component) into x, from the forward pass's frames. Allocates
-  /// nothing; does nothing without such rows.
+  /// (the link point's position component) into x, from the forward pass's frames; and the
+  /// Jacobian rows of tool-frame orientation rows. Allocates nothing; does nothing without such
+  /// rows.
   void CalcLinkRows(const KinematicChain& chain, const ChainFrames& frames, MatrixJ* J,
                     VectorX* x) const noexcept;
 
@@ -103,6 +115,7 @@ class AugmentedTask {
   VectorX constraint_mask_;
   bool has_orientation_ = false;
   bool has_link_rows_ = false;
+  bool orientation_in_tool_ = false;
 };
 
 }  // namespace augtask

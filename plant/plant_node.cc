@@ -43,7 +43,8 @@ PlantNode::PlantNode(const Scenario& s, const PlantOptions& o, PlantIo* io)
       auth_(o.auth_key_file.empty() ? MessageAuth() : MessageAuth::FromKeyFile(o.auth_key_file)),
       last_late_arrival_seq_(std::numeric_limits<int64_t>::min() / 2),
       book_(period_ns_, &c_) {
-  model_ = LoadMujocoModel(s.urdf_path, {}, chain_.joint_names());  // other branches fixed
+  // Other branches held fixed; meshes also from the scenario's package_dirs.
+  model_ = LoadMujocoModel(s.urdf_path, s.package_dirs, chain_.joint_names());
   data_ = MakeMujocoData(model_.get());
   const std::vector<int> qpos = JointQposAddresses(model_.get(), chain_.joint_names(), s.urdf_path);
   std::vector<int> dof;

@@ -78,10 +78,11 @@ SceneRenderer::SceneRenderer(const Scenario& scenario, int width, int height, in
   // Joints off the chain are held fixed, as in the plant.
   const KinematicChain chain =
       KinematicChain::FromUrdfFile(urdf_path_, scenario.base_link, scenario.tip_link);
-  model_ = LoadMujocoModel(urdf_path_, {}, chain.joint_names());
+  model_ = LoadMujocoModel(urdf_path_, scenario.package_dirs, chain.joint_names());
   data_ = MakeMujocoData(model_.get());
   qpos_address_ = JointQposAddresses(model_.get(), chain.joint_names(), urdf_path_);
   ee_body_ = BodyId(model_.get(), scenario.tip_link, urdf_path_);
+  for (int k = 0; k < 3; ++k) tool_xyz_[k] = scenario.tool.translation()[k];
   for (size_t i = 0; i < scenario.tasks.size(); ++i) {
     const TaskComponent c = scenario.tasks[i].row.component;
     if (c == TaskComponent::kPositionX) position_row_[0] = static_cast<int>(i);
@@ -158,7 +159,8 @@ SceneRenderer::SceneRenderer(const Scenario& scenario, int width, int height, in
 void SceneRenderer::CheckModel(const Scenario& scenario) {
   const KinematicChain chain =
       KinematicChain::FromUrdfFile(scenario.urdf_path, scenario.base_link, scenario.tip_link);
-  const MjModelPtr model = LoadMujocoModel(scenario.urdf_path, {}, chain.joint_names());
+  const MjModelPtr model =
+      LoadMujocoModel(scenario.urdf_path, scenario.package_dirs, chain.joint_names());
   JointQposAddresses(model.get(), chain.joint_names(), scenario.urdf_path);
   BodyId(model.get(), scenario.tip_link, scenario.urdf_path);
 }
@@ -178,8 +180,14 @@ void SceneRenderer::SetJointPositions(const std::vector<double>& q) {
 
 std::array<double, 3> SceneRenderer::CalcEndEffectorPosition(const std::vector<double>& q) {
   SetJointPositions(q);
+  // The tool point: the tip body's frame moved by the scenario's tool offset.
   const mjtNum* p = data_->xpos + 3 * ee_body_;
-  return {p[0], p[1], p[2]};
+  const mjtNum* R = data_->xmat + 9 * ee_body_;
+  std::array<double, 3> out{};
+  for (int k = 0; k < 3; ++k) {
+    out[k] = p[k] + R[3 * k] * tool_xyz_[0] + R[3 * k + 1] * tool_xyz_[1] + R[3 * k + 2] * tool_xyz_[2];
+  }
+  return out;
 }
 
 void SceneRenderer::ObserveState(double t, const std::vector<double>& q) {

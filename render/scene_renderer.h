@@ -125,6 +125,7 @@ class SceneRenderer {
   MjDataPtr data_;
   std::vector<int> qpos_address_;
   int ee_body_ = -1;
+  double tool_xyz_[3] = {0.0, 0.0, 0.0};  // the tool point in the tip body's frame
   std::array<int, 3> position_row_{{-1, -1, -1}};  // task row of x, y, z, or -1
   double floor_z_ = 0.0;
   double floor_half_size_ = 2.0;

@@ -11,8 +11,10 @@
 #include <fstream>
 #include <iterator>
 #include <mutex>
+#include <set>
 #include <stdexcept>
 
+#include "sim/mesh_convert.h"
 #include "sim/urdf_for_mujoco.h"
 
 namespace augtask {
@@ -51,6 +53,38 @@ void MujocoWarning(const char* msg) {
   }
 }
 
+// The notes on a URDF (joints held fixed, meshes missing), each printed once per process: the
+// renderer's workers and its model check load the same model.
+void NoteOnce(const std::string& urdf_path, const MujocoUrdf& prepared) {
+  static std::mutex mutex;
+  static std::set<std::string> printed;
+  std::string text;
+  if (!prepared.frozen_joints.empty()) {
+    std::string names;
+    for (const std::string& j : prepared.frozen_joints) names += (names.empty() ? "" : ", ") + j;
+    text += "augtask: note: " + urdf_path + ": " + std::to_string(prepared.frozen_joints.size()) +
+            " joint(s) off the base-to-tip chain held fixed: " + names + "\n";
+  }
+  if (!prepared.missing_meshes.empty()) {
+    // One warning naming the first few, each with why (a published arm has two meshes per link).
+    std::string names;
+    const std::size_t shown = std::min<std::size_t>(prepared.missing_meshes.size(), 4);
+    for (std::size_t i = 0; i < shown; ++i) {
+      names += (i ? "; " : "") + prepared.missing_meshes[i] + " (" + prepared.missing_why[i] + ")";
+    }
+    if (shown < prepared.missing_meshes.size()) {
+      names += " and " + std::to_string(prepared.missing_meshes.size() - shown) + " more";
+    }
+    text += "augtask: warning: " + urdf_path + ": " +
+            std::to_string(prepared.missing_meshes.size()) +
+            " mesh(es) missing or unreadable, drawn as capsules between the joint frames: " +
+            names + "\n";
+  }
+  std::lock_guard<std::mutex> lock(mutex);
+  if (text.empty() || !printed.insert(text).second) return;
+  std::fputs(text.c_str(), stderr);
+}
+
 }  // namespace
 
 void InstallMujocoMessageHandlers() {
@@ -86,28 +120,7 @@ MjModelPtr LoadMujocoModel(const std::string& urdf_path,
   // virtual file system holding it and its meshes.
   const MujocoUrdf prepared =
       PrepareUrdfForMujoco(urdf_path, PackageSearchPath(package_path), chain_joints);
-  if (!prepared.frozen_joints.empty()) {
-    std::string names;
-    for (const std::string& j : prepared.frozen_joints) names += (names.empty() ? "" : ", ") + j;
-    std::fprintf(stderr,
-                 "augtask: note: %s: %zu joint(s) off the base-to-tip chain held fixed: %s\n",
-                 urdf_path.c_str(), prepared.frozen_joints.size(), names.c_str());
-  }
-  if (!prepared.missing_meshes.empty()) {
-    // One warning, naming the first few (a published arm has two meshes per link).
-    std::string names;
-    const std::size_t shown = std::min<std::size_t>(prepared.missing_meshes.size(), 4);
-    for (std::size_t i = 0; i < shown; ++i) names += (i ? ", " : "") + prepared.missing_meshes[i];
-    if (shown < prepared.missing_meshes.size()) {
-      names += " and " + std::to_string(prepared.missing_meshes.size() - shown) + " more";
-    }
-    std::fprintf(
-        stderr,
-        "augtask: warning: %s: %zu mesh(es) not found or not readable by MuJoCo 2.2, drawn "
-        "as capsules between the joint frames: %s (set --package-path or "
-        "AUGTASK_PACKAGE_PATH for package:// meshes)\n",
-        urdf_path.c_str(), prepared.missing_meshes.size(), names.c_str());
-  }
+  NoteOnce(urdf_path, prepared);
   struct VfsDeleter {
     void operator()(mjVFS* v) const noexcept {
       mj_deleteVFS(v);
@@ -125,6 +138,10 @@ MjModelPtr LoadMujocoModel(const std::string& urdf_path,
   };
   add("model.urdf", prepared.xml);
   for (const auto& [name, file] : prepared.meshes) {
+    if (!MujocoReadsMesh(file)) {  // converted by PrepareUrdfForMujoco, cached
+      add(name, ConvertMeshToStl(file));
+      continue;
+    }
     std::ifstream in(file, std::ios::binary);
     std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     if (!in && !in.eof()) throw std::runtime_error(urdf_path + ": cannot read mesh " + file);

@@ -1,6 +1,5 @@
 #include "sim/urdf_for_mujoco.h"
 
-#include <sys/stat.h>
 #include <tinyxml2.h>
 
 #include <algorithm>
@@ -11,65 +10,16 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "sim/mesh_convert.h"
+
 namespace augtask {
 namespace {
 
+using sim_files::BaseName;
+using sim_files::DirName;
+using sim_files::IsDir;
+using sim_files::IsFile;
 using tinyxml2::XMLElement;
-
-bool IsFile(const std::string& path) {
-  struct stat info {};
-  return stat(path.c_str(), &info) == 0 && S_ISREG(info.st_mode);
-}
-bool IsDir(const std::string& path) {
-  struct stat info {};
-  return stat(path.c_str(), &info) == 0 && S_ISDIR(info.st_mode);
-}
-
-std::string DirName(const std::string& path) {
-  const std::size_t slash = path.find_last_of('/');
-  return slash == std::string::npos ? std::string(".") : path.substr(0, slash);
-}
-std::string BaseName(const std::string& path) {
-  const std::size_t slash = path.find_last_of('/');
-  return slash == std::string::npos ? path : path.substr(slash + 1);
-}
-
-void SplitInto(const char* list, std::vector<std::string>* out) {
-  if (list == nullptr) return;
-  std::stringstream in(list);
-  std::string dir;
-  while (std::getline(in, dir, ':')) {
-    if (!dir.empty()) out->push_back(dir);
-  }
-}
-
-// The file a mesh reference names, or "" if it is not there.
-std::string ResolveMesh(const std::string& ref, const std::string& urdf_dir,
-                        const std::vector<std::string>& package_path) {
-  const std::string kPackage = "package://", kFile = "file://";
-  if (ref.compare(0, kPackage.size(), kPackage) == 0) {
-    const std::string rest = ref.substr(kPackage.size());
-    const std::size_t slash = rest.find('/');
-    if (slash == std::string::npos) return "";
-    const std::string name = rest.substr(0, slash), inside = rest.substr(slash + 1);
-    for (const std::string& dir : package_path) {
-      for (const std::string& root : {dir + "/" + name, BaseName(dir) == name ? dir : ""}) {
-        if (!root.empty() && IsFile(root + "/" + inside)) return root + "/" + inside;
-      }
-    }
-    return "";
-  }
-  std::string path = ref.compare(0, kFile.size(), kFile) == 0 ? ref.substr(kFile.size()) : ref;
-  if (!path.empty() && path[0] != '/') path = urdf_dir + "/" + path;
-  return IsFile(path) ? path : "";
-}
-
-bool MujocoReadsMesh(const std::string& path) {
-  std::string ext = path.substr(
-      path.find_last_of('.') == std::string::npos ? path.size() : path.find_last_of('.') + 1);
-  std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
-  return ext == "stl" || ext == "obj" || ext == "msh";
-}
 
 std::vector<double> ParseXyz(const XMLElement* origin) {
   std::vector<double> xyz = {0.0, 0.0, 0.0};
@@ -120,23 +70,6 @@ void AddCapsule(tinyxml2::XMLDocument* doc, XMLElement* link, const std::vector<
 }
 
 }  // namespace
-
-std::vector<std::string> PackageSearchPath(const std::vector<std::string>& extra) {
-  std::vector<std::string> dirs = extra;
-  SplitInto(std::getenv("AUGTASK_PACKAGE_PATH"), &dirs);
-  SplitInto(std::getenv("ROS_PACKAGE_PATH"), &dirs);
-  return dirs;
-}
-
-void PrependPackagePath(const std::vector<std::string>& dirs) {
-  if (dirs.empty()) return;
-  std::string path;
-  for (const std::string& d : dirs) path += (path.empty() ? "" : ":") + d;
-  if (const char* old = std::getenv("AUGTASK_PACKAGE_PATH"); old != nullptr && old[0] != '\0') {
-    path += std::string(":") + old;
-  }
-  setenv("AUGTASK_PACKAGE_PATH", path.c_str(), 1);
-}
 
 MujocoUrdf PrepareUrdfForMujoco(const std::string& urdf_path,
                                 const std::vector<std::string>& package_path,
@@ -225,7 +158,6 @@ MujocoUrdf PrepareUrdfForMujoco(const std::string& urdf_path,
   compiler->DeleteAttribute("meshdir");
 
   // Meshes: resolve each; a missing one goes, and its link is drawn as capsules.
-  const std::string urdf_dir = DirName(urdf_path);
   std::map<std::string, std::string> vfs_name_of;  // file on disk -> its name in the VFS
   std::set<std::string> links_to_draw;
   for (XMLElement* link = robot->FirstChildElement("link"); link;
@@ -237,27 +169,38 @@ MujocoUrdf PrepareUrdfForMujoco(const std::string& urdf_path,
         XMLElement* mesh = geometry ? geometry->FirstChildElement("mesh") : nullptr;
         if (mesh != nullptr) {
           const std::string ref = mesh->Attribute("filename") ? mesh->Attribute("filename") : "";
-          std::string file = ResolveMesh(ref, urdf_dir, package_path);
-          if (file.empty() && !meshdir.empty() && IsFile(meshdir + "/" + BaseName(ref))) {
-            file = meshdir + "/" + BaseName(ref);
+          ResolvedMesh found = ResolveMesh(ref, urdf_path, package_path);
+          if (found.file.empty() && !meshdir.empty() && IsFile(meshdir + "/" + BaseName(ref))) {
+            found = {meshdir + "/" + BaseName(ref), ""};
           }
-          if (!file.empty() && !MujocoReadsMesh(file)) file.clear();
+          bool convert = false;
+          if (!found.file.empty() && !MujocoReadsMesh(found.file)) {
+            convert = true;
+            try {
+              ConvertMeshToStl(found.file);  // cached: LoadMujocoModel takes it from there
+            } catch (const std::runtime_error& e) {
+              found = {"", CanConvertMesh(found.file) ? e.what() : "a format neither MuJoCo 2.2 "
+                                                                   "nor assimp reads"};
+            }
+          }
+          const std::string file = found.file;
           if (file.empty()) {
             if (std::find(out.missing_meshes.begin(), out.missing_meshes.end(), ref) ==
                 out.missing_meshes.end()) {
               out.missing_meshes.push_back(ref);
+              out.missing_why.push_back(found.problem);
             }
             if (std::string(kind) == "visual") links_to_draw.insert(link->Attribute("name"));
             link->DeleteChild(v);
           } else {
-            auto found = vfs_name_of.find(file);
-            if (found == vfs_name_of.end()) {
-              const std::string name =
-                  "mesh" + std::to_string(vfs_name_of.size()) + "_" + BaseName(file);
-              found = vfs_name_of.emplace(file, name).first;
+            auto named = vfs_name_of.find(file);
+            if (named == vfs_name_of.end()) {
+              const std::string name = "mesh" + std::to_string(vfs_name_of.size()) + "_" +
+                                       BaseName(file) + (convert ? ".stl" : "");
+              named = vfs_name_of.emplace(file, name).first;
               out.meshes.emplace_back(name, file);
             }
-            mesh->SetAttribute("filename", found->second.c_str());
+            mesh->SetAttribute("filename", named->second.c_str());
           }
         }
         v = next;

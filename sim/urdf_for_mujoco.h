@@ -3,38 +3,35 @@
 #include <string>
 #include <vector>
 
+#include "sim/package_path.h"
+
 namespace augtask {
 
 /// A URDF made ready for MuJoCo 2.2's importer, in memory (see PrepareUrdfForMujoco).
 struct MujocoUrdf {
   std::string xml;  ///< the URDF text to load
   /// Mesh files to put into MuJoCo's virtual file system: the name the XML uses (unique, no
-  /// directory: MuJoCo's URDF importer keeps only a mesh's file name) and the file on disk.
+  /// directory: MuJoCo's URDF importer keeps only a mesh's file name) and the file on disk. A
+  /// file MuJoCo 2.2 cannot read (COLLADA .dae, ...) has a name ending in ".stl": its content
+  /// is ConvertMeshToStl(file) (sim/mesh_convert.h).
   std::vector<std::pair<std::string, std::string>> meshes;
-  std::vector<std::string> missing_meshes;  ///< mesh references that were not found or cannot
-                                            ///< be read by MuJoCo 2.2 (drawn as capsules)
+  std::vector<std::string> missing_meshes;  ///< mesh references not found or not readable
+                                            ///< (drawn as capsules), each once
+  std::vector<std::string> missing_why;     ///< for each missing mesh: why (the package, ...)
   std::vector<std::string> frozen_joints;   ///< movable joints off the chain, made fixed
 };
-
-/// Where `package://NAME/...` mesh references are looked for: the directories of `extra` (e.g.
-/// the --package-path flag), then $AUGTASK_PACKAGE_PATH, then $ROS_PACKAGE_PATH (each a
-/// ':'-separated list). A directory D serves package NAME if D/NAME exists, or if D itself is
-/// named NAME.
-std::vector<std::string> PackageSearchPath(const std::vector<std::string>& extra);
-
-/// The processes' --package-path flag: puts `dirs` in front of $AUGTASK_PACKAGE_PATH for this
-/// process, so that every later LoadMujocoModel looks there first. Call at set-up only.
-void PrependPackagePath(const std::vector<std::string>& dirs);
 
 /// Takes a URDF as published (no `<mujoco>` block, `package://` meshes, Gazebo and transmission
 /// tags) and returns what MuJoCo needs to load it with the chain's frames intact:
 ///   - `<mujoco><compiler fusestatic="false" discardvisual="false" .../>`: fixed-joint links
 ///     (the tip frame) are kept and visuals are drawn; the URDF's own compiler attributes stay,
 ///     and massless links get MuJoCo's mass/inertia bounds (boundmass, boundinertia) unless set;
-///   - every mesh resolved (package:// through `package_path`, file://, relative to the URDF);
-///     a mesh that is missing, or in a format MuJoCo 2.2 does not read (it reads STL, OBJ, MSH),
-///     is removed and its link drawn as capsules (a cylinder with a sphere at each end) from the
-///     link's origin to each child joint's origin;
+///   - every mesh resolved (ResolveMesh, sim/package_path.h: package:// through `package_path`
+///     and from where the URDF lies, file://, relative to the URDF); one MuJoCo 2.2 does not read
+///     (it reads STL, OBJ, MSH) is converted by assimp (COLLADA .dae and the other formats it
+///     reads); a mesh that is missing or cannot be converted is removed and its link drawn as
+///     capsules (a cylinder with a sphere at each end) from the link's origin to each child
+///     joint's origin;
 ///   - with `chain_joints` non-empty, every revolute, continuous or prismatic joint not named
 ///     there (a branch off the base-to-tip chain) is made fixed: held at its zero position;
 ///   - what cannot be simulated is an error: a floating or planar joint, a mimic joint.

@@ -20,6 +20,8 @@ endfunction()
 # case_studies_test take the whole tick and the paper's runs).
 augtask_test(kinematic_chain_test core/kinematic_chain_test.cc)
 target_link_libraries(kinematic_chain_test PRIVATE augtask_core)
+augtask_test(tool_frame_test core/tool_frame_test.cc)
+target_link_libraries(tool_frame_test PRIVATE augtask_core)
 
 augtask_test(wdls_test core/wdls_test.cc)
 target_link_libraries(wdls_test PRIVATE augtask_core)
@@ -59,6 +61,8 @@ set_tests_properties(${paper_claims_mutation_test_TESTS} PROPERTIES TIMEOUT 600)
 
 augtask_test(scenario_test config/scenario_test.cc)
 target_link_libraries(scenario_test PRIVATE augtask_config)
+augtask_test(scenario_robot_keys_test config/scenario_robot_keys_test.cc)
+target_link_libraries(scenario_robot_keys_test PRIVATE augtask_config)
 
 augtask_test(scenario_solver_check_test config/scenario_solver_check_test.cc)
 target_link_libraries(scenario_solver_check_test PRIVATE augtask_config)
@@ -78,6 +82,8 @@ target_link_libraries(scenario_reference_test PRIVATE augtask_config)
 
 augtask_test(urdf_for_mujoco_test sim/urdf_for_mujoco_test.cc)
 target_link_libraries(urdf_for_mujoco_test PRIVATE augtask_sim augtask_core)
+augtask_test(mesh_and_package_test sim/mesh_and_package_test.cc)
+target_link_libraries(mesh_and_package_test PRIVATE augtask_sim augtask_core)
 
 augtask_test(event_log_test transport/event_log_test.cc)
 target_link_libraries(event_log_test PRIVATE augtask_transport)

@@ -1,0 +1,92 @@
+#include "sim/mesh_convert.h"
+
+#include <assimp/Importer.hpp>
+#include <assimp/config.h>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <cstring>
+#include <map>
+#include <mutex>
+#include <stdexcept>
+
+namespace augtask {
+namespace {
+
+std::string Extension(const std::string& path) {
+  const std::size_t dot = path.find_last_of('.');
+  const std::size_t slash = path.find_last_of('/');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
+  std::string ext = path.substr(dot + 1);
+  std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
+  return ext;
+}
+
+void Append(std::string* out, const void* data, std::size_t size) {
+  out->append(static_cast<const char*>(data), size);
+}
+
+std::string ToBinaryStl(const aiScene& scene) {
+  std::uint32_t triangles = 0;
+  for (unsigned m = 0; m < scene.mNumMeshes; ++m) {
+    for (unsigned f = 0; f < scene.mMeshes[m]->mNumFaces; ++f) {
+      triangles += scene.mMeshes[m]->mFaces[f].mNumIndices == 3 ? 1 : 0;
+    }
+  }
+  std::string out(80, '\0');  // header: must not start with "solid" (that is ASCII STL)
+  std::memcpy(&out[0], "augtask: converted by assimp", 28);
+  Append(&out, &triangles, 4);
+  out.reserve(out.size() + 50u * triangles);
+  for (unsigned m = 0; m < scene.mNumMeshes; ++m) {
+    const aiMesh& mesh = *scene.mMeshes[m];
+    for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
+      const aiFace& face = mesh.mFaces[f];
+      if (face.mNumIndices != 3) continue;
+      const aiVector3D& a = mesh.mVertices[face.mIndices[0]];
+      const aiVector3D& b = mesh.mVertices[face.mIndices[1]];
+      const aiVector3D& c = mesh.mVertices[face.mIndices[2]];
+      aiVector3D n = (b - a) ^ (c - a);
+      if (n.Length() > 0) n.Normalize();
+      const float values[12] = {n.x, n.y, n.z, a.x, a.y, a.z, b.x, b.y, b.z, c.x, c.y, c.z};
+      Append(&out, values, sizeof(values));
+      const std::uint16_t attributes = 0;
+      Append(&out, &attributes, 2);
+    }
+  }
+  if (triangles == 0) out.clear();
+  return out;
+}
+
+}  // namespace
+
+bool MujocoReadsMesh(const std::string& path) {
+  const std::string ext = Extension(path);
+  return ext == "stl" || ext == "obj" || ext == "msh";
+}
+
+bool CanConvertMesh(const std::string& path) {
+  const std::string ext = Extension(path);
+  return !ext.empty() && Assimp::Importer().IsExtensionSupported("." + ext);
+}
+
+const std::string& ConvertMeshToStl(const std::string& path) {
+  static std::mutex mutex;
+  static std::map<std::string, std::string> cache;
+  std::lock_guard<std::mutex> lock(mutex);
+  if (auto found = cache.find(path); found != cache.end()) return found->second;
+  Assimp::Importer importer;
+  importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
+  importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
+  const aiScene* scene = importer.ReadFile(
+      path, aiProcess_Triangulate | aiProcess_PreTransformVertices | aiProcess_SortByPType);
+  if (scene == nullptr) {
+    throw std::runtime_error(path + ": assimp cannot read the mesh: " + importer.GetErrorString());
+  }
+  std::string stl = ToBinaryStl(*scene);
+  if (stl.empty()) throw std::runtime_error(path + ": the mesh holds no triangles");
+  return cache.emplace(path, std::move(stl)).first->second;
+}
+
+}  // namespace augtask
