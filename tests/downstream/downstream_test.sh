@@ -43,6 +43,15 @@ cmake -S "$src/examples" -B "$tmp/examples" -G Ninja -DCMAKE_PREFIX_PATH="$tmp/p
   || { cat "$tmp/ex.log"; exit 1; }
 cmake --build "$tmp/examples" > "$tmp/exbuild.log" || { cat "$tmp/exbuild.log"; exit 1; }
 "$tmp/examples/cpp_loop" "$src/examples/own_robot.urdf" 1
+# Any arm: the published Panda (scripts/setup) by its links and a start; a tip that is not there
+# is a message and exit 1, not an uncaught exception (exit 134).
+"$tmp/examples/cpp_loop" \
+  "$src/.deps/robots/share/example-robot-data/robots/panda_description/urdf/panda.urdf" 0.5 \
+  panda_link0 panda_hand_tcp 0.3 -0.6 0.2 -2.2 0.1 1.7 0.8
+rc=0
+"$tmp/examples/cpp_loop" "$src/examples/own_robot.urdf" 1 base no_such_link 2> "$tmp/cpp_err.txt" || rc=$?
+grep -q "cpp_loop: error: .*tip link 'no_such_link' not found" "$tmp/cpp_err.txt" && [ $rc -eq 1 ] ||
+  { echo "FAIL: cpp_loop on a missing tip: exit $rc, $(cat "$tmp/cpp_err.txt")"; exit 1; }
 "$tmp/examples/own_jacobian"
 
 echo "== examples/python/loop.py with the module of this build"

@@ -19,6 +19,10 @@ augtask_process_test(two_runs_isolated isolation_test.sh 7717 7718)
 augtask_process_test(bad_scenario_files bad_scenario_test.sh)
 augtask_process_test(own_robot_published_urdf own_robot_test.sh 7796)
 augtask_process_test(own_robot_six_and_seven_joint_tasks own_robot_arms_test.sh 8170)
+# The Panda, UR5 and xArm7 as published (.deps/robots from scripts/setup), rendered, and the
+# pair's exit by the bounds (tests/processes/published_arms_test.sh).
+augtask_process_test(published_arms_as_shipped published_arms_test.sh 8280)
+set_tests_properties(published_arms_as_shipped PROPERTIES TIMEOUT 600)
 augtask_process_test(progress_line_says_the_last_second progress_line_test.sh 7945)
 # The computed-torque servo in the loop, efforts raised (tests/processes/lockstep_servo_test.sh).
 augtask_process_test(lockstep_servo_puma7_artificial lockstep_servo_test.sh puma7_artificial 7961)
