@@ -28,7 +28,7 @@ for name in ["base_link"] + [f"link{i}" for i in range(1, 8)]:
 PY
 "$BUILD/render/augtask-render" --scenario "$scenario" --log "$work/run/log.lcm" --out "$work/render_pkg" \
   --fps 1 --msaa 0 --quiet --package-path "$work/pkgs" 2> "$work/render_pkg.err"
-grep -q ": 8 mesh(es) not found" "$work/render_pkg.err" ||
+grep -q ": 8 mesh(es) missing or unreadable" "$work/render_pkg.err" ||
   { echo "FAIL: --package-path: $(cat "$work/render_pkg.err")"; exit 1; }
 frames=$(ls "$work/render/frames" | wc -l)
 [ "$frames" -eq 17 ] || { echo "FAIL: $frames frames, expected 17 (4 s at 4 fps)"; exit 1; }

@@ -418,7 +418,7 @@ TEST_F(RenderRunTest, UrdfMissingMeshIsDrawnAsCapsulesWithOneWarning) {
                             " --channel-prefix " + kPrefix + " --log " + log.string() + " --out " +
                             (dir / "out").string());
   EXPECT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_NE(r.output.find("bad.urdf: 1 mesh(es) not found"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("bad.urdf: 1 mesh(es) missing or unreadable"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("missing_mesh.stl"), std::string::npos) << r.output;
   EXPECT_TRUE(fs::exists(dir / "out" / "frames" / "frame_000000.png"));
   fs::remove_all(dir);
