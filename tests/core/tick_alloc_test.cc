@@ -70,7 +70,9 @@ INSTANTIATE_TEST_SUITE_P(
     Paper, TickAlloc,
     ::testing::Combine(::testing::Values("planar2_line", "puma7_artificial", "puma7_kinematic",
                                          // a constraint row on another link (the elbow)
-                                         "tests/data/scenarios/arm7_elbow_y"),
+                                         "tests/data/scenarios/arm7_elbow_y",
+                                         // a tool frame, orientation rows in it (.deps/robots)
+                                         "examples/published/xarm7"),
                        ::testing::Values(SolverVariant::kWdls, SolverVariant::kDls,
                                          SolverVariant::kTaskPriority, SolverVariant::kPinv),
                        ::testing::Values(SigmaOf::kJ, SigmaOf::kWeightedJ)),
