@@ -63,6 +63,11 @@ struct Scenario {
   /// The chain from base_link to tip_link, parsed once from the URDF by LoadScenario (and
   /// checked against the task and solver); every process builds from it, none parses again.
   std::shared_ptr<const KinematicChain> chain;
+  /// robot.tool: the end effector's pose in tip_link's frame (identity: the tip link itself).
+  Eigen::Isometry3d tool = Eigen::Isometry3d::Identity();
+  /// robot.package_dirs: folders for the URDF's package:// meshes, relative to the scenario's
+  /// folder (sim/package_path.h; besides --package-path and the URDF's own location).
+  std::vector<std::string> package_dirs;
   std::vector<double> initial_q;  ///< rad or m, size n
   std::vector<ScenarioTask> tasks;
   SolverParams solver;    ///< the solver's parameters; its δt is timing.period

@@ -83,6 +83,7 @@ void ReadSolver(MapReader& top, Scenario* s) {
 KinematicChain CheckedChain(const Scenario& s) {
   KinematicChain chain =
       s.chain ? *s.chain : KinematicChain::FromUrdfFile(s.urdf_path, s.base_link, s.tip_link);
+  chain.SetTool(s.tool);
   try {
     AugmentedTask task(s.TaskRows(), chain.num_joints());
     task.BindLinks(chain);
@@ -115,6 +116,7 @@ SolverSetup Scenario::solver_setup() const {
   setup.urdf_path = urdf_path;
   setup.base_link = base_link;
   setup.tip_link = tip_link;
+  setup.tool = tool;
   setup.rows = TaskRows();
   setup.params = solver;
   setup.period = timing.period;

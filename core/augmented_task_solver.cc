@@ -155,6 +155,7 @@ AugmentedTaskSolver MakeSolver(const SolverSetup& setup) {
   KinematicChain chain =
       setup.chain ? *setup.chain
                   : KinematicChain::FromUrdfFile(setup.urdf_path, setup.base_link, setup.tip_link);
+  chain.SetTool(setup.tool);
   const int n = chain.num_joints();
   try {
     AugmentedTask task(setup.rows, n);
