@@ -7,6 +7,7 @@ set(AUGTASK_CORE_SOURCES
   ${core_dir}/sigma_estimator.cc
   ${core_dir}/schedule.cc
   ${core_dir}/wdls.cc
+  ${core_dir}/step_limits.cc
   ${core_dir}/task_priority.cc
   ${core_dir}/reference.cc
   ${core_dir}/solver_params.cc
@@ -20,6 +21,7 @@ set(AUGTASK_CORE_HEADERS
   ${core_dir}/sigma_estimator.h
   ${core_dir}/schedule.h
   ${core_dir}/wdls.h
+  ${core_dir}/step_limits.h
   ${core_dir}/task_priority.h
   ${core_dir}/reference.h
   ${core_dir}/solver_params.h

@@ -73,6 +73,12 @@ void ReadSolver(MapReader& top, Scenario* s) {
   Require(sweeps >= 1 && sweeps <= 10 && sweeps == std::floor(sweeps), solver, "estimator_sweeps",
           "must be a whole number in 1..10", sweeps);
   s->solver.estimator_sweeps = static_cast<int>(sweeps);
+  // The joint limits' position margin (docs/scenario.md "Joint limits"); the velocity and
+  // acceleration limits are the driver's (plant.velocity_limit, plant.acceleration_limit).
+  double& margin = s->solver.limits.position_margin;
+  margin = solver.Number("position_margin", margin);
+  Require(margin >= 0.0 && margin <= 1.0, solver, "position_margin", "must be in [0, 1] rad (m)",
+          margin);
   ReadSolverVariant(solver, s);
   solver.CheckNoUnknownKeys();
 }
@@ -115,6 +121,9 @@ SolverSetup Scenario::solver_setup() const {
   setup.tip_link = tip_link;
   setup.rows = TaskRows();
   setup.params = solver;
+  // One set of limits: the solver commands within the ones the driver enforces.
+  setup.params.limits.velocity = velocity_limit;
+  setup.params.limits.acceleration = acceleration_limit;
   setup.period = timing.period;
   setup.source = file;
   return setup;

@@ -8,7 +8,10 @@ int main(int argc, char** argv) {
   CLI::App app{
       "augtask-controller: for every joint_state_t from augtask-plant, runs one fixed-time tick "
       "of weighted damped least-squares (paper eq. 12, with damping and weight from the "
-      "incremental sigma estimate, eqs. 19-20) and publishes joint_command_t at once."};
+      "incremental sigma estimate, eqs. 19-20) and publishes joint_command_t at once. Every step keeps "
+      "the joint limits (solver.position_margin, plant.velocity_limit, plant.acceleration_limit). "
+      "Exit 0; 1 on an error; 3 if another controller holds the plant; 4 if a tick failed "
+      "(non-finite input or solve: a hold was commanded)."};
   augtask::ProcessFlags f;
   f.Add(app, /*default_cpu=*/1);
   std::string csv, variant, sigma_of;

@@ -117,10 +117,11 @@ ControllerStep ControllerNode::ActOnNewest() noexcept {
 void ControllerNode::PrintProgress(long second) noexcept {
   log_.Printf("augtask-controller: t = %ld s, last second (%" PRId64
               " ticks): min sigma-hat %.4g, damped %.1f%%, max |e_pos| %.3g m, max |e_rot| "
-              "%.3g rad, max |e_c| %.3g",
+              "%.3g rad, max |e_c| %.3g, limited %" PRId64 " (joint %d, min alpha %.3g), failed %" PRId64,
               second, progress_.ticks, progress_.ticks > 0 ? progress_.min_sigma_hat : 0.0,
               100.0 * progress_.damped_fraction(), progress_.max_e_pos, progress_.max_e_rot,
-              progress_.max_e_c);
+              progress_.max_e_c, progress_.limited_ticks, progress_.limit_joint + 1,
+              progress_.min_alpha, progress_.failed_ticks);
 }
 
 // Decodes and checks a state; keeps the newest valid one. noexcept, no allocation.
@@ -284,6 +285,11 @@ void ControllerNode::TickAndPublish(const augtask_msgs::joint_state_t& st, long 
   max_e_rot_ = std::max(max_e_rot_, e.orientation);
   max_e_c_ = std::max(max_e_c_, e.constraint);
   progress_.Add(result_.sigma_hat, result_.lambda, e.position, e.orientation, e.constraint);
+  progress_.AddLimit(static_cast<int>(status), result_.limit.joint, result_.limit.alpha);
+  if (status == TickStatus::kLimited) {
+    ++c_.limited_ticks;
+    c_.min_alpha = std::min(c_.min_alpha, result_.limit.alpha);
+  }
 }
 
 void ControllerNode::WriteCsv() {
@@ -310,6 +316,8 @@ std::string ControllerNode::SummaryJson() const {
   j["max_e_rot_rad"] = JsonNumber(max_e_rot_, 6);
   j["max_e_c"] = JsonNumber(max_e_c_, 6);
   j["failed_ticks"] = c_.failed_ticks;
+  j["limited_ticks"] = c_.limited_ticks;
+  j["min_alpha"] = JsonNumber(c_.min_alpha, 6);
   j["states_rejected"] = c_.states_rejected;
   j["states_wrong_session"] = c_.states_wrong_session;
   j["states_bad_seq"] = c_.states_bad_seq;
@@ -356,12 +364,13 @@ void ControllerNode::WriteSummary() {
   if (!o_.quiet) {
     std::printf(
         "augtask-controller: %s %s\n"
-        "  ticks %" PRId64 ", failed %" PRId64 ", states rejected %" PRId64 ", superseded %" PRId64
+        "  ticks %" PRId64 ", failed %" PRId64 ", limited %" PRId64 " (min alpha %.3g), states rejected %" PRId64 ", superseded %" PRId64
         ", seq gaps (misses seen) %" PRId64
         "\n"
         "  max |e_pos| %.3g m, max |e_rot| %.3g rad, max |e_c| %.3g\n"
         "  tick compute p50 %.2f us, p99.9 %.2f us, max %.2f us\n",
         s_.name.c_str(), done_ ? "finished: holding" : "stopped", c_.ticks, c_.failed_ticks,
+        c_.limited_ticks, c_.min_alpha,
         c_.states_rejected, c_.states_skipped, c_.seq_gaps, max_e_pos_, max_e_rot_, max_e_c_,
         compute_.PercentileNs(0.5) / 1e3, compute_.PercentileNs(0.999) / 1e3,
         compute_.max_ns() / 1e3);

@@ -48,6 +48,8 @@ class ControllerIo {
 struct ControllerCounters {
   int64_t ticks = 0;                 ///< ticks run (commands computed)
   int64_t failed_ticks = 0;          ///< ticks whose solve failed (a hold was commanded)
+  int64_t limited_ticks = 0;         ///< ticks a joint limit bound (the step was limited)
+  double min_alpha = 1.0;            ///< smallest end-effector scale α of a limited tick
   int64_t states_rejected = 0;       ///< states dropped, all reasons
   int64_t states_wrong_session = 0;  ///< another plant run's states while bound to ours
   int64_t states_bad_seq = 0;        ///< older states and jumps ahead not (yet) confirmed

@@ -83,6 +83,8 @@ class ControllerProcess {
     }
     node_.WriteSummary();
     if (node_.other_controller_id() != 0) return 3;
+    // A tick failed (non-finite input or solve): a hold was commanded; say so in the exit code.
+    if (node_.counters().failed_ticks > 0 && !StopRequested()) return 4;
     // Interrupted before the end of a finite run: 130 (SIGINT) or 143 (SIGTERM), as a shell;
     // with --forever a signal is the normal end.
     return StopRequested() && !node_.finished() && o_.duration > 0 ? 128 + StopSignal() : 0;

@@ -7,11 +7,14 @@
 #include <CLI/CLI.hpp>
 
 #include "controller/ideal_run.h"
+#include "core/augmented_task_solver.h"
 
 int main(int argc, char** argv) {
   CLI::App app{
       "augtask-offline: run a scenario's ideal kinematic simulation in-process "
-      "(q += dq at the scenario's period, no plant, no LCM) and write the run CSV."};
+      "(q += dq at the scenario's period, no plant, no LCM) and write the run CSV. Every step keeps the "
+      "joint limits the controller keeps (position margin, velocity, acceleration). Exit 0; 1 on "
+      "an error; 4 if a tick failed (non-finite input or solve)."};
   std::string scenario_path;
   std::string csv_path;
   std::string variant, sigma_of;
@@ -38,8 +41,14 @@ int main(int argc, char** argv) {
                                scenario.name.c_str(), t, scenario.duration);
     });
     augtask::WriteRunCsv(scenario, records, csv_path);
-    std::printf("augtask-offline: %s: %zu ticks -> %s\n", scenario.name.c_str(), records.size(),
-                csv_path.c_str());
+    long failed = 0, limited = 0;
+    for (const auto& r : records) {
+      failed += r.status == static_cast<int>(augtask::TickStatus::kFailed);
+      limited += r.status == static_cast<int>(augtask::TickStatus::kLimited);
+    }
+    std::printf("augtask-offline: %s: %zu ticks (failed %ld, limited %ld) -> %s\n",
+                scenario.name.c_str(), records.size(), failed, limited, csv_path.c_str());
+    if (failed > 0) return 4;  // a hold instead of a step: not a clean run
   } catch (const std::exception& e) {
     std::fprintf(stderr, "augtask-offline: error: %s\n", e.what());
     return 1;

@@ -14,6 +14,10 @@ namespace augtask {
 struct ProgressWindow {
   int64_t ticks = 0;
   int64_t damped_ticks = 0;                                        ///< ticks with λ > 0
+  int64_t limited_ticks = 0;   ///< ticks a joint limit bound (TickStatus::kLimited)
+  int64_t failed_ticks = 0;    ///< failed ticks (a hold was commanded)
+  int limit_joint = -1;        ///< the joint of the last limited tick (0-based)
+  double min_alpha = 1.0;      ///< smallest end-effector scale α
   double min_sigma_hat = std::numeric_limits<double>::infinity();  ///< units of J
   double max_e_pos = 0.0;                                          ///< m
   double max_e_rot = 0.0;                                          ///< rad
@@ -26,6 +30,16 @@ struct ProgressWindow {
     max_e_pos = std::max(max_e_pos, e_pos);
     max_e_rot = std::max(max_e_rot, e_rot);
     max_e_c = std::max(max_e_c, e_c);
+  }
+  /// The tick's limit outcome: status 2 limited, -1 failed (TickStatus as int).
+  void AddLimit(int status, int joint, double alpha) noexcept {
+    if (status == 2) {
+      ++limited_ticks;
+      limit_joint = joint;
+      min_alpha = std::min(min_alpha, alpha);
+    } else if (status < 0) {
+      ++failed_ticks;
+    }
   }
   /// Share of damped ticks in [0, 1] (0 for an empty window).
   double damped_fraction() const noexcept {

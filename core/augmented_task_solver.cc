@@ -8,6 +8,14 @@
 #include "core/testing/solver_fault.h"  // AUGTASK_SOLVER_FAULT: false outside the mutation tests
 
 namespace augtask {
+namespace {
+
+// The constraint rows' weight in the released step δq1 (w → 0: the rows give way, the
+// end-effector rows keep theirs; not exactly 0, so that J̃ᵀJ̃ stays positive definite where J is
+// of full rank and λ = 0).
+constexpr double kReleasedWeight = 1e-3;
+
+}  // namespace
 
 AugmentedTaskSolver::AugmentedTaskSolver(KinematicChain chain, AugmentedTask task,
                                          SolverParams params, double period)
@@ -16,7 +24,8 @@ AugmentedTaskSolver::AugmentedTaskSolver(KinematicChain chain, AugmentedTask tas
       params_(params),
       period_(period),
       estimator_(task_.num_rows(), chain_.num_joints(), params.estimator_sweeps),
-      wdls_(task_.num_rows(), chain_.num_joints()) {
+      wdls_(task_.num_rows(), chain_.num_joints()),
+      limits_(chain_, params_.limits, period_) {
   AUGTASK_DEMAND(task_.num_joints() == chain_.num_joints(),
                  "the task is for " + std::to_string(task_.num_joints()) +
                      " joints but the chain has " + std::to_string(chain_.num_joints()));
@@ -31,18 +40,7 @@ AugmentedTaskSolver::AugmentedTaskSolver(KinematicChain chain, AugmentedTask tas
   if (params_.variant == SolverVariant::kTaskPriority) {
     task_priority_.emplace(task_.constraint_mask(), chain_.num_joints());
   }
-  // The step guard: 10 v_max δt, and the position limits widened by 0.05.
-  const int n = chain_.num_joints();
-  step_limit_.setZero(n);
-  lower_.setZero(n);
-  upper_.setZero(n);
-  for (int i = 0; i < n; ++i) {
-    const JointLimits& lim = chain_.limits(i);
-    step_limit_[i] = std::isfinite(lim.velocity) ? 10.0 * lim.velocity * period_
-                                                 : std::numeric_limits<double>::infinity();
-    lower_[i] = lim.lower - 0.05;
-    upper_[i] = lim.upper + 0.05;
-  }
+  dq_released_.setZero(chain_.num_joints());
 }
 
 TickResult AugmentedTaskSolver::MakeResult() const {
@@ -66,6 +64,7 @@ void AugmentedTaskSolver::Reset(const Eigen::Ref<const VectorQ>& q, bool set_ori
   task_.CalcLinkRows(chain_, frames_, &J_, x0);
   estimator_.Reset(J_);
   w_previous_ = 1.0;
+  limits_.Reset(q);
 }
 
 TickStatus AugmentedTaskSolver::Tick(const Eigen::Ref<const VectorQ>& q, const ReferenceSample& ref,
@@ -73,6 +72,7 @@ TickStatus AugmentedTaskSolver::Tick(const Eigen::Ref<const VectorQ>& q, const R
   // Reject non-finite input: nothing moves.
   if (!q.allFinite() || !ref.value.allFinite() || !ref.rate.allFinite()) {
     out->dq.setZero();
+    out->limit = LimitOutcome();
     out->status = TickStatus::kFailed;
     return out->status;
   }
@@ -122,21 +122,27 @@ TickStatus AugmentedTaskSolver::Tick(const Eigen::Ref<const VectorQ>& q, const R
   out->w = schedule.w;
   w_previous_ = schedule.w;
 
-  // The step: eq. (12) (WDLS, DLS, and the pseudo-inverse at λ = 0, w = 1) or eq. (6).
+  // The step: eq. (12) (WDLS, DLS, and the pseudo-inverse at λ = 0, w = 1) or eq. (6); and,
+  // every tick (fixed work), the same with the constraint rows released, for the limits.
   const bool solved =
       variant == SolverVariant::kTaskPriority
           ? task_priority_->Solve(J_, dx_, schedule.lambda, &out->dq)
           : wdls_.Solve(J_, task_.constraint_mask(), dx_, schedule.lambda, schedule.w, &out->dq);
-  // The guard: no blow-up and nothing far beyond a joint limit goes out.
-  const bool guarded = (out->dq.array().abs() <= step_limit_.array()).all() &&
-                       ((q + out->dq).array() >= lower_.array()).all() &&
-                       ((q + out->dq).array() <= upper_.array()).all();
-  if (!solved || !guarded) {
+  const bool released = wdls_.Solve(J_, task_.constraint_mask(), dx_, schedule.lambda,
+                                    kReleasedWeight, &dq_released_);
+  if (!solved) {
     out->dq.setZero();
+    out->limit = LimitOutcome();
+    limits_.Hold(q);
     out->status = TickStatus::kFailed;
     return out->status;
   }
-  out->status = schedule.lambda > 0.0 ? TickStatus::kDegraded : TickStatus::kOk;
+  if (!released) dq_released_.setZero();  // no released step: scale towards rest instead
+  // The limits: δq0 unchanged if it keeps them; else the rows give way, then α scales.
+  out->limit = limits_.Apply(q, out->dq, dq_released_, &out->dq);
+  out->status = out->limit.stage > 0     ? TickStatus::kLimited
+                : schedule.lambda > 0.0 ? TickStatus::kDegraded
+                                        : TickStatus::kOk;
   return out->status;
 }
 

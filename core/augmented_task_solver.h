@@ -9,6 +9,7 @@
 #include "reference.h"
 #include "sigma_estimator.h"
 #include "solver_params.h"
+#include "step_limits.h"
 #include "task.h"
 #include "task_priority.h"
 #include "wdls.h"
@@ -19,6 +20,8 @@ namespace augtask {
 enum class TickStatus : int8_t {
   kOk = 0,        ///< far from singularities: λ = 0, w = 1
   kDegraded = 1,  ///< damping active (σ̂ < ε): task errors are expected along weak directions
+  kLimited = 2,   ///< a joint limit bound: the constraint rows gave way, or the end-effector
+                  ///< motion was scaled by α < 1 (TickResult::limit); damping may be active too
   kFailed = -1,   ///< non-finite input or a failed solve: δq = 0, nothing may move
 };
 
@@ -31,6 +34,7 @@ struct TickResult {
   double sigma_hat = 0.0;  ///< σ̂_n, estimate of the smallest singular value of J (unweighted)
   double lambda = 0.0;     ///< damping factor λ, eq. (19)
   double w = 1.0;          ///< constraint weight w, eq. (20)
+  LimitOutcome limit;      ///< how the step met the joint limits (stage, joint, β, α)
   TickStatus status = TickStatus::kFailed;
 };
 
@@ -48,11 +52,14 @@ struct TickResult {
 /// SigmaOf::kWeightedJ estimates σ of J̃ = W J with the previous tick's w, as the paper's text
 /// literally says (an ablation: docs/claims.md measures what the feedback does).
 ///
-/// Guard (every variant): a step δq_i larger than 10 v_max,i δt (ten times what the joint's URDF
-/// velocity limit allows in one tick: a blow-up, not a motion) or one that would command a
-/// joint more than 0.05 rad (m) beyond its position limit gives kFailed and δq = 0, so that the
-/// controller holds instead of sending it. The undamped pseudo-inverse (kPinv) trips it near a
-/// singularity; the paper's scheme never does (puma7_artificial peaks at 84 rad/s < 100 rad/s).
+/// Joint limits (every variant, docs/design.md "Joint limits in the tick"): the solved step δq0
+/// goes out unchanged when it keeps every joint's position (with a margin), velocity and
+/// acceleration limits (StepLimits). Otherwise the constraint rows give way first (towards the
+/// step δq1 solved with them released), then the end-effector motion is scaled by α ∈ [0, 1],
+/// its direction kept; the tick reports kLimited. Never a jump, never a refusal: a target out of
+/// reach stretches the arm as far as the limits allow, and it follows back when the target
+/// returns. kFailed only for non-finite input or a solve that fails (the undamped pinv ablation
+/// at an exact singularity); then δq = 0 and the controller holds.
 class AugmentedTaskSolver {
  public:
   /// @throws std::invalid_argument if the task does not fit the chain or parameters are out of
@@ -70,7 +77,10 @@ class AugmentedTaskSolver {
   /// δt (s), the tick period it was built for.
   double period() const { return period_; }
 
-  /// Starts (or restarts) at configuration q: exact SVD for the σ̂ estimator and, if
+  /// The limits every step keeps (position with margin, velocity, acceleration).
+  const StepLimits& limits() const { return limits_; }
+
+  /// Starts (or restarts) at configuration q, at rest: exact SVD for the σ̂ estimator and, if
   /// `set_orientation_origin`, R_W0 ← R_WE(q). Writes the task values at q into `x0`
   /// (size rows) so that a Reference can start there. Allocates nothing.
   void Reset(const Eigen::Ref<const VectorQ>& q, bool set_orientation_origin, VectorX* x0) noexcept;
@@ -107,8 +117,8 @@ class AugmentedTaskSolver {
   VectorX dx_;
   MatrixJ J_weighted_;  // W J for SigmaOf::kWeightedJ
   double w_previous_ = 1.0;
-  VectorQ step_limit_;     // 10 v_max δt per joint
-  VectorQ lower_, upper_;  // position limits widened by the guard's 0.05
+  StepLimits limits_;
+  VectorQ dq_released_;  // δq1: the step with the constraint rows released
 };
 
 /// Builds the chain (KinematicChain::FromUrdfFile), the task and the solver of `setup`.

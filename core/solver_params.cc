@@ -60,6 +60,23 @@ void CheckSolverParams(const SolverParams& params, double period, const Augmente
                                   "' must satisfy 0 <= K * period < 1");
     }
   }
+  const StepLimitParams& lim = params.limits;
+  if (!(lim.position_margin >= 0.0 && lim.position_margin <= 1.0)) {
+    throw std::invalid_argument("limits: position_margin must be in [0, 1]");
+  }
+  const std::vector<double>* lists[2] = {&lim.velocity, &lim.acceleration};
+  const char* names[2] = {"velocity", "acceleration"};
+  for (int k = 0; k < 2; ++k) {
+    const auto size = static_cast<int>(lists[k]->size());
+    if (size != 0 && size != task.num_joints()) {
+      throw std::invalid_argument(std::string("limits: ") + names[k] +
+                                  " needs none or one entry per joint");
+    }
+    for (double v : *lists[k]) {
+      if (!(v > 0.0)) throw std::invalid_argument(std::string("limits: ") + names[k] +
+                                                  " must be > 0 on every joint");
+    }
+  }
   // The task-priority step (eq. 6) checks its rows when built: build one to ask it.
   if (params.variant == SolverVariant::kTaskPriority) {
     const TaskPrioritySolver check(task.constraint_mask(), task.num_joints());

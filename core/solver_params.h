@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "schedule.h"
+#include "step_limits.h"
 #include "task.h"
 
 // The solver's configuration as plain data: what a scenario (config/) holds and checks without
@@ -41,6 +42,10 @@ struct SolverParams {
   int estimator_sweeps = 1;  ///< Jacobi sweeps per tick in the σ̂ estimator (fixed work)
   SolverVariant variant = SolverVariant::kWdls;  ///< the step: eq. (12) or an ablation
   SigmaOf sigma_of = SigmaOf::kJ;                ///< σ̂ of J (default) or of J̃ = W J
+  /// The joint limits every step keeps (position margin, velocity, acceleration): see
+  /// StepLimits. A scenario fills the velocity and acceleration from its driver limits
+  /// (plant.velocity_limit, plant.acceleration_limit; Scenario::solver_setup()).
+  StepLimitParams limits;
 };
 
 /// Scenario spellings: "wdls", "dls", "task_priority", "pinv"; "J", "WJ".
@@ -52,7 +57,8 @@ bool ParseSigmaOf(const std::string& text, SigmaOf* out);
 
 /// Checks parameters and the tick period δt (s) against a task exactly as the
 /// AugmentedTaskSolver constructor does (ε > 0, λ_max ≥ 0, w_min in (0, 1], period > 0, one gain
-/// per row with 0 ≤ K·period < 1, and for kTaskPriority at least one end-effector and one
+/// per row with 0 ≤ K·period < 1, limits: position_margin ≥ 0 and each velocity and acceleration
+/// > 0, none or one per joint, and for kTaskPriority at least one end-effector and one
 /// constraint row), without building it.
 /// @throws std::invalid_argument naming the parameter.
 void CheckSolverParams(const SolverParams& params, double period, const AugmentedTask& task);

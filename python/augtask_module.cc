@@ -49,7 +49,11 @@ py::dict ToDict(const TickResult& r) {
   d["sigma_hat"] = r.sigma_hat;
   d["lambda_"] = r.lambda;
   d["w"] = r.w;
-  d["status"] = static_cast<int>(r.status);
+  d["status"] = static_cast<int>(r.status);  // 2: limited (a joint limit bound)
+  d["limit_stage"] = r.limit.stage;           // 0 none, 1 constraint rows gave way, 2 α < 1
+  d["limit_joint"] = r.limit.joint;           // 0-based, -1 none
+  d["beta"] = r.limit.beta;
+  d["alpha"] = r.limit.alpha;
   return d;
 }
 

@@ -225,9 +225,10 @@ TEST(TickFailure, NonFiniteInputStopsTheArm) {
   EXPECT_EQ(out.dq, VectorQ::Zero(solver.num_joints()));
 }
 
-// The guard: the undamped pseudo-inverse at the singular start of puma7_kinematic sends
-// nothing non-finite and no blow-up: the tick fails and δq = 0 (the controller holds).
-TEST(TickGuard, PseudoInverseAtASingularityFailsInsteadOfBlowingUp) {
+// The limits: the undamped pseudo-inverse at the singular start of puma7_kinematic sends
+// nothing non-finite and no blow-up: every step stays within the joints' velocity limit (the
+// old guard failed and held here; now the step is limited, kLimited, and the arm moves on).
+TEST(TickLimits, PseudoInverseAtASingularityIsLimitedInsteadOfBlowingUp) {
   Scenario s = LoadScenario(std::string(AUGTASK_SOURCE_DIR) + "/scenarios/puma7_kinematic.yaml");
   s.solver.variant = SolverVariant::kPinv;
   AugmentedTaskSolver solver = MakeSolver(s.solver_setup());
@@ -238,16 +239,17 @@ TEST(TickGuard, PseudoInverseAtASingularityFailsInsteadOfBlowingUp) {
   reference.SetInitialValues(x0);
   ReferenceSample sample;
   TickResult out = solver.MakeResult();
+  long limited = 0;
   for (int k = 0; k < 100; ++k) {
     reference.Sample(k * s.timing.period, &sample);
-    solver.Tick(q, sample, &out);
+    limited += solver.Tick(q, sample, &out) == TickStatus::kLimited;
     ASSERT_TRUE(out.dq.allFinite());
     for (int i = 0; i < solver.num_joints(); ++i) {
-      ASSERT_LE(std::abs(out.dq[i]), 10.0 * solver.chain().limits(i).velocity * s.timing.period);
+      ASSERT_LE(std::abs(out.dq[i]), solver.chain().limits(i).velocity * s.timing.period);
     }
     q += out.dq;
   }
-  EXPECT_EQ(out.status, TickStatus::kFailed);
+  EXPECT_GT(limited, 0);
 }
 
 }  // namespace

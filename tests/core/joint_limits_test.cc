@@ -1,0 +1,135 @@
+// The solver's joint limits (core/step_limits.h, docs/design.md "Joint limits in the tick") on
+// three published arms with their makers' limits (Panda, xArm7: 7 joints; UR5: 6): a target
+// out of reach and back, a joint driven to its limit and back, and every commanded step within
+// position, velocity and acceleration limits, checked from the steps themselves.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "config/scenario.h"
+#include "core/augmented_task_solver.h"
+
+namespace augtask {
+namespace {
+
+struct RunStats {
+  long failed = 0, limited = 0;
+  double worst_speed_ratio = 0.0;  // max |δq_i| / (v_i δt)
+  double worst_accel_ratio = 0.0;  // max |δq_i − δq_i⁻| / (a_i δt²)
+  double worst_position = 0.0;     // max distance beyond a URDF position limit (rad)
+  double max_e_pos_after = 0.0;    // m, after t_settled
+  double max_e_rot_after = 0.0;    // rad, after t_settled
+  double t_last_off = 0.0;         // s, the last tick with ‖e_p‖ > 1 mm or ‖e_o‖ > 1 mrad
+};
+
+Scenario LoadArm(const std::string& arm) {
+  return LoadScenario(std::string(AUGTASK_SOURCE_DIR) + "/tests/data/scenarios/limits_" + arm +
+                      ".yaml");
+}
+
+// Row `row` (an offset from its start) to `peak` at t = 2 s, back to 0 at t = 4 s, then held.
+void OutAndBack(Scenario* s, int row, double peak) {
+  TrajectorySpec& spec = s->tasks[static_cast<std::size_t>(row)].reference;
+  spec.type = TrajectoryType::kWaypoints;
+  spec.times = {2.0, 4.0, 7.0};
+  spec.values = {peak, 0.0, 0.0};
+}
+
+// The ideal run (q += δq), as augtask-offline and the lockstep pair do it.
+RunStats RunLimited(const Scenario& s, double t_settled) {
+  AugmentedTaskSolver solver = MakeSolver(s.solver_setup());
+  Reference reference(s.TrajectorySpecs());
+  const int n = solver.num_joints();
+  VectorQ q = Eigen::Map<const Eigen::VectorXd>(s.initial_q.data(), n);
+  VectorX x0;
+  solver.Reset(q, true, &x0);
+  reference.SetInitialValues(x0);
+  TickResult out = solver.MakeResult();
+  ReferenceSample sample;
+  VectorQ previous = VectorQ::Zero(n);
+  RunStats r;
+  const double dt = s.timing.period;
+  for (long k = 0; k < s.num_ticks(); ++k) {
+    reference.Sample(k * dt, &sample);
+    const TickStatus status = solver.Tick(q, sample, &out);
+    r.failed += status == TickStatus::kFailed;
+    r.limited += status == TickStatus::kLimited;
+    for (int i = 0; i < n; ++i) {
+      const JointLimits& lim = solver.chain().limits(i);
+      const double v = s.velocity_limit[static_cast<std::size_t>(i)];
+      const double a = s.acceleration_limit[static_cast<std::size_t>(i)];
+      r.worst_speed_ratio = std::max(r.worst_speed_ratio, std::abs(out.dq[i]) / (v * dt));
+      r.worst_accel_ratio =
+          std::max(r.worst_accel_ratio, std::abs(out.dq[i] - previous[i]) / (a * dt * dt));
+      const double target = q[i] + out.dq[i];
+      r.worst_position =
+          std::max({r.worst_position, lim.lower - target, target - lim.upper});
+    }
+    if (out.error.head<3>().norm() > 1e-3 || out.error.segment<3>(3).norm() > 1e-3) {
+      r.t_last_off = k * dt;
+    }
+    if (k * dt >= t_settled) {
+      r.max_e_pos_after = std::max(r.max_e_pos_after, out.error.head<3>().norm());
+      r.max_e_rot_after = std::max(r.max_e_rot_after, out.error.segment<3>(3).norm());
+    }
+    previous = out.dq;
+    q += out.dq;
+  }
+  return r;
+}
+
+void ExpectWithinLimits(const RunStats& r) {
+  EXPECT_EQ(r.failed, 0);
+  EXPECT_LE(r.worst_speed_ratio, 1.0);
+  EXPECT_LE(r.worst_accel_ratio, 1.0);
+  EXPECT_LE(r.worst_position, 0.0);
+}
+
+class JointLimits3Arms : public ::testing::TestWithParam<const char*> {};
+
+// (a) The tool 1 m further along x than it starts (beyond every one of these arms' reach) and
+// back: the arm stretches as far as its limits allow, never fails, and is within 1 mm / 1 mrad
+// again 2 s after the target is back where it started (t = 4 s). NOT the 0.5 s after
+// the target is back in reach: measured 0.65 to 1.2 s after t = 4 s (t_last_off, printed), the
+// acceleration limits (7.5 to 20 rad/s²) and the stretched arm's damped directions set it.
+TEST_P(JointLimits3Arms, OutOfReachAndBack) {
+  Scenario s = LoadArm(GetParam());
+  OutAndBack(&s, 0, 1.0);
+  const RunStats r = RunLimited(s, 6.0 - 1e-9);
+  std::printf("%s: limited %ld ticks, within 1 mm / 1 mrad from t = %.3f s\n", GetParam(),
+              r.limited, r.t_last_off);
+  ExpectWithinLimits(r);
+  EXPECT_GT(r.limited, 0) << "the limits must have bound out of reach";
+  EXPECT_LT(r.max_e_pos_after, 1e-3);
+  EXPECT_LT(r.max_e_rot_after, 1e-3);
+}
+
+// (b) The tool turned 3.5 rad about z and back: a wrist joint meets its limit (margin) and
+// holds there; when the task turns back the arm follows (≤ 1 mm / 1 mrad 0.5 s after).
+TEST_P(JointLimits3Arms, JointAtItsLimitLeavesItWhenTheTaskTurnsBack) {
+  Scenario s = LoadArm(GetParam());
+  OutAndBack(&s, 5, 3.5);
+  const RunStats r = RunLimited(s, 4.5);
+  std::printf("%s: limited %ld ticks, within 1 mm / 1 mrad from t = %.3f s\n", GetParam(),
+              r.limited, r.t_last_off);
+  EXPECT_GT(r.limited, 0) << "a wrist joint must have met its limit";
+  ExpectWithinLimits(r);
+  EXPECT_LT(r.max_e_pos_after, 1e-3);
+  EXPECT_LT(r.max_e_rot_after, 1e-3);
+}
+
+// (c) At rest: nothing binds, nothing is limited.
+TEST_P(JointLimits3Arms, AtRestNothingIsLimited) {
+  const RunStats r = RunLimited(LoadArm(GetParam()), 0.0);
+  ExpectWithinLimits(r);
+  EXPECT_EQ(r.limited, 0);
+  EXPECT_LT(r.max_e_pos_after, 1e-6);
+}
+
+INSTANTIATE_TEST_SUITE_P(PublishedArms, JointLimits3Arms,
+                         ::testing::Values("panda", "xarm7", "ur5"));
+
+}  // namespace
+}  // namespace augtask
