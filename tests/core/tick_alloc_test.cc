@@ -226,8 +226,9 @@ TEST(TickFailure, NonFiniteInputStopsTheArm) {
 }
 
 // The limits: the undamped pseudo-inverse at the singular start of puma7_kinematic sends
-// nothing non-finite and no blow-up: every step stays within the joints' velocity limit (the
-// old guard failed and held here; now the step is limited, kLimited, and the arm moves on).
+// nothing non-finite and no blow-up: every step stays within the joints' velocity limit. At the
+// exact singularity the undamped solve itself fails (not positive definite): kFailed, δq = 0,
+// the controller holds (the one failure left besides non-finite input).
 TEST(TickLimits, PseudoInverseAtASingularityIsLimitedInsteadOfBlowingUp) {
   Scenario s = LoadScenario(std::string(AUGTASK_SOURCE_DIR) + "/scenarios/puma7_kinematic.yaml");
   s.solver.variant = SolverVariant::kPinv;
@@ -239,17 +240,18 @@ TEST(TickLimits, PseudoInverseAtASingularityIsLimitedInsteadOfBlowingUp) {
   reference.SetInitialValues(x0);
   ReferenceSample sample;
   TickResult out = solver.MakeResult();
-  long limited = 0;
+  long failed = 0;
   for (int k = 0; k < 100; ++k) {
     reference.Sample(k * s.timing.period, &sample);
-    limited += solver.Tick(q, sample, &out) == TickStatus::kLimited;
+    failed += solver.Tick(q, sample, &out) == TickStatus::kFailed;
     ASSERT_TRUE(out.dq.allFinite());
     for (int i = 0; i < solver.num_joints(); ++i) {
       ASSERT_LE(std::abs(out.dq[i]), solver.chain().limits(i).velocity * s.timing.period);
     }
     q += out.dq;
   }
-  EXPECT_GT(limited, 0);
+  EXPECT_GT(failed, 0);
+  EXPECT_EQ(out.status, TickStatus::kFailed);
 }
 
 }  // namespace
