@@ -114,7 +114,8 @@ TickStatus AugmentedTaskSolver::Tick(const Eigen::Ref<const VectorQ>& q, const R
   if (variant != SolverVariant::kWdls || AUGTASK_SOLVER_FAULT(kNoWeighting)) {
     schedule.w = 1.0;
   }
-  if (variant == SolverVariant::kPinv || AUGTASK_SOLVER_FAULT(kNoDamping)) {
+  if (variant == SolverVariant::kPinv || AUGTASK_SOLVER_FAULT(kNoDamping) ||
+      AUGTASK_SOLVER_FAULT(kNoDampingNoLimits)) {
     schedule.lambda = 0.0;
   }
   if (AUGTASK_SOLVER_FAULT(kEq20WrongSign)) schedule.w = 2.0 - schedule.w;
@@ -140,6 +141,10 @@ TickStatus AugmentedTaskSolver::Tick(const Eigen::Ref<const VectorQ>& q, const R
   if (!released) dq_released_.setZero();  // no released step: scale towards rest instead
   // The limits: δq0 unchanged if it keeps them; else the rows give way, then α scales.
   out->limit = limits_.Apply(q, out->dq, dq_released_, &out->dq);
+  if (AUGTASK_SOLVER_FAULT(kNoDampingNoLimits)) {  // the step as solved (the limits' work is done)
+    out->limit = LimitOutcome();
+    wdls_.Solve(J_, task_.constraint_mask(), dx_, 0.0, schedule.w, &out->dq);
+  }
   out->status = out->limit.stage > 0     ? TickStatus::kLimited
                 : schedule.lambda > 0.0 ? TickStatus::kDegraded
                                         : TickStatus::kOk;

@@ -17,6 +17,9 @@ enum class SolverFault : int8_t {
   kEq20WrongSign = 3,  ///< the other root of eq. (20): w = 1 + √(1 − s²)(1 − w_min) > 1
   kFrozenSigma = 4,    ///< σ̂ never updated after Reset
   kNoFeedback = 5,     ///< δx = ẋ_d δt (K = 0 on every row: open loop)
+  /// λ = 0 and the step sent as solved, no joint limit applied: the undamped step through the
+  /// singularity that the paper contrasts with damping (the limits would tame it).
+  kNoDampingNoLimits = 6,
 };
 
 /// The fault every tick of this (test) process applies; kNone unless a ScopedSolverFault is

@@ -26,7 +26,8 @@ enum class Mutant {
   kEq20WrongSign,
   kFrozenSigma,
   kNoFeedback,
-  kSigmaOfWJ
+  kSigmaOfWJ,
+  kNoDampingNoLimits
 };
 
 const char* Name(Mutant m) {
@@ -45,6 +46,8 @@ const char* Name(Mutant m) {
       return "no_feedback";
     case Mutant::kSigmaOfWJ:
       return "sigma_of_WJ";
+    case Mutant::kNoDampingNoLimits:
+      return "no_damping_no_limits";
   }
   return "?";
 }
@@ -87,6 +90,9 @@ const std::vector<ClaimResult>& ClaimsOf(const std::string& name, Mutant mutant)
     case Mutant::kNoFeedback:
       fault = SolverFault::kNoFeedback;
       break;
+    case Mutant::kNoDampingNoLimits:
+      fault = SolverFault::kNoDampingNoLimits;
+      break;
     case Mutant::kSigmaOfWJ:
       broken.solver.sigma_of = SigmaOf::kWeightedJ;
       break;
@@ -126,7 +132,9 @@ const std::vector<Case>& Table() {
   static const std::vector<Case> table = {
       {"planar2_line", "the arm reaches", Mutant::kFrozenSigma},
       {"planar2_line", "both x_E and x_C", Mutant::kNoFeedback},
-      {"planar2_line", "the arm then stays", Mutant::kNoWeighting},
+      // The joint limits keep every other mutant's arm stretched: the undamped, unlimited step
+      // (eq. 4 through the singularity) is what folds it.
+      {"planar2_line", "the arm then stays", Mutant::kNoDampingNoLimits},
       {"planar2_line", "the end-effector keeps", Mutant::kNoWeighting},
       {"planar2_line", "while damped", Mutant::kNoWeighting},
       {"planar2_line", "sigma-hat never undershoots", Mutant::kSigmaOfWJ},
@@ -180,7 +188,8 @@ INSTANTIATE_TEST_SUITE_P(Paper, EveryClaimHasAMutant,
 TEST(ClaimMutationSurvey, PrintsWhichMutantFailsWhichClaim) {
   for (const std::string name : {"planar2_line", "puma7_artificial", "puma7_kinematic"}) {
     for (Mutant m : {Mutant::kNoWeighting, Mutant::kNoDamping, Mutant::kEq20WrongSign,
-                     Mutant::kFrozenSigma, Mutant::kNoFeedback, Mutant::kSigmaOfWJ}) {
+                     Mutant::kFrozenSigma, Mutant::kNoFeedback, Mutant::kSigmaOfWJ,
+                     Mutant::kNoDampingNoLimits}) {
       for (const ClaimResult& c : ClaimsOf(name, m)) {
         if (c.checked && !c.pass) {
           std::printf("  %s [%s] FAILS %s: %s\n", name.c_str(), Name(m), c.claim.c_str(),
