@@ -81,6 +81,8 @@ class ControllerProcess {
     if (node_.other_controller_id() != 0) return 3;
     if (gave_up) return 4;
     if (!written) return 1;  // an output that could not be written (named on stderr)
+    // A tick failed (non-finite input or solve): a hold was commanded; say so in the exit code.
+    if (node_.counters().failed_ticks > 0 && !StopRequested()) return 4;
     // Interrupted before the end of a finite run: 130 (SIGINT) or 143 (SIGTERM), as a shell;
     // with --forever a signal is the normal end.
     if (StopRequested() && !node_.finished() && o_.duration > 0) return 128 + StopSignal();
