@@ -3,6 +3,7 @@
 #include "config/scenario.h"
 
 #include <yaml-cpp/yaml.h>
+#include <sys/stat.h>
 
 #include <cmath>
 #include <sstream>

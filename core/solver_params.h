@@ -6,13 +6,22 @@
 #include <vector>
 
 #include "schedule.h"
-#include "step_limits.h"
 #include "task.h"
 
 // The solver's configuration as plain data: what a scenario (config/) holds and checks without
 // including the solver itself (core/augmented_task_solver.h).
 
 namespace augtask {
+
+/// The joint limits the solver holds every commanded step to (SolverParams::limits).
+struct StepLimitParams {
+  /// rad or m kept clear of each URDF position limit (MoveIt Servo's default 0.1 rad).
+  double position_margin = 0.1;
+  /// Per joint, rad/s (m/s); empty: the URDF's velocity (+infinity where it gives none).
+  std::vector<double> velocity;
+  /// Per joint, rad/s² (m/s²); empty: none (+infinity).
+  std::vector<double> acceleration;
+};
 
 /// Which solution the tick computes. kWdls is the paper's scheme; the others are ablations
 /// (docs/claims.md): each keeps the same σ̂, the same schedules of eqs. (19)–(20) and the same

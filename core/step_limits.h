@@ -4,18 +4,9 @@
 
 #include "kinematic_chain.h"
 #include "notation.h"
+#include "solver_params.h"  // StepLimitParams
 
 namespace augtask {
-
-/// The joint limits the solver holds every commanded step to (SolverParams::limits).
-struct StepLimitParams {
-  /// rad or m kept clear of each URDF position limit (MoveIt Servo's default 0.1 rad).
-  double position_margin = 0.1;
-  /// Per joint, rad/s (m/s); empty: the URDF's velocity (+infinity where it gives none).
-  std::vector<double> velocity;
-  /// Per joint, rad/s² (m/s²); empty: none (+infinity).
-  std::vector<double> acceleration;
-};
 
 /// How the last step met the limits (TickResult).
 struct LimitOutcome {

@@ -59,8 +59,8 @@ void DrakeIiwaDriver::Attach(ControllerNode* node) {
         "or lcm.auth_key_file with this driver");
   }
   node_ = node;
-  // The newest status is all the node uses; LCM keeps a few between drains.
-  bus_.Subscribe(kStatusChannel, &DrakeIiwaDriver::OnStatus, this, 8);
+  // The newest status is all the node uses (the socket buffer keeps a few between drains).
+  bus_.Subscribe(kStatusChannel, &DrakeIiwaDriver::OnStatus, this);
 }
 
 std::string DrakeIiwaDriver::Describe() const {

@@ -18,7 +18,8 @@ $PY - "$work" <<'PY'
 import csv, re, sys
 w = sys.argv[1]
 pat = re.compile(r"t = (\d+) s, last second \((\d+) ticks\): min sigma-hat (\S+), damped (\S+)%, "
-                 r"max \|e_pos\| (\S+) m, max \|e_rot\| (\S+) rad, max \|e_c\| (\S+)$")
+                 r"max \|e_pos\| (\S+) m, max \|e_rot\| (\S+) rad, max \|e_c\| (\S+), "
+                 r"limited (\d+) \(joint -?\d+, min alpha \S+\), failed (\d+)$")
 lines = [pat.search(l) for l in open(f"{w}/controller.log")]
 lines = [m for m in lines if m]
 rows = list(csv.DictReader(open(f"{w}/run.csv")))
@@ -27,8 +28,12 @@ def close(a, b, rel):  # printed with %.3g / %.4g
     return abs(a - b) <= rel * max(abs(b), 1e-300)
 for m in lines:
     s, ticks = int(m[1]), int(m[2])
-    got = [float(x) for x in m.groups()[2:]]
+    got = [float(x) for x in m.groups()[2:7]]
     sec = [r for r in rows if s - 1 <= float(r["t"]) + 1e-9 < s]
+    limited, failed = int(m[8]), int(m[9])
+    want_limited = sum(int(r["status"]) == 2 for r in sec) 
+    assert limited == want_limited, f"second {s}: limited {limited} in the line, {want_limited} in the CSV"
+    assert failed == 0, f"second {s}: {failed} failed ticks"
     want = [min(float(r["sigma_hat"]) for r in sec),
             100.0 * sum(float(r["lambda"]) > 0 for r in sec) / len(sec),
             max(float(r["e_pos"]) for r in sec), max(float(r["e_rot"]) for r in sec),

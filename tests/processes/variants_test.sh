@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
-# Solver variants through the real processes (lockstep): those that stay within the joints'
-# velocity limits reproduce their in-process ideal run (to 1e-9; beyond the limits the plant
-# clamps, the ideal run does not), and none puts anything non-finite or out of limits on the
-# wire, not even the undamped pseudo-inverse at a singularity: the controller's guard holds.
+# Solver variants through the real processes (lockstep) reproduce their in-process ideal run
+# (to 1e-9): the solver keeps the joint limits itself, the same in both, so the plant's limiter
+# has nothing to clamp (its counters stay 0); none puts anything non-finite or out of limits on
+# the wire, not even the undamped pseudo-inverse at a singularity, whose steps are limited.
 # All checks are functional: lockstep has no deadlines (no timing checks, no stall probe).
 # usage: variants_test.sh PORT
 source "$(dirname "$0")/lib.sh"
@@ -11,8 +11,11 @@ check() {  # SCENARIO VARIANT same|clamped
   local scenario=$SRC/scenarios/$1.yaml out=$work/$1_$2
   "$SRC/scripts/run" "$scenario" --mode lockstep --lcm-url "$(url_for "$port")" --out "$out" \
     --no-render --quiet --solver-variant "$2"
+  local rc=0
   "$BUILD/controller/augtask-offline" --scenario "$scenario" --solver-variant "$2" \
-    --csv "$out/ideal.csv" --quiet
+    --csv "$out/ideal.csv" --quiet || rc=$?
+  # The undamped pseudo-inverse at an exact singularity fails its solve and holds: exit 4.
+  [ "$rc" -eq 0 ] || { [ "$2" = pinv ] && [ "$rc" -eq 4 ]; } || fail "augtask-offline $2: exit $rc"
   $PY - "$out" "$2" "$3" <<'PY'
 import csv, json, math, sys
 out, variant, same = sys.argv[1], sys.argv[2], sys.argv[3] == "same"
@@ -25,14 +28,17 @@ plant = json.load(open(out + "/plant_summary.json"))
 ctrl = json.load(open(out + "/controller_summary.json"))
 for k in ("rejected_non_finite", "rejected_out_of_limits"):
     assert plant.get(k, 0) == 0, f"{variant}: plant {k} = {plant.get(k)}"
+clamped = {k: v for k, v in plant.items() if k.startswith("limited_") and v}
+assert not clamped, f"{variant}: the plant's limiter clamped {clamped}"
 print(f"{out}: {len(b)-1} ticks, max |lockstep - ideal| {worst:.3g}, "
-      f"failed (held) ticks {ctrl['failed_ticks']}")
+      f"failed (held) ticks {ctrl['failed_ticks']}, limited {ctrl['limited_ticks']}")
 if variant == "pinv":
-    assert ctrl["failed_ticks"] > 0, "pinv never failed: the case studies are singular"
+    assert ctrl["failed_ticks"] + ctrl["limited_ticks"] > 0, \
+        "pinv neither limited nor failed: the case studies are singular"
 PY
 }
-check planar2_line dls clamped      # 274 rad/s > the URDF's 30 rad/s
-check planar2_line pinv clamped
+check planar2_line dls same         # 274 rad/s unlimited, > the URDF's 30 rad/s
+check planar2_line pinv same
 check puma7_kinematic pinv same     # held from t = 0
 check puma7_artificial task_priority same
 check puma7_artificial dls same

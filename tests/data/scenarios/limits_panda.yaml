@@ -6,7 +6,7 @@ name: limits_panda
 claims: none
 description: "Panda at rest, tool pose and q3 held: the joint-limit tests' base"
 robot:
-  urdf: ../../../.deps/robots/example-robot-data/panda_description/urdf/panda.urdf
+  urdf: ../../../.deps/robots/share/example-robot-data/robots/panda_description/urdf/panda.urdf
   base_link: panda_link0
   tip_link: panda_hand_tcp
 initial_q: [0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785]

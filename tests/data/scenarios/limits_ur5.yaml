@@ -5,7 +5,7 @@ name: limits_ur5
 claims: none
 description: "UR5 at rest, tool pose held: the joint-limit tests' base"
 robot:
-  urdf: ../../../.deps/robots/example-robot-data/ur_description/urdf/ur5_robot.urdf
+  urdf: ../../../.deps/robots/share/example-robot-data/robots/ur_description/urdf/ur5_robot.urdf
   base_link: base_link
   tip_link: tool0
 initial_q: [0.0, -1.2, 1.5, -1.9, -1.57, 0.0]

@@ -5,7 +5,7 @@ name: limits_xarm7
 claims: none
 description: "xArm7 at rest, tool pose and q1 held: the joint-limit tests' base"
 robot:
-  urdf: ../../../.deps/robots/example-robot-data/xarm_description/urdf/xarm7.urdf
+  urdf: ../../../.deps/robots/share/example-robot-data/robots/xarm_description/urdf/xarm7.urdf
   base_link: link_base
   tip_link: link_eef
 initial_q: [0.0, -0.3, 0.0, 1.0, 0.0, 1.3, 0.0]
