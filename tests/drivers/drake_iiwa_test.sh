@@ -117,21 +117,24 @@ commands = [(int(r["seq_answered"]), int(r["utime_wall"]))
 times = sorted(status_at.values())
 rate = (len(times) - 1) / ((times[-1] - times[0]) * 1e-6)
 lat = sorted((t - status_at[u]) * 1e-3 for u, t in commands if u in status_at)
-assert len(lat) >= 300, f"only {len(lat)} commands answered a logged status"
+assert lat, "no command answered a logged status"
 p50, p99 = lat[len(lat) // 2], lat[int(0.99 * len(lat))]
 print(f"realtime: {len(times)} statuses logged, status rate {rate:.1f} Hz; {len(lat)} commands, "
       f"status-to-command latency (logger receive times) p50 {p50:.2f} ms, p99 {p99:.2f} ms, "
       f"max {lat[-1]:.2f} ms; controller tick compute p99.9 {summary['compute_p999_ns'] / 1e3:.1f} us")
 assert sim["protocol_errors"] == 0, f"protocol errors {sim['errors']}"
 assert summary["finished"] and summary["iiwa_commands_limited"] == 0
-# One command per status from the first answered to the last (the final hold answers the
-# status after the last tick); the rate is the sim's own: printed.
+# Never two commands for one status (functional). One command for every status, each in the
+# log, depends on the machine keeping up (a status superseded before the controller drained
+# it, a datagram the logger lost): judged as timing. The rate is the sim's own: printed.
 answered = sorted(u for u, _ in commands)
-assert len(set(answered)) == len(answered) and all(u in status_at for u in answered), \
-    "commands do not answer the statuses one each"
-span = [u for u in status_at if answered[0] <= u <= answered[-1]]
-assert len(span) == len(answered), f"{len(span)} statuses, {len(answered)} answered"
+assert len(set(answered)) == len(answered), "two commands answer one status"
 timing = TimingChecks.from_probe(f"{w}/stalls.hist")
+missing = [u for u in answered if u not in status_at]
+timing.check(not missing, f"{len(missing)} answered statuses missing from the logger's log")
+span = [u for u in status_at if answered[0] <= u <= answered[-1]]
+timing.check(len(span) == len(answered), f"{len(span)} statuses, {len(answered)} answered")
+timing.check(len(lat) >= 300, f"only {len(lat)} commands answered a logged status")
 timing.check(p99 <= 2.5, f"latency p99 {p99:.2f} ms > half a period")
 timing.finish()
 PY

@@ -7,6 +7,8 @@
 # All checks are functional: lockstep has no deadlines.
 source "$(dirname "$0")/lib.sh"
 command -v strace > /dev/null || fail "strace missing: scripts/setup installs it"
+# LeakSanitizer cannot run under ptrace (the sanitizer build): leaks are checked by every other test.
+export ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0"
 scenario=$SRC/scenarios/puma7_artificial.yaml
 urdf=$(realpath "$SRC/models/puma7.urdf")
 url=$(url_for "$1")

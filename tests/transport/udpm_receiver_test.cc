@@ -22,6 +22,14 @@
 namespace augtask {
 namespace {
 
+// Under ASan the sender's freed buffers sit in its quarantine: the process's RSS is not ours to
+// bound there (the normal build checks it; the drops and counts are checked in both).
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kUnderSanitizer = true;
+#else
+constexpr bool kUnderSanitizer = false;
+#endif
+
 // A sender on loopback (TTL 0) to the group 239.255.76.67:port.
 class Sender {
  public:
@@ -194,7 +202,7 @@ TEST(UdpmReceiver, FragmentsAreDroppedUnreadAndMemoryStaysFlat) {
   EXPECT_GT(read, 0);
   EXPECT_EQ(rig.rx->drops().fragments, read);
   EXPECT_EQ(rig.seen.count, 0);
-  EXPECT_LT(RssKb() - rig.rss0, 1024) << "kB grown";
+  if (!kUnderSanitizer) EXPECT_LT(RssKb() - rig.rss0, 1024) << "kB grown";
 }
 
 TEST(UdpmReceiver, DistinctChannelNamesAreNotRemembered) {
@@ -210,7 +218,7 @@ TEST(UdpmReceiver, DistinctChannelNamesAreNotRemembered) {
   read += DrainAll(rig.rx.get(), 1);
   EXPECT_GT(read, kNames / 2);
   EXPECT_EQ(rig.rx->drops().other_channel, read);
-  EXPECT_LT(RssKb() - rig.rss0, 1024) << "kB grown";
+  if (!kUnderSanitizer) EXPECT_LT(RssKb() - rig.rss0, 1024) << "kB grown";
   // The subscribed channel still works afterwards.
   ASSERT_TRUE(rig.send.Send(Short("rx_test/state", "still here")));
   DrainAll(rig.rx.get(), 1);
