@@ -202,7 +202,9 @@ TEST(UdpmReceiver, FragmentsAreDroppedUnreadAndMemoryStaysFlat) {
   EXPECT_GT(read, 0);
   EXPECT_EQ(rig.rx->drops().fragments, read);
   EXPECT_EQ(rig.seen.count, 0);
-  if (!kUnderSanitizer) EXPECT_LT(RssKb() - rig.rss0, 1024) << "kB grown";
+  if (!kUnderSanitizer) {
+    EXPECT_LT(RssKb() - rig.rss0, 1024) << "kB grown";
+  }
 }
 
 TEST(UdpmReceiver, DistinctChannelNamesAreNotRemembered) {
@@ -218,7 +220,9 @@ TEST(UdpmReceiver, DistinctChannelNamesAreNotRemembered) {
   read += DrainAll(rig.rx.get(), 1);
   EXPECT_GT(read, kNames / 2);
   EXPECT_EQ(rig.rx->drops().other_channel, read);
-  if (!kUnderSanitizer) EXPECT_LT(RssKb() - rig.rss0, 1024) << "kB grown";
+  if (!kUnderSanitizer) {
+    EXPECT_LT(RssKb() - rig.rss0, 1024) << "kB grown";
+  }
   // The subscribed channel still works afterwards.
   ASSERT_TRUE(rig.send.Send(Short("rx_test/state", "still here")));
   DrainAll(rig.rx.get(), 1);
