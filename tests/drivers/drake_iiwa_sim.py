@@ -7,12 +7,17 @@ arm's driver does. Run with pydrake's Python (.deps/drake, scripts/setup).
 Pacing: --pace realtime publishes at 200 Hz of wall time (Drake's own realtime rate) whatever
 the controller does. --pace lockstep (repeatable, any machine speed) paces in real time until
 the first command, then publishes the next status only when the command echoing the last
-status's utime has arrived (or --timeout passed: then it fails).
+status's utime has arrived (or --timeout passed: then it fails). While it waits it re-sends the
+last status every --resend s (a datagram lost on a busy machine; the controller answers a
+repeated status again with the same command, as it does for augtask-plant's lockstep).
 
 It also keeps drake-iiwa-driver's rules and counts what breaks them (protocol errors): a command
 that does not decode or has num_joints != 7 or num_torques != 0, a command within
 --start-guard s of the first status (the real driver aborts), a command whose utime is no
 published status's, a position outside the driver's limits less its 1 degree margin.
+Commands are judged when the run is over, against the statuses published (the sim's own
+schedule, every 5 ms, and those seen): the sim's own copy of a status can arrive after the
+command answering it, or be lost, on a busy machine.
 At the end it writes a JSON report (--report): statuses, commands, errors, the status rate,
 the status-to-command latency and, per status, utime and measured positions (--positions).
 """
@@ -65,11 +70,14 @@ class Peer:
         self.guard = guard
         self.limit = [math.radians(d - DRIVER_MARGIN_DEG) for d in DRIVER_LIMITS_DEG]
         self.status_wall = {}  # utime -> wall time the status was seen published
+        self.last_status = None  # the bytes of the newest status seen (re-sent in lockstep)
+        self.command_wall = {}  # utime echoed -> wall time of the first command echoing it
         self.positions = []    # [utime, q...] per status
         self.first_status_wall = None
         self.first_answer = self.last_answer = None  # time.monotonic(): CLOCK_MONOTONIC
         self.commands = 0
         self.answered = set()
+        self.resent = 0
         self.latency = []
         self.errors = {"decode": 0, "num_joints": 0, "num_torques": 0, "in_guard": 0,
                        "unknown_utime": 0, "outside_limits": 0}
@@ -79,17 +87,31 @@ class Peer:
     def on_status(self, data):
         now = time.monotonic()
         msg = drake.lcmt_iiwa_status.decode(data)
-        self.status_wall.setdefault(msg.utime, now)
+        self.last_status = data
         if self.first_status_wall is None:
             self.first_status_wall = now
-        self.positions.append([msg.utime] + list(msg.joint_position_measured))
+        if msg.utime not in self.status_wall:  # not a re-send
+            self.status_wall[msg.utime] = now
+            self.positions.append([msg.utime] + list(msg.joint_position_measured))
 
-    def seen_near(self, utime):
-        """The utime of the status seen at `utime` (Drake truncates to the microsecond)."""
-        for u in (utime, utime - 1):
-            if u in self.status_wall:
-                return u
-        return None
+    def answered_near(self, utime):
+        """Whether a command echoed the status at `utime` (Drake truncates to the microsecond)."""
+        return utime in self.command_wall or utime - 1 in self.command_wall
+
+    def judge(self, sim_time):
+        """After the run: commands echoing no status published up to `sim_time` (every PERIOD,
+        Drake's utime truncated to the microsecond, or seen) are errors; latency per status."""
+        published = set(self.status_wall)
+        for k in range(int(round(sim_time / PERIOD)) + 1):
+            u = round(k * PERIOD * 1e6)
+            published.update((u, u - 1))
+        for utime, wall in self.command_wall.items():
+            if utime not in published:
+                self.errors["unknown_utime"] += 1
+                continue
+            self.answered.add(utime)
+            if utime in self.status_wall:
+                self.latency.append(wall - self.status_wall[utime])
 
     def on_command(self, data):
         now = time.monotonic()
@@ -106,11 +128,8 @@ class Peer:
             self.errors["num_torques"] += 1
         if self.first_status_wall is None or now - self.first_status_wall < self.guard:
             self.errors["in_guard"] += 1
-        if msg.utime not in self.status_wall:
-            self.errors["unknown_utime"] += 1
-        elif msg.utime not in self.answered:
-            self.answered.add(msg.utime)
-            self.latency.append(now - self.status_wall[msg.utime])
+        if msg.utime not in self.command_wall:
+            self.command_wall[msg.utime] = now
             self.first_answer = self.first_answer or now
             self.last_answer = now
         if any(abs(q) > lim + 1e-12 for q, lim in zip(msg.joint_position, self.limit)):
@@ -133,9 +152,11 @@ def run(args):
     simulator.Initialize()
     steps = int(round(args.duration / PERIOD))
     wall0 = time.monotonic()
+    sim_time = 0.0  # simulated time reached
     if args.pace == "realtime":
         simulator.set_target_realtime_rate(1.0)
         simulator.AdvanceTo(steps * PERIOD)
+        sim_time = steps * PERIOD
     else:
         for k in range(1, steps + 1):
             if peer.commands == 0:  # not commanded yet: real time, like the real driver
@@ -144,28 +165,33 @@ def run(args):
                 if delay > 0:
                     time.sleep(delay)
             else:
-                # The status published at the last step (its utime is Drake's, truncated to the
-                # microsecond), then the command echoing it.
+                # The command echoing the status published at the last step (its utime is
+                # Drake's, truncated to the microsecond); that status again every args.resend s.
                 expected = round((k - 1) * PERIOD * 1e6)
                 deadline = time.monotonic() + args.timeout
-                while (utime := peer.seen_near(expected)) is None and time.monotonic() < deadline:
+                resend_at = time.monotonic() + args.resend
+                while not peer.answered_near(expected) and time.monotonic() < deadline:
                     lcm.HandleSubscriptions(10)
-                while utime not in peer.answered and time.monotonic() < deadline:
-                    lcm.HandleSubscriptions(10)
-                if utime not in peer.answered:  # the controller is done (or gone): stop here
-                    print(f"drake_iiwa_sim: no command echoing utime {utime} within "
+                    if time.monotonic() >= resend_at and peer.last_status is not None:
+                        lcm.Publish("IIWA_STATUS", peer.last_status)
+                        peer.resent += 1
+                        resend_at = time.monotonic() + args.resend
+                if not peer.answered_near(expected):  # the controller is done (or gone): stop
+                    print(f"drake_iiwa_sim: no command echoing utime {expected} within "
                           f"{args.timeout} s: the controller stopped answering; ending")
                     break
             simulator.AdvanceTo(k * PERIOD)
+            sim_time = k * PERIOD
     for _ in range(20):  # the last answers
         lcm.HandleSubscriptions(5)
+    peer.judge(sim_time)
     wall = time.monotonic() - wall0
     report = {
         "pace": args.pace, "statuses": len(peer.status_wall), "commands": peer.commands,
-        "answered": len(peer.answered),
+        "answered": len(peer.answered), "resent": peer.resent,
         "first_answered_utime": min(peer.answered, default=None),
         "first_answer_mono": peer.first_answer, "last_answer_mono": peer.last_answer, "protocol_errors": sum(peer.errors.values()),
-        "errors": peer.errors, "sim_time_s": steps * PERIOD, "wall_s": wall,
+        "errors": peer.errors, "sim_time_s": sim_time, "wall_s": wall,
         "status_rate_hz": len(peer.status_wall) / wall if wall > 0 else 0.0,
         "latency_p50_ms": 1e3 * percentile(peer.latency, 0.5),
         "latency_p99_ms": 1e3 * percentile(peer.latency, 0.99),
@@ -191,6 +217,8 @@ def main():
     p.add_argument("--pace", choices=["lockstep", "realtime"], default="lockstep")
     p.add_argument("--timeout", type=float, default=2.0,
                    help="lockstep: s to wait for the command answering a status before ending")
+    p.add_argument("--resend", type=float, default=0.2,
+                   help="lockstep: s between re-sends of the last status while waiting")
     p.add_argument("--start-guard", type=float, default=0.25,
                    help="s after the first status in which a command is an error (driver's)")
     p.add_argument("--plant-step", type=float, default=0.001, help="MultibodyPlant time step")

@@ -94,7 +94,10 @@ start_stall_probe
 "$DRAKE_PY" "$SRC/tests/drivers/drake_iiwa_sim.py" --lcm-url "$url" --urdf "$urdf" --q0 "${q0[@]}" \
   --duration 3 --pace realtime --report "$work/sim_rt.json" > "$work/sim_rt.log" 2>&1 &
 sim=$!
-"$BUILD/controller/augtask-controller" "${ctl_args[@]}" --duration 2 \
+# The controller as a real-time process (SCHED_FIFO 80 on CPU 1, the defaults), as the stall
+# probe that judges its latency is: a SCHED_OTHER controller waits behind whatever else the
+# machine runs, which no priority-99 baseline measures.
+"$BUILD/controller/augtask-controller" --scenario "$scenario" --lcm-url "$url" --no-mlock --duration 2 \
   --summary-json "$work/summary_rt.json" > "$work/controller_rt.log" 2>&1 &
 ctl=$!
 wait $sim || fail "sim (realtime) exited $?: $(tail -5 "$work/sim_rt.log")"
