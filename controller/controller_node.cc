@@ -129,7 +129,7 @@ void ControllerNode::PrintProgress(long second) noexcept {
 }
 
 // Decodes and checks a state; keeps the newest valid one. noexcept, no allocation.
-void ControllerNode::HandleState(const void* data, uint32_t size) noexcept {
+void ControllerNode::HandleState(const void* data, uint32_t size, int64_t arrival_ns) noexcept {
   Reject r = Decode(data, size, &incoming_);
   if (r == Reject::kNone && !auth_.Verify(data, size, verify_buffer_, kVerifyBytes)) {
     r = Reject::kBadTag;
@@ -139,16 +139,19 @@ void ControllerNode::HandleState(const void* data, uint32_t size) noexcept {
     ++c_.states_rejected;
     return;
   }
-  AcceptIncoming();
+  AcceptIncoming(arrival_ns < 0 ? io_->NowNs() : arrival_ns);
 }
 
 void ControllerNode::HandleDecodedState(const augtask_msgs::joint_state_t& st) noexcept {
   incoming_ = st;
-  AcceptIncoming();
+  AcceptIncoming(io_->NowNs());
 }
 
 // The checks after decoding: CheckState, session, seq, limits; keeps the newest valid state.
-void ControllerNode::AcceptIncoming() noexcept {
+// Between states, by their arrival times (the session's silence, the seq line's confirmation,
+// another controller's persistence): states queued while this process was stalled came at
+// their own times, not all at once now. The plant's silence (CheckPlantSilence) is by our clock.
+void ControllerNode::AcceptIncoming(int64_t arrival_ns) noexcept {
   if (CheckState(incoming_, n_) != Reject::kNone) {
     ++c_.states_rejected;
     return;
@@ -167,7 +170,7 @@ void ControllerNode::AcceptIncoming() noexcept {
   // Bound to one plant run: another session's states are ignored while ours is alive (a
   // restarted plant is taken on once the old one has been silent for plant_silence).
   if (bound_ && incoming_.session_id != session_id_) {
-    if (now - last_bound_state_ns_ <= silence_ns_) {
+    if (arrival_ns - last_bound_arrival_ns_ <= silence_ns_) {
       ++c_.states_rejected;
       ++c_.states_wrong_session;
       other_run_seen_ = true;
@@ -177,7 +180,7 @@ void ControllerNode::AcceptIncoming() noexcept {
     // Same run: follow the plant's sequence (controller/seq_follower.h). Older states are
     // duplicates or replays; a jump ahead is held, not acted on, until the plant's own next
     // states confirm it. Both are counted as rejected (bad seq).
-    const SeqVerdict v = seq_.Next(incoming_.seq, now);
+    const SeqVerdict v = seq_.Next(incoming_.seq, arrival_ns);
     if (v == SeqVerdict::kOld || v == SeqVerdict::kHeld) {
       ++c_.states_rejected;
       ++c_.states_bad_seq;
@@ -190,7 +193,10 @@ void ControllerNode::AcceptIncoming() noexcept {
     }
     // A repeat is answered but is no sign of life: a replayed last state (signed or not) must
     // not keep a dead plant bound.
-    if (v != SeqVerdict::kRepeat) last_bound_state_ns_ = now;
+    if (v != SeqVerdict::kRepeat) {
+      last_bound_state_ns_ = now;
+      last_bound_arrival_ns_ = arrival_ns;
+    }
   }
   // Positions beyond the joint limits (more than the plant's clamping margin) are garbage.
   for (int i = 0; i < n_; ++i) {
@@ -201,7 +207,7 @@ void ControllerNode::AcceptIncoming() noexcept {
       return;
     }
   }
-  CountController(incoming_.controller_id, now);
+  CountController(incoming_.controller_id, arrival_ns);
   if (have_new_) ++c_.states_skipped;  // superseded before we acted on it
   newest_ = incoming_;
   have_new_ = true;
@@ -245,7 +251,7 @@ void ControllerNode::Initialise(const augtask_msgs::joint_state_t& st) noexcept 
   }
   ++c_.initialisations;
   bound_ = true;
-  last_bound_state_ns_ = io_->NowNs();
+  last_bound_state_ns_ = last_bound_arrival_ns_ = io_->NowNs();
   session_id_ = st.session_id;
   bound_run_start_ = st.session_start;
   other_run_seen_ = false;

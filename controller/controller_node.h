@@ -132,7 +132,9 @@ class ControllerNode {
 
   /// Receive: one joint_state_t as it came off the wire (encoded; signed with a key). Checks it
   /// (decode, tag, CheckState, session, seq, limits) and keeps the newest valid one.
-  void HandleState(const void* data, uint32_t size) noexcept;
+  /// `arrival_ns`: when it arrived (the io's clock; the kernel's receive time, so that states
+  /// read together after a stall of this process are judged by when each came); -1: now.
+  void HandleState(const void* data, uint32_t size, int64_t arrival_ns = -1) noexcept;
   /// Receive: one state a driver adapter made from its arm's own message (controller/drivers/:
   /// no wire encoding, no tag); the same checks from CheckState on.
   void HandleDecodedState(const augtask_msgs::joint_state_t& st) noexcept;
@@ -180,7 +182,7 @@ class ControllerNode {
   const LatencyHistogram& compute_histogram() const noexcept { return compute_; }
 
  private:
-  void AcceptIncoming() noexcept;
+  void AcceptIncoming(int64_t arrival_ns) noexcept;
   void PrintProgress(long second) noexcept;
   void Initialise(const augtask_msgs::joint_state_t& st) noexcept;
   bool OrderRuns(const augtask_msgs::joint_state_t& st) noexcept;
@@ -230,7 +232,8 @@ class ControllerNode {
   int64_t session_id_ = 0;
   int64_t seq0_ = 0;
   int64_t last_seq_ = -1;
-  int64_t last_bound_state_ns_ = 0;
+  int64_t last_bound_state_ns_ = 0;    ///< when the bound run's newest state was read
+  int64_t last_bound_arrival_ns_ = 0;  ///< when it arrived (judging the states read with it)
   int64_t silence_ns_ = 500000000;
   double lower_[kWireCapacity] = {};
   double upper_[kWireCapacity] = {};

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "tools/attack_states.h"
+#include "transport/stop_signal.h"
 
 namespace {
 
@@ -242,7 +243,7 @@ class Attacker {
  private:
   // Whether to send packet i: within the count and the time, paced at the rate (0: no pacing).
   bool Go(int i) {
-    if (i >= count_ || Clock::now() >= deadline_) return false;
+    if (i >= count_ || Clock::now() >= deadline_ || augtask::StopRequested()) return false;
     if (rate_ > 0) {
       const auto due = start_ + std::chrono::duration_cast<Clock::duration>(
                                     std::chrono::duration<double>(i / rate_));
@@ -296,7 +297,8 @@ int main(int argc, char** argv) {
       "augtask-attack: sends hostile raw UDP datagrams (not through liblcm) to an LCM group on "
       "loopback: malformed fragments, fragment bombs, junk channel names, a junk flood. On every "
       "channel of the run (<prefix>state, command, controller_status, plant_status) and random "
-      "ones. Stops by itself after --count datagrams or --duration seconds."};
+      "ones. Stops by itself after --count datagrams or --duration seconds, or on SIGINT/SIGTERM "
+      "(then it reports what it sent and exits 0)."};
   std::string url = "udpm://239.255.76.67:7667?ttl=0", prefix = "augtask/", mode;
   double duration = 10.0, rate = -1;
   int count = -1;
@@ -325,6 +327,7 @@ int main(int argc, char** argv) {
   app.add_flag("--keep-controller-id", keep_controller,
                "other-controller-states: keep the sniffed controller id (the seq jump alone)");
   CLI11_PARSE(app, argc, argv);
+  augtask::InstallStopHandlers();
 
   try {
     const Target target = ParseUrl(url);

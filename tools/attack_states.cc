@@ -12,6 +12,8 @@
 #include <thread>
 #include <vector>
 
+#include "transport/stop_signal.h"
+
 namespace augtask_attack {
 namespace {
 
@@ -116,7 +118,7 @@ Report ForgeOtherControllerStates(const sockaddr_in& group, const std::string& c
   const int64_t other = static_cast<int64_t>(rng() >> 1) | 1;
   const auto end = After(duration_s);
   std::vector<uint8_t> state;
-  while (r.sent + r.failed < count && Clock::now() < end) {
+  while (r.sent + r.failed < count && Clock::now() < end && !augtask::StopRequested()) {
     const auto next = After(rate > 0 ? 1.0 / rate : 0.0);
     if (!tap.Sniff(channel, 100, &state) || state.size() < kControllerIdOffset + 8) continue;
     const int64_t seq = Get64(state, kSeqOffset);
@@ -143,7 +145,7 @@ Report ReplayLastState(const sockaddr_in& group, const std::string& channel, int
   const auto end = After(duration_s);
   std::vector<uint8_t> last;
   // The plant's states until it falls silent for 0.1 s.
-  for (auto seen = Clock::now(); Clock::now() < end;) {
+  for (auto seen = Clock::now(); Clock::now() < end && !augtask::StopRequested();) {
     if (tap.Sniff(channel, 20, &last)) seen = Clock::now();
     if (!last.empty() && Clock::now() - seen > std::chrono::milliseconds(100)) break;
   }
@@ -156,7 +158,8 @@ Report ReplayLastState(const sockaddr_in& group, const std::string& channel, int
   }
   const auto period = std::chrono::duration_cast<Clock::duration>(
       std::chrono::duration<double>(rate > 0 ? 1.0 / rate : 0.0));
-  for (auto next = Clock::now(); r.sent + r.failed < count && Clock::now() < end; next += period) {
+  for (auto next = Clock::now(); r.sent + r.failed < count && Clock::now() < end && !augtask::StopRequested();
+       next += period) {
     (tap.Send(channel, last) ? r.sent : r.failed)++;
     std::this_thread::sleep_until(next + period);
     std::vector<uint8_t> ignored;

@@ -4,10 +4,12 @@
 #include <netinet/in.h>
 #include <sys/socket.h>
 #include <sys/time.h>
+#include <sys/uio.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstring>
+#include <ctime>
 #include <stdexcept>
 
 namespace augtask {
@@ -99,6 +101,11 @@ UdpmReceiver::UdpmReceiver(const std::string& url, int buffer_bytes) {
       setsockopt(fd_, SOL_SOCKET, SO_RCVBUF, &a.recv_buf_size, sizeof a.recv_buf_size) != 0) {
     step = "SO_RCVBUF";
   }
+  // The kernel's arrival time of each datagram (recv_utime): a receiver that was not running
+  // for a while judges what came meanwhile by when it came, not by when it was read.
+  if (!step && setsockopt(fd_, SOL_SOCKET, SO_TIMESTAMPNS, &one, sizeof one) != 0) {
+    step = "SO_TIMESTAMPNS";
+  }
   if (!step && bind(fd_, reinterpret_cast<const sockaddr*>(&addr), sizeof addr) != 0) step = "bind";
   if (!step && setsockopt(fd_, IPPROTO_IP, IP_ADD_MEMBERSHIP, &mreq, sizeof mreq) != 0) {
     step = "IP_ADD_MEMBERSHIP (no multicast route? try 'ip route add 224.0.0.0/4 dev lo')";
@@ -163,7 +170,7 @@ void UdpmReceiver::Handle(int size) noexcept {
     lcm_recv_buf_t rbuf{};
     rbuf.data = buffer_ + kShortHeaderBytes + channel_bytes;
     rbuf.data_size = static_cast<uint32_t>(room - channel_bytes);
-    rbuf.recv_utime = WallUs();
+    rbuf.recv_utime = arrival_us_;
     rbuf.lcm = lcm_;
     s.handler(&rbuf, channel, s.user);
     ++received_;
@@ -175,18 +182,38 @@ void UdpmReceiver::Handle(int size) noexcept {
 int UdpmReceiver::Drain(int max_messages, int max_datagrams, int* datagrams) noexcept {
   int handled = 0, read = 0;
   while (handled < max_messages && read < max_datagrams) {
-    const ssize_t got = recv(fd_, buffer_, sizeof buffer_, MSG_DONTWAIT);
+    iovec iov{buffer_, sizeof buffer_};
+    msghdr msg{};
+    msg.msg_iov = &iov;
+    msg.msg_iovlen = 1;
+    msg.msg_control = control_;
+    msg.msg_controllen = sizeof control_;
+    const ssize_t got = recvmsg(fd_, &msg, MSG_DONTWAIT);
     if (got < 0) {
       if (errno == EINTR) continue;
       break;  // EAGAIN: nothing more queued
     }
     ++read;
+    arrival_us_ = -1;
+    for (cmsghdr* c = CMSG_FIRSTHDR(&msg); c != nullptr; c = CMSG_NXTHDR(&msg, c)) {
+      if (c->cmsg_level == SOL_SOCKET && c->cmsg_type == SCM_TIMESTAMPNS) {
+        timespec ts{};
+        std::memcpy(&ts, CMSG_DATA(c), sizeof ts);
+        arrival_us_ = static_cast<int64_t>(ts.tv_sec) * 1000000 + ts.tv_nsec / 1000;
+      }
+    }
+    if (arrival_us_ < 0) arrival_us_ = WallUs();  // no timestamp: the read time
     const int64_t before = received_;
     Handle(static_cast<int>(got));
     handled += static_cast<int>(received_ - before);
   }
   if (datagrams != nullptr) *datagrams = read;
   return handled;
+}
+
+int64_t ArrivalMonotonicNs(int64_t recv_utime, int64_t now_monotonic_ns) noexcept {
+  const int64_t age_ns = (WallUs() - recv_utime) * 1000;
+  return age_ns > 0 ? now_monotonic_ns - age_ns : now_monotonic_ns;
 }
 
 }  // namespace augtask

@@ -44,7 +44,7 @@ class UdpmReceiver {
   UdpmReceiver& operator=(const UdpmReceiver&) = delete;
 
   /// Dispatches messages on exactly `channel` to `handler` (as LCM would, with `lcm` in the
-  /// receive buffer). @throws std::runtime_error past kMaxSubscriptions or on a name longer
+  /// receive buffer, and recv_utime the datagram's arrival time by the kernel, wall-clock µs). @throws std::runtime_error past kMaxSubscriptions or on a name longer
   /// than kMaxChannelBytes.
   void Subscribe(const std::string& channel, lcm_msg_handler_t handler, void* user, lcm_t* lcm);
 
@@ -74,8 +74,14 @@ class UdpmReceiver {
   Subscription subscriptions_[kMaxSubscriptions];
   UdpmDrops drops_;
   int64_t received_ = 0;
+  int64_t arrival_us_ = 0;                   ///< the datagram being handled: kernel arrival
+  alignas(8) uint8_t control_[64] = {};      ///< recvmsg's ancillary data (the timestamp)
   alignas(8) uint8_t buffer_[kBufferBytes];
 };
+
+/// A receive buffer's recv_utime (wall-clock µs: the kernel's arrival time through
+/// UdpmReceiver) on CLOCK_MONOTONIC, given the monotonic time now; never later than now.
+int64_t ArrivalMonotonicNs(int64_t recv_utime, int64_t now_monotonic_ns) noexcept;
 
 /// The group, port and receive buffer size of an LCM udpm URL (what UdpmReceiver uses).
 struct UdpmAddress {

@@ -1,6 +1,7 @@
 #include "controller/drivers/augtask_driver.h"
 
 #include "transport/timing_stats.h"
+#include "transport/udpm_receiver.h"
 
 namespace augtask {
 
@@ -29,7 +30,9 @@ void AugtaskDriver::PublishStatus(const augtask_msgs::controller_status_t& msg) 
 }
 
 void AugtaskDriver::OnState(const lcm_recv_buf_t* rbuf, const char*, void* user) {
-  static_cast<AugtaskDriver*>(user)->node_->HandleState(rbuf->data, rbuf->data_size);
+  auto* self = static_cast<AugtaskDriver*>(user);
+  self->node_->HandleState(rbuf->data, rbuf->data_size,
+                           ArrivalMonotonicNs(rbuf->recv_utime, self->NowNs()));
 }
 
 }  // namespace augtask

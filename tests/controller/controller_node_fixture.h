@@ -64,12 +64,14 @@ class ControllerNodeTest : public ::testing::Test {
   }
 
   // Encodes (and, with `auth`, signs) a state and hands it to the node as received bytes.
-  void Send(const augtask_msgs::joint_state_t& st, const MessageAuth* auth = nullptr) {
+  // `arrival_ns`: when it came (the io's clock), -1: now.
+  void Send(const augtask_msgs::joint_state_t& st, const MessageAuth* auth = nullptr,
+            int64_t arrival_ns = -1) {
     uint8_t buffer[2048];
     const int size = st.getEncodedSize();
     ASSERT_EQ(st.encode(buffer, 0, sizeof buffer), size);
     if (auth != nullptr) auth->Sign(buffer, size);
-    node_->HandleState(buffer, static_cast<uint32_t>(size));
+    node_->HandleState(buffer, static_cast<uint32_t>(size), arrival_ns);
   }
 
   // One period as the process runs it: the state arrives, the silence check, the node acts.

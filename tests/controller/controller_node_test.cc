@@ -92,6 +92,30 @@ TEST_F(ControllerNodeTest, FollowsTheSeqDroppingOldStatesAndHoldingJumps) {
   EXPECT_EQ(node_->counters().states_rejected, node_->counters().states_bad_seq);
 }
 
+// The controller did not run for 0.8 s while its plant went on: what queued meanwhile is read in
+// one burst and judged by when each state arrived. A stranger's state that came right after the
+// plant's last one read is dropped as another session's (by the read time, the plant would have
+// looked silent for 0.8 s), and a forged jump between the plant's states is not adopted.
+TEST_F(ControllerNodeTest, StatesQueuedWhileTheControllerStalledAreJudgedByTheirArrival) {
+  for (int64_t k = 0; k < 5; ++k) Deliver(State(kSessionA, k));
+  const int64_t t0 = io_.now_ns;
+  io_.now_ns += 800 * kMs;
+  Send(State(kSessionB, 0), nullptr, t0 + kMs / 10);
+  for (int64_t k = 0; k < 800; ++k) {
+    Send(State(kSessionA, 5 + k), nullptr, t0 + k * kMs + kMs / 2);
+    Send(State(kSessionA, 5 + k + 1000000), nullptr, t0 + k * kMs + kMs * 3 / 4);
+  }
+  node_->CheckPlantSilence();
+  EXPECT_EQ(node_->ActOnNewest(), ControllerStep::kActed);
+  EXPECT_TRUE(node_->bound());
+  EXPECT_EQ(node_->session_id(), kSessionA);
+  EXPECT_EQ(node_->counters().states_wrong_session, 1);
+  EXPECT_EQ(node_->counters().seq_jumps_adopted, 0);
+  EXPECT_EQ(node_->counters().states_seq_held, 800);
+  EXPECT_EQ(node_->counters().initialisations, 1);
+  EXPECT_EQ(io_.command.seq_answered, 804);
+}
+
 TEST_F(ControllerNodeTest, GivesUpWhenAnotherControllerHoldsThePlant) {
   Deliver(State(kSessionA, 0));
   const int64_t other = node_->controller_id() + 1;

@@ -3,9 +3,9 @@
 # grants control to the first answer it takes and refuses (and counts) the other's commands;
 # the other sees the granted id in the states and exits 3 within a few states. Exactly one runs on.
 # Functional (plain asserts, first): exit codes 3 and 0, the ids agree, every grant to the
-# winner, the winner ran the plant (>= 2500 ticks), the loser's ticks (<= 10, counted in
+# winner, the winner ran the plant (>= 100 ticks), the loser's ticks (<= 10, counted in
 # states, not time) and their refusals. Timing (timing.py, judged against the stall probe run
-# throughout): one grant only (a trip of the live winner, only lateness can cause, releases
+# throughout): the winner answered >= 2500 of the 3000 states; one grant only (a trip of the live winner, only lateness can cause, releases
 # control and grants it again).
 source "$(dirname "$0")/lib.sh"
 scenario=$SRC/scenarios/puma7_kinematic.yaml
@@ -43,7 +43,9 @@ l, win = c[loser[0]], c[winner[0]]
 assert l["other_controller_id"] == win["controller_id"] == p["controller_id"]
 granted = [int(i) for i in re.findall(r"control granted to controller (\d+)", open(f"{w}/plant.log").read())]
 assert granted and set(granted) == {win["controller_id"]}, f"control changed hands: granted to {granted}"
-assert win["ticks"] >= 2500, "the winner did not run the plant"
+# It ran the plant: far more ticks than the loser's few (counted in states; how many of the 3,000
+# states it answered in time is timing, below).
+assert win["ticks"] >= 100, f"the winner did not run the plant ({win['ticks']} ticks)"
 # Every command the loser sent (one per tick it ran, before it saw the grant) was refused.
 assert l["ticks"] <= 10, f"the loser ran {l['ticks']} ticks before giving up"
 assert p["rejected_other_controller"] <= l["ticks"], "refused commands the loser did not send"
@@ -51,5 +53,6 @@ assert p["rejected_other_controller"] >= 0.9 * l["ticks"] - 1, "the loser's comm
 timing = TimingChecks(f"{w}/stalls.hist")
 timing.check(p["control_grants"] == 1, f"control granted {p['control_grants']} times, all to the "
              f"winner: a trip of the live winner")
+timing.check(win["ticks"] >= 2500, f"the winner ticked {win['ticks']} times of the plant's 3000 states")
 timing.finish()
 PY

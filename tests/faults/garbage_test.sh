@@ -21,7 +21,7 @@ kinds=(random other-type wrong-joints nan inf out-of-limits future-seq stale-seq
 for target in command state; do
   for k in "${kinds[@]}"; do
     "$INJECT" --lcm-url "$url" --target $target --kind $k --count 200 --rate 1000 --joints 7 \
-      --sent-csv "$work/forged.csv" > /dev/null
+      --sent-csv "$work/forged.csv" >> "$work/inject_$target.log" || fail "augtask-inject $target $k"
   done
 done
 finish_run "$scenario"
@@ -61,9 +61,12 @@ assert p["rejected_out_of_limits"] + p["rejected_stale"] + p["late_commands"] >=
 # controller's full socket buffer on a busy machine (read but never: never acted on either).
 # Acting on one would re-initialise the controller or move the arm, both checked below.
 drops = int(open(f"{w}/controller_udp_drops").read())
+# What the injector says it sent (a send the kernel refused on a busy machine is not sent).
+sent_states = sum(int(l.rsplit("sent ", 1)[1]) for l in open(f"{w}/inject_state.log") if "sent " in l)
 print(f"controller socket: {drops} datagrams dropped by the kernel (receive buffer full)")
-assert c["states_rejected"] + drops >= 0.98 * 1800, \
-    f"forged states neither rejected nor counted: {c['states_rejected']} + {drops} dropped of 1800"
+print(f"forged states sent: {sent_states} of 1800")
+assert c["states_rejected"] + drops >= 0.98 * sent_states, \
+    f"forged states neither rejected nor counted: {c['states_rejected']} + {drops} dropped of {sent_states}"
 assert c["initialisations"] == 1, "a forged state re-initialised the controller"
 assert forged >= 1400, "the injector did not record its forged commands"
 assert hits == 0, f"{hits} plant states are at a forged command's position: it was applied"

@@ -21,7 +21,8 @@ run() {  # tag [--auth-key FILE]
   mv_json() { mv "$work/plant.json" "$work/$tag-plant-$1.json"; mv "$work/plant.log" "$work/$tag-plant-$1.log"; }
   start_controller "$scenario" "$url" "$@"
   wait_for_plant_control granted
-  "$ATTACK" --lcm-url "$url" --mode replay-last-state --rate 100 --duration 8 > "$work/$tag-attack.log" 2>&1 &
+  # Replays until plant B is done (stopped then with SIGINT), however long B takes to start.
+  "$ATTACK" --lcm-url "$url" --mode replay-last-state --rate 100 --duration 120 > "$work/$tag-attack.log" 2>&1 &
   local atk=$!
   wait $a || fail "$tag: plant A exited non-zero"
   mv_json a
@@ -29,6 +30,7 @@ run() {  # tag [--auth-key FILE]
   start_plant "$scenario" "$url" 3 "$@"
   wait $plant || fail "$tag: plant B exited non-zero"
   mv_json b
+  kill -INT $atk
   kill -0 $controller 2>/dev/null || fail "$tag: the controller stopped: $(tail -2 "$work/controller.log")"
   kill -INT $controller; wait $controller || fail "$tag: controller exited non-zero"
   mv "$work/controller.json" "$work/$tag-controller.json"
@@ -49,5 +51,7 @@ for tag in ("key", "nokey"):
     assert b["ticks_holding"] < b["ticks"], f"{tag}: plant B held all its ticks"
     assert c["initialisations"] == 2, f"{tag}: the controller did not take plant B on"
     if tag == "key":
-        assert c["newer_runs"] == 1 and c["states_old_run"] >= 100, "key: replays not refused as an older run's"
+        assert c["newer_runs"] == 1, f"key: the controller did not leave the old run at once"
+        # Plant B ran 3 s with the replays at 100 Hz beside it all along.
+        assert c["states_old_run"] >= 100, "key: replays not refused as an older run's"
 PY

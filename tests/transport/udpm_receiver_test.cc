@@ -3,6 +3,7 @@
 // under a fragment bomb that writes every page and under 10^5 distinct channel names. Real
 // multicast on loopback, datagrams written here with plain sendto (LCM ports 8220-8223).
 #include "transport/udpm_receiver.h"
+#include "transport/timing_stats.h"
 
 #include <arpa/inet.h>
 #include <gtest/gtest.h>
@@ -11,12 +12,15 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 #include <fstream>
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace augtask {
@@ -92,12 +96,14 @@ std::vector<uint8_t> Fragment(uint32_t seq, uint32_t msg_size, uint32_t offset, 
 struct Seen {
   int count = 0;
   std::string channel, payload;
+  int64_t recv_utime = 0;
 };
 void Keep(const lcm_recv_buf_t* rbuf, const char* channel, void* user) {
   auto* s = static_cast<Seen*>(user);
   ++s->count;
   s->channel = channel;
   s->payload.assign(static_cast<const char*>(rbuf->data), rbuf->data_size);
+  s->recv_utime = rbuf->recv_utime;
 }
 
 // Drains until `datagrams` have been read or 2 s pass with nothing more.
@@ -205,6 +211,33 @@ TEST(UdpmReceiver, FragmentsAreDroppedUnreadAndMemoryStaysFlat) {
   if (!kUnderSanitizer) {
     EXPECT_LT(RssKb() - rig.rss0, 1024) << "kB grown";
   }
+}
+
+int64_t WallUs() {
+  timespec ts{};
+  clock_gettime(CLOCK_REALTIME, &ts);
+  return static_cast<int64_t>(ts.tv_sec) * 1000000 + ts.tv_nsec / 1000;
+}
+
+// recv_utime is when the datagram arrived (the kernel's timestamp, taken within the send on
+// loopback), not when it was read: a receiver that did not run for a while still knows when
+// each queued state came.
+TEST(UdpmReceiver, ReceiveTimeIsTheArrivalNotTheRead) {
+  Rig rig(8224);
+  const int64_t before = WallUs();
+  ASSERT_TRUE(rig.send.Send(Short("rx_test/state", "queued")));
+  const int64_t after = WallUs();
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  const int64_t read_from = WallUs();
+  EXPECT_EQ(DrainAll(rig.rx.get(), 1), 1);
+  ASSERT_EQ(rig.seen.count, 1);
+  EXPECT_GE(rig.seen.recv_utime, before - 1);
+  EXPECT_LE(rig.seen.recv_utime, after + 1);
+  EXPECT_LT(rig.seen.recv_utime, read_from);
+  // On CLOCK_MONOTONIC: as long ago as it arrived.
+  const int64_t now = MonotonicNs();
+  EXPECT_LE(ArrivalMonotonicNs(rig.seen.recv_utime, now), now - 100000000 + 2000000);
+  EXPECT_EQ(ArrivalMonotonicNs(WallUs() + 1000000, now), now);  // never later than now
 }
 
 TEST(UdpmReceiver, DistinctChannelNamesAreNotRemembered) {
