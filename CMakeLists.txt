@@ -56,7 +56,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(SODIUM REQUIRED IMPORTED_TARGET libsodium)
 # LCM 1.5.3 from the project-local prefix that scripts/setup unpacks (the PyPI wheel), never
 # Debian's liblcm 1.3.1 (its fragment reassembly writes out of bounds on hostile datagrams:
-# docs/hostile-input-transport.md). Binaries find liblcm.so by their build RPATH.
+# docs/security.md). Binaries find liblcm.so by their build RPATH.
 set(AUGTASK_LCM_PREFIX ${CMAKE_SOURCE_DIR}/.deps/lcm-1.5.3
     CACHE PATH "Prefix of LCM 1.5.3 (scripts/setup installs it there)")
 find_package(lcm 1.5.3 EXACT CONFIG PATHS ${AUGTASK_LCM_PREFIX} NO_DEFAULT_PATH)

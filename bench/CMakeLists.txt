@@ -36,6 +36,6 @@ target_link_libraries(servo_bench PRIVATE augtask_plant augtask_ideal_run)
 target_compile_definitions(servo_bench PRIVATE AUGTASK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 # receive_bench: the cost of one received datagram, the project's own receive path against
-# LCM's (issue 24; docs/hostile-input-transport.md). Real udpm on loopback, port 8228.
+# LCM's (issue 24; docs/security.md). Real udpm on loopback, port 8228.
 add_executable(receive_bench receive_bench.cc)
 target_link_libraries(receive_bench PRIVATE augtask_transport benchmark::benchmark)

@@ -2,7 +2,7 @@
 
 #include <cstddef>
 
-// Bounds of the scenario's numbers (docs/hostile-input-files.md has the table), defined once:
+// Bounds of the scenario's numbers (docs/scenario.md has the table), defined once:
 // the scenario loader checks its keys against them and the processes' flags (--duration,
 // --watchdog, --lockstep-timeout) against the same ones.
 

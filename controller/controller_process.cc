@@ -118,7 +118,7 @@ int RunController(const Scenario& scenario, const ControllerOptions& options) {
     return 1;
   }
   // Set-up done: what is mapped stays locked, nothing mapped later is (hostile datagrams make
-  // LCM map up to 256 MB at a time: docs/hostile-input-transport.md).
+  // LCM map up to 256 MB at a time: docs/security.md).
   if (rt.mlock.ok) StopLockingNewMemory();
   return process->Run(rt);
 }

@@ -2,7 +2,7 @@
 
 // Bounded, checked reading of the files every process loads (URDFs, meshes, scenarios, logs,
 // key files): opened without blocking, regular files only, the size checked against a
-// documented maximum before anything is allocated or cast (docs/hostile-input-files.md).
+// documented maximum before anything is allocated or cast (docs/security.md).
 // Not installed with the core (a helper of its sources and of the layers above).
 
 #include <cstdint>

@@ -2,7 +2,7 @@
 
 // A cheap pre-scan of a URDF's XML before any XML parser sees it (urdfdom's TinyXML and
 // tinyxml2 recurse once per nesting level, urdfdom keeps every link): the nesting depth and the
-// number of links and joints are bounded (docs/hostile-input-files.md). Not installed.
+// number of links and joints are bounded (docs/security.md). Not installed.
 
 #include <string>
 

@@ -156,7 +156,7 @@ int RunPlant(const Scenario& scenario, const PlantOptions& options) {
     return 1;
   }
   // Set-up done: what is mapped stays locked, nothing mapped later is (hostile datagrams make
-  // LCM map up to 256 MB at a time: docs/hostile-input-transport.md).
+  // LCM map up to 256 MB at a time: docs/security.md).
   if (rt.mlock.ok) StopLockingNewMemory();
   return process->Run(rt);
 }

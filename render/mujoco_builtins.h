@@ -9,7 +9,7 @@ namespace augtask {
 /// of numslices (28) quads on its side and numstacks/2 rings on each cap, about 1,700
 /// triangles, and a box 6 × numquads² (96) quads. In llvmpipe each of those triangles
 /// costs setup and binning whatever its size: the 14 cylinders of puma7.urdf were about
-/// 3.5 ms of a 10.5 ms frame at 640x480 with 4x MSAA (render/README.md).
+/// 3.5 ms of a 10.5 ms frame at 640x480 with 4x MSAA (docs/validation.md "Rendering").
 ///
 /// This replaces the cylinder (closed and open) and box lists of `con` with the same
 /// surfaces in one ring: the same vertices on every silhouette (numslices around), the

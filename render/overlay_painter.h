@@ -12,7 +12,7 @@ namespace augtask {
 ///
 /// Why: mjr_overlay draws each character as a glBitmap from a display list, which Mesa
 /// turns into a textured draw per call; three overlays cost about 1.5 ms of a frame at
-/// 640x480 in llvmpipe, painting them here about 0.1 ms (render/README.md).
+/// 640x480 in llvmpipe, painting them here about 0.1 ms (docs/validation.md "Rendering").
 ///
 /// How it stays the same picture: the constructor draws every character of MuJoCo's normal
 /// font once with MuJoCo's own display lists and reads the bitmaps back, and measures the

@@ -46,7 +46,7 @@ class SceneRenderer {
   /// sample count of the off-screen buffer (0: none; 4 looks smooth but costs ~2.4x in
   /// llvmpipe at 640x480).
   ///
-  /// How it draws (render/README.md has the costs): MuJoCo's mjr_render draws the robot, the
+  /// How it draws (docs/validation.md "Rendering" has the costs): MuJoCo's mjr_render draws the robot, the
   /// ground plane and the target sphere, with its cylinder and box display lists replaced by
   /// one-ring ones (mujoco_builtins.h); the grid and the trail are drawn after it into the
   /// same buffers as one batch of lines each; the text is painted on the read-back image

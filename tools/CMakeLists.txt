@@ -5,7 +5,7 @@ target_link_libraries(augtask-link PRIVATE augtask_transport CLI11::CLI11)
 add_executable(augtask-scenario scenario_main.cc)
 target_link_libraries(augtask-scenario PRIVATE augtask_config CLI11::CLI11
                       nlohmann_json::nlohmann_json)
-# Raw-UDP attacker for the hostile-input tests: plain sockets, deliberately not liblcm.
+# Raw-UDP attacker for the hostile-datagram tests: plain sockets, deliberately not liblcm.
 add_executable(augtask-attack attack_main.cc attack_states.cc)
 target_link_libraries(augtask-attack PRIVATE CLI11::CLI11)
 # Offline: LCM log to CSV, and the report (paper claims and analysis) of a run.

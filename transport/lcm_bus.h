@@ -30,7 +30,7 @@ struct Channels {
 ///
 /// LCM's own receive path is not used (no lcm_subscribe, no lcm_handle): it runs a thread that
 /// reassembles fragments of up to 256 MB and caches every channel name it ever sees, which a
-/// stranger on the link turns into memory (docs/hostile-input-transport.md, issue 24).
+/// stranger on the link turns into memory (docs/security.md, issue 24).
 class LcmBus {
  public:
   /// `receive_buffer_bytes`: the receive socket's kernel buffer (SO_RCVBUF) unless the URL's

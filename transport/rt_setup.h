@@ -17,7 +17,7 @@ RtResult LockMemory();
 /// map nothing after set-up (they allocate nothing: tick_alloc_test, rt_alloc tests); LCM's
 /// receive thread does, for hostile datagrams: a first fragment announcing a 256 MB message
 /// makes it malloc 256 MB, which with MCL_FUTURE the kernel faulted in and locked whole, on the
-/// loop's CPU (875 ms without a tick; docs/hostile-input-transport.md).
+/// loop's CPU (875 ms without a tick; docs/validation.md).
 RtResult StopLockingNewMemory();
 /// SCHED_FIFO at `priority` (1..99) for the calling thread; needs CAP_SYS_NICE.
 RtResult SetFifoPriority(int priority);

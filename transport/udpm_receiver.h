@@ -1,6 +1,6 @@
 #pragma once
 
-/// The processes' own receive path for LCM's udpm transport (docs/hostile-input-transport.md,
+/// The processes' own receive path for LCM's udpm transport (docs/security.md,
 /// issue 24): one UDP socket joined to the URL's multicast group, read in the caller's thread.
 /// It decodes LCM's wire format itself, only what the project's messages use: short messages
 /// ("LC02", a sequence number, the channel NUL-terminated, the payload, all in one datagram).

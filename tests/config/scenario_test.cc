@@ -156,7 +156,7 @@ TEST(ScenarioErrors, MapOrListWhereANumberBelongs) {
   ExpectError(path, {path, "key 'duration'", "must be a number", "'[6.0]'"});
 }
 
-// Each bound of docs/hostile-input-files.md: the edit, the key path, the problem, the value.
+// Each bound of docs/scenario.md: the edit, the key path, the problem, the value.
 struct BadNumber {
   const char* name;
   const char* from;

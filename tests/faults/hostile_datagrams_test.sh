@@ -96,7 +96,7 @@ for name, by in sorted(mem.items()):
 # The loop's deadlines and the watchdog, with fault_command_flood's bounds. Not under ASan:
 # there each fragment bomb (ASan's malloc and free of 256 MB in LCM's receive thread) stalls
 # the process's loop, in the plant and the controller alike: 3700-4300 deadline misses in 5 s
-# of bombs, against none without ASan (docs/hostile-input-transport.md). That build checks
+# of bombs, against none without ASan (docs/validation.md). That build checks
 # survival and memory, which is what it is for.
 if sanitized:
     print("ASan build: deadline and watchdog bounds not checked (see the comment above)")

@@ -108,7 +108,7 @@ udp_drops() {  # pid
   awk -v list="$inodes" 'BEGIN { n = split(list, a, " "); for (i = 1; i <= n; i++) want[a[i]] = 1 }
     NR > 1 && ($10 in want) { s += $13 } END { print s + 0 }' /proc/net/udp
 }
-# The hostile-input tests (hostile_datagrams, memory_bombs): `procs` holds "name pid" of every
+# The hostile-datagram tests (hostile_datagrams, memory_bombs): `procs` holds "name pid" of every
 # process under attack; memory() samples each (labelled $label) into memory.txt.
 memory() {  # label: one line per process, "label name VmRSS_kB VmLck_kB", into memory.txt
   for entry in "${procs[@]}"; do

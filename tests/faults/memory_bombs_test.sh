@@ -6,7 +6,7 @@
 # process during the bombs, +86-87 MB for the names, never released. The project's processes
 # now receive with their own socket (transport/udpm_receiver.h): fragments are dropped unread,
 # unknown channels are not remembered. lcm-logger is LCM's own program: it only has to survive
-# (its growth is printed, and documented in docs/hostile-input-transport.md).
+# (its growth is printed, and documented in docs/security.md).
 # Functional only (plain asserts): every process alive after each attack and ending normally
 # on SIGINT (0 or 130);
 # VmRSS of the plant, the controller and the live renderer at most 16 MB above its own figure
