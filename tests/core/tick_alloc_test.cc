@@ -58,9 +58,8 @@ TEST_P(TickAlloc, TenThousandTicksAllocateNothing) {
     Eigen::internal::set_is_malloc_allowed(true);
   }
   EXPECT_EQ(allocations, 0);
-  // The paper's scheme never fails within a case study. (The ablations may: that is what they
-  // show. Beyond its 4 s, planar2_line's WDLS chatters across the edge of the singular region
-  // and the step guard holds it at t = 4.943 s: docs/claims.md.)
+  // The paper's scheme never fails within a case study. (The ablations may: the undamped pinv
+  // fails its solve at an exact singularity, docs/claims.md.)
   if (variant == SolverVariant::kWdls) {
     EXPECT_EQ(failed_in_scenario, 0);
   }
