@@ -5,10 +5,10 @@
 # Functional (plain asserts, first): each controller is killed only once it has control, and
 # the next one starts only once the plant held (released control), so every kill is a hold:
 # at least 10 watchdog trips; each hold within watchdog / period + 1 of the plant's states
-# after the last command (the watchdog counts states, not time); no drift while braked; a
+# after the last command it accepted (the watchdog counts states, not time); no drift while braked; a
 # resume after every restart, none with a jump; the plant exits 0. Timing (timing.py, judged
-# against the stall probe run throughout): no trip beyond the 10 kills (an extra one can only
-# come from lateness).
+# against the stall probe run throughout): each hold within watchdog / period + 1 states of the
+# last command sent; no trip beyond the 10 kills (an extra one can only come from lateness).
 source "$(dirname "$0")/lib.sh"
 scenario=$SRC/scenarios/puma7_kinematic.yaml
 url=$(url_for "$1")
@@ -54,8 +54,12 @@ print(f"controller restarts: {p['watchdog_trips']} watchdog holds, onset after t
       f"max {max(onset_ticks)} states ({max(onsets):.1f} ms); largest joint step in the 20 ticks after each resume {max(resume):.2e} rad "
       f"(largest anywhere {max(steps):.2e}); drift per tick while holding {drift:.1e} rad")
 assert p["watchdog_trips"] >= 10, f"{p['watchdog_trips']} holds for 10 kills"
-# The watchdog counts the plant's own periods (a stall of the plant is not the controller's).
-assert max(onset_ticks) <= 50 + 1, "hold later than watchdog / period + 1 states"
+# The watchdog counts the plant's own periods from the last command it accepted (a stall of the
+# plant is not the controller's). A command that came after its tick was refused as late
+# (late_commands), so the watchdog ran from an earlier one: each late command excuses one state.
+late = p["late_commands"]
+assert max(onset_ticks) <= 50 + 1 + late, \
+    f"hold {max(onset_ticks)} states after the last command ({late} late): watchdog / period + 1"
 assert drift <= 1e-9, "joints moved while braked"
 assert len(resume) >= 10, "the arm did not resume after every restart"
 assert max(resume) <= 2e-3, "a joint jumped on resume (> 2 rad/s in the first 20 ticks)"
@@ -64,6 +68,8 @@ from timing import TimingChecks
 timing = TimingChecks(f"{w}/stalls.hist")
 print(describe(timing.stalls))
 # Timing: a trip beyond the kills is a live controller's answers missing for 50 ms: lateness.
+timing.check(max(onset_ticks) <= 50 + 1, f"hold {max(onset_ticks)} states after the last "
+             f"command sent: its last commands came too late ({late} late in the run)")
 timing.check(p["watchdog_trips"] == 10, f"{p['watchdog_trips']} holds for 10 kills: "
              f"{p['watchdog_trips'] - 10} with a live controller")
 timing.finish()
