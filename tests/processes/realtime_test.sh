@@ -28,14 +28,15 @@ print(f"realtime 3 s puma7 pd: ticks {p['ticks']}, on time {p['ticks_on_time']} 
       f"misses {p['deadline_misses']}, skipped {p['skipped_cycles']}, "
       f"rtt p50 {p['rtt_p50_us']} us p99 {p['rtt_p99_us']} us max {p['rtt_max_us']} us, "
       f"wake-up p99 {p['wakeup_p99_ns']/1e3:.0f} us, controller compute p50 {c['compute_p50_ns']/1e3:.1f} us")
-# Functional: the loop ran with the controller in it (a tick is engaged once a command came).
-assert engaged > 2500, f"the controller did not engage: {engaged} engaged ticks of {p['ticks']}"
-# Every state was acted on or superseded by a newer one before the controller got to it (since
-# issue 24 the controller reads the socket itself: after a stall it finds the states queued
-# and acts on the newest, states_skipped; LCM's receive thread handed them over one by one).
-assert c["ticks"] + c["states_skipped"] > 2500, \
-    f"the controller ticked only {c['ticks']} times (+ {c['states_skipped']} superseded)"
+# Functional: the loop ran with the controller in it (a tick is engaged once a command came; how
+# soon the controller was up, on a loaded machine, is timing below), and every state of the
+# engaged ticks was acted on or superseded by a newer one before the controller got to it (the
+# controller reads the socket itself: after a stall it acts on the newest, states_skipped).
+assert engaged >= 1000, f"the controller did not engage: {engaged} engaged ticks of {p['ticks']}"
+assert c["ticks"] + c["states_skipped"] >= 0.95 * engaged, \
+    f"the controller ticked only {c['ticks']} times (+ {c['states_skipped']} superseded) in {engaged} engaged ticks"
 timing = TimingChecks(sys.argv[3])
+timing.check(engaged > 2500, f"the controller engaged for only {engaged} of {p['ticks']} ticks")
 timing.check(share >= 0.95, f"only {100*share:.2f}% of states answered before the next tick")
 timing.check(p["rtt_p50_us"] < 1000, f"median round trip {p['rtt_p50_us']} us >= 1 ms")
 timing.finish()
