@@ -115,6 +115,11 @@ SceneRenderer::SceneRenderer(const Scenario& scenario, int width, int height, in
     camera_.elevation = scenario.camera.elevation;
   }
   mjv_defaultOption(&option_);
+  // A URDF with visual and collision geometry is drawn by its visuals (MuJoCo's group 1), as
+  // RViz draws it: the collision meshes (group 0) would cover the makers' colours.
+  bool visual = false;
+  for (int g = 0; g < model_->ngeom; ++g) visual = visual || model_->geom_group[g] == 1;
+  if (visual) option_.geomgroup[0] = 0;
 
   // Brighter headlight than MuJoCo's default (the URDFs have no lights).
   model_->vis.headlight.ambient[0] = model_->vis.headlight.ambient[1] =

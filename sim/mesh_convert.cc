@@ -30,9 +30,15 @@ void Append(std::string* out, const void* data, std::size_t size) {
   out->append(static_cast<const char*>(data), size);
 }
 
-std::string ToBinaryStl(const aiScene& scene) {
+// The scene's triangles as a binary STL; with `material` >= 0, only those of meshes with that
+// material.
+std::string ToBinaryStl(const aiScene& scene, int material = -1) {
+  auto wanted = [&](const aiMesh& mesh) {
+    return material < 0 || static_cast<int>(mesh.mMaterialIndex) == material;
+  };
   std::uint32_t triangles = 0;
   for (unsigned m = 0; m < scene.mNumMeshes; ++m) {
+    if (!wanted(*scene.mMeshes[m])) continue;
     for (unsigned f = 0; f < scene.mMeshes[m]->mNumFaces; ++f) {
       triangles += scene.mMeshes[m]->mFaces[f].mNumIndices == 3 ? 1 : 0;
     }
@@ -43,6 +49,7 @@ std::string ToBinaryStl(const aiScene& scene) {
   out.reserve(out.size() + 50u * triangles);
   for (unsigned m = 0; m < scene.mNumMeshes; ++m) {
     const aiMesh& mesh = *scene.mMeshes[m];
+    if (!wanted(mesh)) continue;
     for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
       const aiFace& face = mesh.mFaces[f];
       if (face.mNumIndices != 3) continue;
@@ -73,9 +80,32 @@ bool CanConvertMesh(const std::string& path) {
   return !ext.empty() && Assimp::Importer().IsExtensionSupported("." + ext);
 }
 
-const std::string& ConvertMeshToStl(const std::string& path) {
+namespace {
+
+// A converted file: all its triangles, and its parts by material.
+struct Converted {
+  std::string stl;
+  std::vector<MeshPart> parts;
+};
+
+MeshPart PartOf(const aiScene& scene, unsigned material) {
+  MeshPart part;
+  part.stl = ToBinaryStl(scene, static_cast<int>(material));
+  const aiMaterial* m = scene.mMaterials[material];
+  aiColor4D diffuse;
+  if (m != nullptr && m->Get(AI_MATKEY_COLOR_DIFFUSE, diffuse) == AI_SUCCESS) {
+    float opacity = 1.0f;
+    if (m->Get(AI_MATKEY_OPACITY, opacity) != AI_SUCCESS) opacity = 1.0f;
+    const float values[4] = {diffuse.r, diffuse.g, diffuse.b, diffuse.a * opacity};
+    for (int i = 0; i < 4; ++i) part.rgba[i] = std::clamp(values[i], 0.0f, 1.0f);
+    part.has_color = true;
+  }
+  return part;
+}
+
+const Converted& Convert(const std::string& path) {
   static std::mutex mutex;
-  static std::map<std::string, std::string> cache;
+  static std::map<std::string, Converted> cache;
   std::lock_guard<std::mutex> lock(mutex);
   if (auto found = cache.find(path); found != cache.end()) return found->second;
   Assimp::Importer importer;
@@ -91,9 +121,22 @@ const std::string& ConvertMeshToStl(const std::string& path) {
   if (scene == nullptr) {
     throw std::runtime_error(path + ": assimp cannot read the mesh: " + importer.GetErrorString());
   }
-  std::string stl = ToBinaryStl(*scene);
-  if (stl.empty()) throw std::runtime_error(path + ": the mesh holds no triangles");
-  return cache.emplace(path, std::move(stl)).first->second;
+  Converted c;
+  c.stl = ToBinaryStl(*scene);
+  if (c.stl.empty()) throw std::runtime_error(path + ": the mesh holds no triangles");
+  for (unsigned m = 0; m < scene->mNumMaterials; ++m) {
+    MeshPart part = PartOf(*scene, m);
+    if (!part.stl.empty()) c.parts.push_back(std::move(part));
+  }
+  return cache.emplace(path, std::move(c)).first->second;
+}
+
+}  // namespace
+
+const std::string& ConvertMeshToStl(const std::string& path) { return Convert(path).stl; }
+
+const std::vector<MeshPart>& ConvertMeshParts(const std::string& path) {
+  return Convert(path).parts;
 }
 
 }  // namespace augtask

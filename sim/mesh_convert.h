@@ -1,6 +1,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 namespace augtask {
 
@@ -19,5 +20,17 @@ bool CanConvertMesh(const std::string& path);
 /// workers load the same model); thread-safe.
 /// @throws std::runtime_error "FILE: PROBLEM" when assimp cannot read it or it holds no triangles.
 const std::string& ConvertMeshToStl(const std::string& path);
+
+/// One material's part of a converted mesh: its triangles (binary STL, as ConvertMeshToStl) and
+/// the material's diffuse colour and opacity, so that a visual is drawn in its maker's colours.
+struct MeshPart {
+  std::string stl;
+  float rgba[4] = {0.5f, 0.5f, 0.5f, 1.0f};
+  bool has_color = false;  ///< the file gave the material a diffuse colour
+};
+
+/// ConvertMeshToStl's triangles split by material (in assimp's material order, parts without
+/// triangles left out). Cached and thread-safe as ConvertMeshToStl. @throws as ConvertMeshToStl.
+const std::vector<MeshPart>& ConvertMeshParts(const std::string& path);
 
 }  // namespace augtask

@@ -142,9 +142,10 @@ MjModelPtr LoadMujocoModel(const std::string& urdf_path,
     std::memcpy(vfs->filedata[i], text.data(), text.size());
   };
   add("model.urdf", prepared.xml, "the prepared URDF");
-  for (const auto& [name, file] : prepared.meshes) {
+  for (const auto& [name, file, part] : prepared.meshes) {
     if (!MujocoReadsMesh(file)) {  // converted by PrepareUrdfForMujoco (bounded there), cached
-      add(name, ConvertMeshToStl(file), "mesh " + file);
+      add(name, part < 0 ? ConvertMeshToStl(file) : ConvertMeshParts(file)[part].stl,
+          "mesh " + file);
       continue;
     }
     std::string bytes;

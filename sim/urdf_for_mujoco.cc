@@ -70,6 +70,44 @@ void AddCapsule(tinyxml2::XMLDocument* doc, XMLElement* link, const std::vector<
   visual(Format(to[0], to[1], to[2]), Format(0, 0, 0))->InsertEndChild(end);
 }
 
+// Whether a converted mesh file gives its materials colours.
+bool HasColors(const std::string& file) {
+  for (const MeshPart& part : ConvertMeshParts(file)) {
+    if (part.has_color) return true;
+  }
+  return false;
+}
+
+// The visual `v` (a converted mesh, `file`) as one visual per material of the file, each with
+// its part's mesh and the material's colour (the file's colours win over the URDF's material,
+// as in RViz), inserted after `v` in `link`; their meshes added to `meshes`.
+void DrawPartsInTheirColors(tinyxml2::XMLDocument* doc, XMLElement* link, XMLElement* v,
+                            const std::string& file, std::vector<MujocoUrdf::Mesh>* meshes) {
+  const std::vector<MeshPart>& parts = ConvertMeshParts(file);
+  XMLElement* after = v;
+  for (std::size_t k = 0; k < parts.size(); ++k) {
+    const std::string name = "mesh" + std::to_string(meshes->size()) + "_part" +
+                             std::to_string(k) + "_" + BaseName(file) + ".stl";
+    meshes->push_back({name, file, static_cast<int>(k)});
+    XMLElement* part = v->DeepClone(doc)->ToElement();
+    part->FirstChildElement("geometry")->FirstChildElement("mesh")->SetAttribute("filename",
+                                                                                   name.c_str());
+    while (XMLElement* m = part->FirstChildElement("material")) part->DeleteChild(m);
+    if (parts[k].has_color) {
+      XMLElement* material = doc->NewElement("material");
+      material->SetAttribute("name", ("augtask_" + name).c_str());
+      XMLElement* color = doc->NewElement("color");
+      const float* c = parts[k].rgba;
+      color->SetAttribute("rgba", (std::to_string(c[0]) + " " + std::to_string(c[1]) + " " +
+                                   std::to_string(c[2]) + " " + std::to_string(c[3])).c_str());
+      material->InsertEndChild(color);
+      part->InsertEndChild(material);
+    }
+    link->InsertAfterChild(after, part);
+    after = part;
+  }
+}
+
 }  // namespace
 
 MujocoUrdf PrepareUrdfForMujoco(const std::string& urdf_path,
@@ -193,13 +231,16 @@ MujocoUrdf PrepareUrdfForMujoco(const std::string& urdf_path,
             }
             if (std::string(kind) == "visual") links_to_draw.insert(link->Attribute("name"));
             link->DeleteChild(v);
+          } else if (convert && std::string(kind) == "visual" && HasColors(file)) {
+            DrawPartsInTheirColors(&doc, link, v, file, &out.meshes);
+            link->DeleteChild(v);
           } else {
             auto named = vfs_name_of.find(file);
             if (named == vfs_name_of.end()) {
-              const std::string name = "mesh" + std::to_string(vfs_name_of.size()) + "_" +
+              const std::string name = "mesh" + std::to_string(out.meshes.size()) + "_" +
                                        BaseName(file) + (convert ? ".stl" : "");
               named = vfs_name_of.emplace(file, name).first;
-              out.meshes.emplace_back(name, file);
+              out.meshes.push_back({name, file});
             }
             mesh->SetAttribute("filename", named->second.c_str());
           }

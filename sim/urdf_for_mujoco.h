@@ -10,11 +10,16 @@ namespace augtask {
 /// A URDF made ready for MuJoCo 2.2's importer, in memory (see PrepareUrdfForMujoco).
 struct MujocoUrdf {
   std::string xml;  ///< the URDF text to load
-  /// Mesh files to put into MuJoCo's virtual file system: the name the XML uses (unique, no
+  /// A mesh file to put into MuJoCo's virtual file system: the name the XML uses (unique, no
   /// directory: MuJoCo's URDF importer keeps only a mesh's file name) and the file on disk. A
   /// file MuJoCo 2.2 cannot read (COLLADA .dae, ...) has a name ending in ".stl": its content
-  /// is ConvertMeshToStl(file) (sim/mesh_convert.h).
-  std::vector<std::pair<std::string, std::string>> meshes;
+  /// is ConvertMeshToStl(file), or with `part` >= 0 ConvertMeshParts(file)[part]'s (a visual
+  /// drawn one geom per material, in the material's colour; sim/mesh_convert.h).
+  struct Mesh {
+    std::string name, file;
+    int part = -1;
+  };
+  std::vector<Mesh> meshes;
   std::vector<std::string> missing_meshes;  ///< mesh references not found or not readable
                                             ///< (drawn as capsules), each once
   std::vector<std::string> missing_why;     ///< for each missing mesh: why (the package, ...)

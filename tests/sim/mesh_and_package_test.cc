@@ -8,6 +8,7 @@
 #include <cstring>
 #include <fstream>
 #include <iterator>
+#include <set>
 #include <string>
 
 #include "core/kinematic_chain.h"
@@ -60,12 +61,50 @@ TEST(MeshConvert, ColladaBecomesABinaryStlWithItsNodeTransformAndNoUpAxisTurn) {
   EXPECT_THROW(ConvertMeshToStl(kFixture + "/package.xml"), std::runtime_error);
 }
 
+// A visual in two materials: one part per material with its colour (in assimp's order) (COLLADA's transparency 0.5
+// as the alpha), drawn as one geom each in that colour; the collision mesh stays whole.
+TEST(MeshConvert, EachMaterialIsDrawnInItsOwnColour) {
+  const std::string dae = kFixture + "/meshes/tetra_colored.dae";
+  const std::vector<MeshPart>& parts = ConvertMeshParts(dae);
+  ASSERT_EQ(parts.size(), 2u);
+  EXPECT_EQ(BoxOfStl(parts[0].stl).triangles + BoxOfStl(parts[1].stl).triangles, 4u);
+  const int r = parts[0].rgba[0] == 1 ? 0 : 1;  // assimp's material order is its own
+  const float red[4] = {1, 0, 0, 1}, blue[4] = {0, 0, 1, 0.5f};
+  for (int k = 0; k < 4; ++k) {
+    EXPECT_NEAR(parts[r].rgba[k], red[k], 1e-6) << k;
+    EXPECT_NEAR(parts[1 - r].rgba[k], blue[k], 1e-6) << k;
+  }
+  const std::string urdf = ::testing::TempDir() + "/colored.urdf";
+  std::ofstream(urdf) << "<robot name='c'><link name='a'><inertial><mass value='1'/><inertia "
+                         "ixx='0.1' iyy='0.1' izz='0.1' ixy='0' ixz='0' iyz='0'/></inertial>"
+                         "<visual><geometry><mesh filename='" << dae << "'/></geometry>"
+                         "<material name='grey'><color rgba='0.5 0.5 0.5 1'/></material></visual>"
+                         "<collision><geometry><mesh filename='" << dae << "'/></geometry>"
+                         "</collision></link></robot>";
+  const MujocoUrdf p = PrepareUrdfForMujoco(urdf, {});
+  ASSERT_EQ(p.meshes.size(), 3u) << "two visual parts, one whole collision mesh";
+  EXPECT_EQ(p.meshes[0].part, 0);
+  EXPECT_EQ(p.meshes[1].part, 1);
+  EXPECT_EQ(p.meshes[2].part, -1);
+  MjModelPtr m = LoadMujocoModel(urdf, {});
+  ASSERT_EQ(m->ngeom, 3);
+  int red_geoms = 0, blue_geoms = 0;  // the visuals (group 1; the renderer draws only those)
+  for (int g = 0; g < m->ngeom; ++g) {
+    if (m->geom_group[g] != 1) continue;
+    const float* c = m->geom_rgba + 4 * g;
+    red_geoms += c[0] == 1 && c[1] == 0 && c[2] == 0 && c[3] == 1;
+    blue_geoms += c[0] == 0 && c[1] == 0 && c[2] == 1 && c[3] == 0.5f;
+  }
+  EXPECT_EQ(red_geoms, 1);
+  EXPECT_EQ(blue_geoms, 1);
+}
+
 TEST(PackagePath, FoundFromTheUrdfsLocationAndOnlyTheMissingNamed) {
   const MujocoUrdf p =
       PrepareUrdfForMujoco(kFixture + "/urdf/arm.urdf", {}, {"joint1", "joint2"});
   ASSERT_EQ(p.meshes.size(), 1u);
-  EXPECT_EQ(p.meshes[0].second, kFixture + "/meshes/tetra.dae");
-  EXPECT_NE(p.meshes[0].first.find(".dae.stl"), std::string::npos) << p.meshes[0].first;
+  EXPECT_EQ(p.meshes[0].file, kFixture + "/meshes/tetra.dae");
+  EXPECT_NE(p.meshes[0].name.find(".dae.stl"), std::string::npos) << p.meshes[0].name;
   ASSERT_EQ(p.missing_meshes.size(), 2u);
   EXPECT_EQ(p.missing_meshes[0], "package://augtask_fixture/meshes/not_shipped.stl");
   EXPECT_NE(p.missing_why[0].find("not in package 'augtask_fixture' at "), std::string::npos)
@@ -83,7 +122,7 @@ TEST(PackagePath, FoundInTheScenariosFoldersForAUrdfOutsideThePackage) {
   const MujocoUrdf p =
       PrepareUrdfForMujoco(copy, PackageSearchPath({kSource + "/tests/data/share"}), chain);
   ASSERT_EQ(p.meshes.size(), 1u);
-  EXPECT_EQ(p.meshes[0].second, kSource + "/tests/data/share/augtask_fixture/meshes/tetra.dae");
+  EXPECT_EQ(p.meshes[0].file, kSource + "/tests/data/share/augtask_fixture/meshes/tetra.dae");
 }
 
 TEST(PackagePath, TheWarningIsPrintedOncePerProcess) {
@@ -109,10 +148,9 @@ void ExpectPublishedArmDrawnAsShipped(const std::string& urdf, const std::string
   const KinematicChain chain = KinematicChain::FromUrdfFile(urdf, base, tip);
   const MujocoUrdf p = PrepareUrdfForMujoco(urdf, {}, chain.joint_names());
   EXPECT_TRUE(p.missing_meshes.empty()) << urdf << ": " << p.missing_meshes.size() << " missing";
-  int dae = 0;
-  for (const auto& [name, file] : p.meshes) {
-    if (MujocoReadsMesh(file)) continue;
-    ++dae;
+  std::set<std::string> dae;
+  for (const auto& [name, file, part] : p.meshes) {
+    if (MujocoReadsMesh(file) || !dae.insert(file).second) continue;
     std::string collision = file;
     collision.replace(collision.find("/visual/"), 8, "/collision/");
     collision.replace(collision.size() - 3, 3, "stl");
@@ -122,7 +160,7 @@ void ExpectPublishedArmDrawnAsShipped(const std::string& urdf, const std::string
       EXPECT_NEAR(v.hi[k], c.hi[k], 0.006) << file << " axis " << k;
     }
   }
-  EXPECT_EQ(dae, converted) << urdf;
+  EXPECT_EQ(static_cast<int>(dae.size()), converted) << urdf;
   MjModelPtr m = LoadMujocoModel(urdf, {}, chain.joint_names());
   EXPECT_EQ(m->nmesh, static_cast<int>(p.meshes.size()));
 }
