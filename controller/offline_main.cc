@@ -9,6 +9,7 @@
 #include "analysis/scenario_bounds.h"
 #include "controller/ideal_run.h"
 #include "core/augmented_task_solver.h"
+#include "config/process_flags.h"
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -30,7 +31,7 @@ int main(int argc, char** argv) {
   app.add_option("--sigma-of", sigma_of,
                  "J (default) or WJ: the matrix whose smallest singular value is estimated");
   CLI11_PARSE(app, argc, argv);
-  std::signal(SIGPIPE, SIG_IGN);  // a closed stdout (| head) must not kill us
+  augtask::IgnoreSigpipe();  // a closed stdout (| head) must not kill us
 
   try {
     augtask::Scenario scenario = augtask::LoadScenario(scenario_path);

@@ -27,6 +27,7 @@
 #include "transport/event_log.h"
 #include "transport/lcm_bus.h"
 #include "transport/stop_signal.h"
+#include "config/process_flags.h"
 
 namespace augtask {
 namespace {
@@ -366,7 +367,7 @@ RenderSummary RunRender(const RenderOptions& options) {
   const std::string status_channel = prefix + "controller_status";
 
   // A dying ffmpeg must show as a write error, not kill us.
-  std::signal(SIGPIPE, SIG_IGN);
+  augtask::IgnoreSigpipe();  // a closed stdout (| head) must not kill us
   // Check the whole log before creating any output.
   LogScan scan;
   if (!options.log_path.empty()) {

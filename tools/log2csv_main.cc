@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 
 #include "analysis/log_to_csv.h"
+#include "config/process_flags.h"
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -21,7 +22,7 @@ int main(int argc, char** argv) {
   app.add_option("--plant-status-csv", plant_csv, "plant status CSV to write (optional)");
   app.add_option("--channel-prefix", prefix, "channel prefix of the run (default: the scenario's)");
   CLI11_PARSE(app, argc, argv);
-  std::signal(SIGPIPE, SIG_IGN);  // a closed stdout (| head) must not kill us
+  augtask::IgnoreSigpipe();  // a closed stdout (| head) must not kill us
   try {
     const augtask::Scenario s = augtask::LoadScenario(scenario_path);
     const augtask::LogContents log = augtask::ReadRunLog(

@@ -8,6 +8,7 @@
 #include "analysis/paper_claims.h"
 #include "analysis/run_analysis.h"
 #include "analysis/scenario_bounds.h"
+#include "config/process_flags.h"
 
 namespace {
 
@@ -40,7 +41,7 @@ int main(int argc, char** argv) {
                  "also write the per-tick analysis here: all singular values of J and the "
                  "damping error of eq. (17), predicted and realised, split into x_E and x_C");
   CLI11_PARSE(app, argc, argv);
-  std::signal(SIGPIPE, SIG_IGN);  // a closed stdout (| head) must not kill us
+  augtask::IgnoreSigpipe();  // a closed stdout (| head) must not kill us
   try {
     const augtask::Scenario s = augtask::LoadScenario(scenario_path);
     const auto records = augtask::ReadRunCsv(s, csv);
