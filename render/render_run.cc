@@ -367,7 +367,7 @@ RenderSummary RunRender(const RenderOptions& options) {
   const std::string status_channel = prefix + "controller_status";
 
   // A dying ffmpeg must show as a write error, not kill us.
-  augtask::IgnoreSigpipe();  // a closed stdout (| head) must not kill us
+  augtask::IgnoreSigpipe();
   // Check the whole log before creating any output.
   LogScan scan;
   if (!options.log_path.empty()) {
