@@ -23,9 +23,11 @@ target_link_libraries(kinematic_chain_test PRIVATE augtask_core)
 augtask_test(tool_frame_test core/tool_frame_test.cc)
 target_link_libraries(tool_frame_test PRIVATE augtask_core)
 
-# The bounded loader, the URDF pre-scan and the checked output file (issue 24).
-augtask_test(bounded_file_test core/bounded_file_test.cc)
-target_link_libraries(bounded_file_test PRIVATE augtask_core)
+# The bounded loader, the URDF pre-scan, the checked output file, the set-up checks.
+foreach(t bounded_file urdf_shape output_file demand)
+  augtask_test(${t}_test core/${t}_test.cc)
+  target_link_libraries(${t}_test PRIVATE augtask_core)
+endforeach()
 
 augtask_test(wdls_test core/wdls_test.cc)
 target_link_libraries(wdls_test PRIVATE augtask_core)

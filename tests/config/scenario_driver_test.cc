@@ -9,6 +9,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "tests/common/edited_file.h"
+
 namespace augtask {
 namespace {
 
@@ -17,28 +19,17 @@ const std::string kIiwa =
 
 // A copy of the iiwa scenario with one edit (in the test's temporary folder, its URDF absolute).
 std::string Edited(const std::string& name, const std::string& from, const std::string& to) {
-  std::ifstream in(kIiwa);
-  std::string text((std::istreambuf_iterator<char>(in)), {});
-  const std::size_t at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  text.replace(at, from.size(), to);
-  const std::string urdf = "../urdf/iiwa14.urdf";
-  text.replace(text.find(urdf), urdf.size(),
-               std::string(AUGTASK_SOURCE_DIR) + "/tests/data/urdf/iiwa14.urdf");
-  const std::string path = ::testing::TempDir() + "scenario_driver_test_" + name + ".yaml";
-  std::ofstream(path) << text;
-  return path;
+  return test::EditedCopy(kIiwa, "scenario_driver_test_" + name + ".yaml",
+                          {{from, to},
+                           {"../urdf/iiwa14.urdf",
+                            std::string(AUGTASK_SOURCE_DIR) + "/tests/data/urdf/iiwa14.urdf"}});
 }
 
+// The error loading `path` gives ("(no error)" if none); the file is removed.
 std::string ErrorOf(const std::string& path) {
-  try {
-    LoadScenario(path);
-  } catch (const std::runtime_error& e) {
-    std::remove(path.c_str());
-    return e.what();
-  }
+  const std::string e = test::ErrorOf([&] { LoadScenario(path); });
   std::remove(path.c_str());
-  return "";
+  return e;
 }
 
 TEST(ScenarioDriver, DrakeIiwaFixesTheFiveMillisecondPeriod) {

@@ -1,6 +1,5 @@
-// The bounded loader (core/bounded_file.h), the URDF pre-scan (core/urdf_shape.h) and the
-// checked output file (core/output_file.h), with files this test makes: a FIFO, a sparse file
-// above a bound, /dev/zero, a folder, deep and wide URDFs, /dev/full as an output.
+// The bounded loader (core/bounded_file.h) with files this test makes: a FIFO, a sparse file
+// above a bound, /dev/zero, a folder.
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <sys/stat.h>
@@ -9,28 +8,18 @@
 #include <chrono>
 #include <cstdio>
 #include <fstream>
-#include <functional>
 #include <stdexcept>
 #include <string>
 
 #include "core/bounded_file.h"
-#include "core/kinematic_chain.h"
-#include "core/output_file.h"
-#include "core/urdf_shape.h"
+#include "tests/common/edited_file.h"
 
 namespace augtask {
 namespace {
 
 const std::string kDir = ::testing::TempDir();
 
-std::string ErrorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::runtime_error& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+using test::ErrorOf;
 
 std::string Write(const std::string& name, const std::string& text) {
   const std::string path = kDir + "bounded_file_test_" + name;
@@ -85,69 +74,6 @@ TEST(BoundedFile, TheLimitsAreWhatTheDocsSay) {
   EXPECT_EQ(DescribeBytes(kMaxMeshBytes), "268435456 bytes (256 MiB)");
   EXPECT_EQ(DescribeBytes(kMaxScenarioBytes), "1048576 bytes (1 MiB)");
   EXPECT_EQ(DescribeBytes(kMaxLogBytes), "274877906944 bytes (256 GiB)");
-}
-
-std::string Robot(const std::string& inside) {
-  return "<robot name='r'><link name='base_link'/>" + inside + "</robot>";
-}
-
-TEST(UrdfShape, DeepNestingIsRefusedBeforeAnyParser) {
-  std::string deep;
-  for (int i = 0; i < 100000; ++i) deep += "<a>";
-  for (int i = 0; i < 100000; ++i) deep += "</a>";
-  const std::string error = ErrorOf([&] { CheckUrdfShape(Robot(deep), "deep.urdf"); });
-  EXPECT_EQ(error.rfind("deep.urdf: the URDF nests elements more than 64 deep (at byte ", 0), 0u)
-      << error;
-  // Through the chain loader too (urdfdom never sees it).
-  EXPECT_EQ(ErrorOf([&] { KinematicChain::FromUrdfString(Robot(deep), "base_link", "x", "d"); })
-                .rfind("d: the URDF nests elements more than 64 deep", 0),
-            0u);
-  // 64 levels pass the pre-scan.
-  std::string ok;
-  for (int i = 0; i < 62; ++i) ok += "<a>";
-  for (int i = 0; i < 62; ++i) ok += "</a>";
-  EXPECT_NO_THROW(CheckUrdfShape(Robot(ok), "ok.urdf"));
-}
-
-TEST(UrdfShape, TooManyLinksOrJointsAreRefused) {
-  std::string links;
-  for (int i = 0; i <= kMaxUrdfLinks; ++i) links += "<link name='x" + std::to_string(i) + "'/>";
-  EXPECT_EQ(ErrorOf([&] { CheckUrdfShape(Robot(links), "w.urdf"); }),
-            "w.urdf: the URDF has more than 4096 <link> elements");
-  std::string joints;
-  for (int i = 0; i <= kMaxUrdfJoints; ++i) joints += "<joint name='j'></joint>";
-  EXPECT_EQ(ErrorOf([&] { CheckUrdfShape(Robot(joints), "j.urdf"); }),
-            "j.urdf: the URDF has more than 4096 <joint> elements");
-}
-
-TEST(UrdfShape, CommentsQuotesAndDeclarationsAreNotTags) {
-  std::string noise = "<?xml version='1.0'?><!DOCTYPE robot>";
-  for (int i = 0; i < 200; ++i) {
-    noise += "<!-- <a><a><link/> --><![CDATA[<a><a>]]><link name='l" + std::to_string(i) +
-             "' note='<a> > <b>'/>";
-  }
-  EXPECT_NO_THROW(CheckUrdfShape(noise + Robot(""), "noise.urdf"));
-  // The shipped models pass.
-  for (const char* name : {"planar2", "puma7"}) {
-    EXPECT_NO_THROW(ReadUrdfFile(std::string(AUGTASK_SOURCE_DIR) + "/models/" + name + ".urdf"));
-  }
-}
-
-TEST(OutputFile, AFailedWriteIsANamedErrorAndLeavesNothing) {
-  // /dev/full: every write fails with ENOSPC; written in place (never renamed over the device).
-  EXPECT_EQ(ErrorOf([] { WriteWholeFile("/dev/full", "{\"a\": 1}\n"); }),
-            "/dev/full: error while writing: No space left on device");
-  struct stat info {};
-  ASSERT_EQ(::stat("/dev/full", &info), 0);
-  EXPECT_TRUE(S_ISCHR(info.st_mode));
-  // A folder that does not exist: named.
-  EXPECT_EQ(ErrorOf([] { WriteWholeFile(kDir + "no_such_dir/x.json", "x"); }),
-            kDir + "no_such_dir/x.json: cannot write: No such file or directory");
-  // A good write replaces the file whole.
-  const std::string path = Write("out.json", "old");
-  WriteWholeFile(path, "new\n");
-  EXPECT_EQ(ReadBoundedFile(path, 100, "test file"), "new\n");
-  EXPECT_FALSE(WriteWholeFileOrSay("bounded_file_test", "/dev/full", "x"));
 }
 
 }  // namespace
