@@ -105,6 +105,8 @@ target_link_libraries(mesh_and_package_test PRIVATE augtask_sim augtask_core)
 
 augtask_test(event_log_test transport/event_log_test.cc)
 target_link_libraries(event_log_test PRIVATE augtask_transport)
+augtask_test(event_log_writer_test transport/event_log_writer_test.cc)
+target_link_libraries(event_log_writer_test PRIVATE augtask_transport)
 
 augtask_test(deadline_book_test transport/deadline_book_test.cc)
 target_link_libraries(deadline_book_test PRIVATE augtask_transport)
@@ -174,6 +176,7 @@ target_link_libraries(tick_alloc_test PRIVATE augtask_malloc_counter augtask_tra
 endif()
 add_subdirectory(layout)
 add_subdirectory(processes)
+add_subdirectory(tools)
 add_subdirectory(drivers)
 add_subdirectory(render)
 add_subdirectory(scripts)

@@ -8,6 +8,9 @@ target_link_libraries(augtask-scenario PRIVATE augtask_config CLI11::CLI11
 # Raw-UDP attacker for the hostile-input tests: plain sockets, deliberately not liblcm.
 add_executable(augtask-attack attack_main.cc attack_states.cc)
 target_link_libraries(augtask-attack PRIVATE CLI11::CLI11)
+# The run's logger: LCM log in lcm-logger's format through the own receive path (scripts/run).
+add_executable(augtask-logger logger_main.cc logger.cc)
+target_link_libraries(augtask-logger PRIVATE augtask_transport augtask_config CLI11::CLI11)
 # Offline: LCM log to CSV, and the report (paper claims and analysis) of a run.
 add_executable(augtask-log2csv log2csv_main.cc)
 target_link_libraries(augtask-log2csv PRIVATE augtask_analysis CLI11::CLI11)

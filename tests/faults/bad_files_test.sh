@@ -37,8 +37,7 @@ else
   echo "note: no setpriv: the unreadable-file case is skipped (root reads every file)"
 fi
 # Nothing may start: a logger on this URL must see no state.
-lcm-logger -q -f --lcm-url="$url" --channel="augtask/.*" "$work/log.lcm" & logger=$!
-sleep 0.3
+start_logger "$url"
 for c in "${cases[@]}"; do
   IFS='|' read -r scen name want <<< "$c"
   run=()
@@ -54,6 +53,6 @@ for c in "${cases[@]}"; do
   done
   echo "ok ($(basename "$scen")): $(head -1 <<< "$out")"
 done
-sleep 0.2; kill -INT $logger; wait $logger || true
+stop_logger
 [ ! -s "$work/log.lcm" ] || [ "$(stat -c %s "$work/log.lcm")" -eq 0 ] || fail "something was published"
 echo "nothing was published on $url"

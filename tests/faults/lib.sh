@@ -11,12 +11,26 @@ mount_small_tmpfs() {  # dir size
     exit 77
   fi
 }
+# The run's logger, as scripts/run starts it (augtask-logger), up once it says so. With
+# AUGTASK_TEST_LOGGER=lcm-logger, LCM's own lcm-logger instead (to measure it: docs/validation.md).
 start_logger() {  # url
-  lcm-logger -q -f --lcm-url="$1&recv_buf_size=16777216" --channel="augtask/.*" "$work/log.lcm" &
+  if [ "${AUGTASK_TEST_LOGGER:-}" = lcm-logger ]; then
+    lcm-logger -q -f --lcm-url="$1&recv_buf_size=16777216" --channel="augtask/.*" "$work/log.lcm" \
+      > "$work/logger.log" 2>&1 &
+    logger=$!
+    sleep 0.5
+    return
+  fi
+  "$BUILD/tools/augtask-logger" --lcm-url "$1" "$work/log.lcm" > "$work/logger.log" 2>&1 &
   logger=$!
-  sleep 0.5
+  wait_for_line "$work/logger.log" "^augtask-logger: recording" 10 "augtask-logger start" $logger
 }
-stop_logger() { sleep 0.2; kill -INT $logger 2>/dev/null || true; wait $logger 2>/dev/null || true; }
+stop_logger() {  # SIGINT; augtask-logger must then end 0 (everything written)
+  local rc=0
+  sleep 0.2; kill -INT $logger 2>/dev/null || true; wait $logger 2>/dev/null || rc=$?
+  [ "${AUGTASK_TEST_LOGGER:-}" = lcm-logger ] || [ $rc = 0 ] ||
+    fail "augtask-logger exited $rc: $(tail -3 "$work/logger.log")"
+}
 start_plant() {  # scenario url duration [extra args]
   "$BUILD/plant/augtask-plant" --scenario "$1" --lcm-url "$2" --mode realtime --duration "$3" \
     --summary-json "$work/plant.json" "${@:4}" > "$work/plant.log" 2>&1 &

@@ -5,12 +5,14 @@
 # names (junk-channels). Before, with LCM's receive path in every process: +256 MB resident per
 # process during the bombs, +86-87 MB for the names, never released. The project's processes
 # now receive with their own socket (transport/udpm_receiver.h): fragments are dropped unread,
-# unknown channels are not remembered. lcm-logger is LCM's own program: it only has to survive
-# (its growth is printed, and documented in docs/hostile-input-transport.md).
+# unknown channels are not remembered; so does the run's logger (augtask-logger, as scripts/run
+# starts it). With AUGTASK_TEST_LOGGER=lcm-logger the logger is LCM's own lcm-logger, which only
+# has to survive (its growth is printed: the "before" figure of docs/validation.md).
 # Functional only (plain asserts): every process alive after each attack and ending normally
 # on SIGINT (0 or 130);
-# VmRSS of the plant, the controller and the live renderer at most 16 MB above its own figure
-# before the attacks (sampled every 0.25 s during each attack).
+# VmRSS of the plant, the controller, the live renderer and augtask-logger at most 16 MB above
+# its own figure before the attacks (sampled every 0.25 s during each attack); the logger's in
+# the normal build only (ASan's quarantine holds freed buffers: its RSS is not the program's).
 source "$(dirname "$0")/lib.sh"
 ATTACK=$BUILD/tools/augtask-attack
 scenario=$SRC/scenarios/puma7_kinematic.yaml
@@ -43,10 +45,13 @@ for entry in "render $render" "plant $plant" "controller $controller"; do
   [ $rc = 0 ] || [ $rc = 130 ] || fail "$1 exited $rc on SIGINT: $(tail -3 "$work/$1.log")"
 done
 stop_logger
-cat "$work/attack.log"
-$PY - "$work" <<'PY'
+cat "$work/attack.log" "$work/logger.log"
+# The log the bombs went past is a well-formed run log (what scripts/run then converts).
+[ "${AUGTASK_TEST_LOGGER:-}" = lcm-logger ] || to_csv "$scenario"
+$PY - "$work" "${AUGTASK_TEST_LOGGER:-augtask-logger}" "$(sanitized_build)" <<'PY'
 import sys
-w = sys.argv[1]
+w, logger, sanitized = sys.argv[1], sys.argv[2], sys.argv[3] == "1"
+unbounded = {"logger"} if logger == "lcm-logger" or sanitized else set()
 mem = {}
 for line in open(f"{w}/memory.txt"):
     label, name, rss, _ = line.split()
@@ -55,6 +60,6 @@ for name, by in sorted(mem.items()):
     rss0 = max(by["before"]); peak = max(r for v in by.values() for r in v)
     per_mode = ", ".join(f"{m} {(max(v) - rss0) / 1024:+.1f} MB" for m, v in by.items() if m != "before")
     print(f"{name}: VmRSS {rss0 / 1024:.1f} MB before; growth {per_mode}")
-    if name != "logger":
+    if name not in unbounded:
         assert peak - rss0 <= 16 * 1024, f"{name}: resident memory grew by {(peak - rss0) / 1024:.1f} MB"
 PY

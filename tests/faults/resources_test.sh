@@ -2,7 +2,9 @@
 # Resources: the run directory's disk is full, or read-only. The logger and the renderer say so;
 # the control loop is unaffected.
 # Functional (plain asserts, first): the controller takes control while the logger's disk is
-# full; plant and controller exit 0; the logger says the disk is full; the renderer fails with
+# full; plant and controller exit 0; the logger (augtask-logger, as scripts/run starts it) says
+# the disk is full and exits 1, its log ending at its last whole event (augtask-log2csv reads
+# it); the renderer fails with
 # a message on a full disk and on a read-only folder, and scripts/run refuses a read-only one.
 # Timing (timing.py, judged against the stall probe run through the loop, checked last): >= 95%
 # of engaged ticks on time, and no watchdog trip beyond the machine's own stalls of the
@@ -14,18 +16,23 @@ full=$work/full
 mount_small_tmpfs "$full" 200k
 trap 'kill $(jobs -p) 2>/dev/null || true; umount "$full" "$work/ro" 2>/dev/null || true; [ -n "${KEEP_WORK:-}" ] || rm -rf "$work"' EXIT
 # Disk full under the logger while the loop runs.
-lcm-logger -f --lcm-url="$url" --channel="augtask/.*" "$full/log.lcm" > "$work/logger.log" 2>&1 & logger=$!
+"$BUILD/tools/augtask-logger" --lcm-url "$url" "$full/log.lcm" > "$work/logger.log" 2>&1 & logger=$!
 start_stall_probe
-sleep 0.3
+wait_for_line "$work/logger.log" "^augtask-logger: recording" 10 "augtask-logger start" $logger
 start_plant "$scenario" "$url" 3
 start_controller "$scenario" "$url"
 wait_for_plant_control granted
 wait $plant || fail "plant exited non-zero"
 kill -INT $controller; wait $controller || fail "controller exited non-zero"
 stop_stall_probe
-kill -INT $logger 2>/dev/null || true; wait $logger 2>/dev/null || true
-grep -qiE "space|error|fail" "$work/logger.log" || fail "the logger did not say the disk is full: $(cat "$work/logger.log")"
-echo "logger said: $(grep -iE "space|error|fail" "$work/logger.log" | head -1)"
+kill -INT $logger 2>/dev/null || true
+rc=0; wait $logger || rc=$?
+[ $rc = 1 ] || fail "augtask-logger exited $rc on a full disk, not 1: $(cat "$work/logger.log")"
+grep -q "error: $full/log.lcm: error while writing the LCM log at byte [0-9]*: No space left on device" \
+  "$work/logger.log" || fail "the logger did not say the disk is full: $(cat "$work/logger.log")"
+echo "logger said: $(grep -i "error" "$work/logger.log" | head -1)"
+"$BUILD/tools/augtask-log2csv" --scenario "$scenario" --log "$full/log.lcm" --csv "$work/full_run.csv" \
+  > "$work/log2csv.log" || fail "the full disk's log is not a well-formed LCM log"
 # The renderer into a full disk and into a read-only folder: a clear message, non-zero exit.
 "$BUILD/tests/render/augtask-render-test-log" --scenario "$scenario" --out "$work/small.lcm" --duration 2 > /dev/null
 dd if=/dev/zero of="$full/filler" bs=1k count=1000 2> /dev/null || true

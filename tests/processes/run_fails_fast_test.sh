@@ -36,7 +36,7 @@ print(f"scripts/run ended {gap:.2f} s after the plant's last word")
 assert gap < 2.0, f"scripts/run took {gap:.2f} s after the plant failed (bound 2 s)"
 PY
 pgrep -f "239.255.76.67:$1" > /dev/null && fail "processes on $url left running: $(pgrep -af "239.255.76.67:$1")"
-pgrep -f "lcm-url=.*239.255.76.67:$1" > /dev/null && fail "lcm-logger left running"
+pgrep -f "augtask-logger.*239.255.76.67:$1" > /dev/null && fail "augtask-logger left running"
 
 # 2. Ctrl-C during a realtime run.
 sed 's/^duration: .*/duration: 60.0/' "$work/good.yaml" > "$work/long.yaml"
@@ -58,5 +58,5 @@ echo "Ctrl-C: scripts/run exited $rc after $dt s"
 [ "$(echo "$dt < 2.0" | bc)" = 1 ] || fail "scripts/run took $dt s to stop on SIGINT (bound 2 s)"
 sleep 0.2
 pgrep -f "239.255.76.67:$1" > /dev/null && fail "processes left running after Ctrl-C: $(pgrep -af "239.255.76.67:$1")"
-pgrep -f "lcm-url=.*239.255.76.67:$1" > /dev/null && fail "lcm-logger left running after Ctrl-C"
+pgrep -f "augtask-logger.*239.255.76.67:$1" > /dev/null && fail "augtask-logger left running after Ctrl-C"
 echo "run_fails_fast: ok"
