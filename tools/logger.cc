@@ -107,7 +107,7 @@ int RunLogger(const LoggerOptions& o) {
   int64_t next_flush_ns = MonotonicNs() + flush_period_ns;
   pollfd fds{receiver->fd(), POLLIN, 0};
   while (!StopRequested() && !writer->failed()) {
-    const int64_t wait_ms = (next_flush_ns - MonotonicNs()) / 1000000;
+    const int64_t wait_ms = (next_flush_ns - MonotonicNs() + 999999) / 1000000;  // rounded up
     if (::poll(&fds, 1, wait_ms > 0 ? static_cast<int>(wait_ms) : 0) > 0) {
       DrainUpTo(receiver.get(), kDatagramsPerDrain);
     }

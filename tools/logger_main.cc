@@ -25,7 +25,8 @@ int main(int argc, char** argv) {
   app.add_option("--lcm-url", o.lcm_url, "LCM udpm URL (default " + o.lcm_url + ")");
   app.add_option("--channel-prefix", prefix,
                  "record the run channels with this prefix (default augtask/ when no --channel)");
-  app.add_option("--channel", channels, "also record this exact channel (repeatable)");
+  app.add_option("--channel", channels, "also record this exact channel (repeatable)")
+      ->allow_extra_args(false);  // one name per --channel: a log path after it is the log
   app.add_flag("--quiet", o.quiet, "no start line (the summary and errors still print)");
   augtask::IgnoreSigpipe();
   if (const int code = augtask::ParseFlags(app, argc, argv); code >= 0) return code;
