@@ -30,7 +30,7 @@ rc=0; wait $logger || rc=$?
 [ $rc = 1 ] || fail "augtask-logger exited $rc on a full disk, not 1: $(cat "$work/logger.log")"
 grep -q "error: $full/log.lcm: error while writing the LCM log at byte [0-9]*: No space left on device" \
   "$work/logger.log" || fail "the logger did not say the disk is full: $(cat "$work/logger.log")"
-echo "logger said: $(grep -i "error" "$work/logger.log" | head -1)"
+echo "logger said: $(grep "augtask-logger: error:" "$work/logger.log")"
 "$BUILD/tools/augtask-log2csv" --scenario "$scenario" --log "$full/log.lcm" --csv "$work/full_run.csv" \
   > "$work/log2csv.log" || fail "the full disk's log is not a well-formed LCM log"
 # The renderer into a full disk and into a read-only folder: a clear message, non-zero exit.
