@@ -45,7 +45,8 @@ void OnMessage(const lcm_recv_buf_t* rbuf, const char* channel, void* user) {
 
 // A channel the log readers accept: 1..63 printable ASCII bytes.
 void CheckChannel(const std::string& channel) {
-  if (channel.empty() || channel.size() > static_cast<std::size_t>(UdpmReceiver::kMaxChannelBytes)) {
+  if (channel.empty() ||
+      channel.size() > static_cast<std::size_t>(UdpmReceiver::kMaxChannelBytes)) {
     throw std::runtime_error("channel '" + channel + "': a channel name is 1 to " +
                              std::to_string(UdpmReceiver::kMaxChannelBytes) + " bytes");
   }
@@ -95,10 +96,11 @@ int RunLogger(const LoggerOptions& o) {
     return 1;
   }
   if (!o.quiet) {
-    std::printf("augtask-logger: recording %zu channels (%s%s) of %s into %s (receive buffer %d "
-                "bytes)\n",
-                o.channels.size(), o.channels[0].c_str(), o.channels.size() > 1 ? ", ..." : "",
-                o.lcm_url.c_str(), o.path.c_str(), receiver->kernel_buffer_bytes());
+    std::printf(
+        "augtask-logger: recording %zu channels (%s%s) of %s into %s (receive buffer %d "
+        "bytes)\n",
+        o.channels.size(), o.channels[0].c_str(), o.channels.size() > 1 ? ", ..." : "",
+        o.lcm_url.c_str(), o.path.c_str(), receiver->kernel_buffer_bytes());
     std::fflush(stdout);
   }
 

@@ -27,7 +27,9 @@ EventLogWriter::EventLogWriter(const std::string& path) : path_(path) {
   // O_NONBLOCK: a FIFO without a reader fails (ENXIO) instead of blocking in open(); cleared
   // afterwards so that writes to a pipe wait as writes do.
   fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC | O_NONBLOCK, 0666);
-  if (fd_ < 0) throw std::runtime_error(path + ": cannot write the LCM log: " + std::strerror(errno));
+  if (fd_ < 0) {
+    throw std::runtime_error(path + ": cannot write the LCM log: " + std::strerror(errno));
+  }
   struct stat info {};
   if (::fstat(fd_, &info) == 0) regular_ = S_ISREG(info.st_mode);
   const int flags = ::fcntl(fd_, F_GETFL);
@@ -41,8 +43,8 @@ EventLogWriter::~EventLogWriter() {
 
 void EventLogWriter::Fail(const char* what, int error) noexcept {
   if (!error_.empty()) return;
-  error_ = path_ + ": error while writing the LCM log at byte " + std::to_string(written_) +
-           ": " + what + std::strerror(error);
+  error_ = path_ + ": error while writing the LCM log at byte " + std::to_string(written_) + ": " +
+           what + std::strerror(error);
 }
 
 bool EventLogWriter::Append(const char* channel, int channel_bytes, const void* data,

@@ -123,7 +123,8 @@ TEST(EventLogWriter, FullDiskIsANamedErrorAndEverythingAfterIsRefused) {
   const Bytes data(100, 3);
   EXPECT_TRUE(w.Append("a", 1, data.data(), 100, 1));  // buffered
   EXPECT_FALSE(w.Flush());
-  EXPECT_EQ(w.error(), "/dev/full: error while writing the LCM log at byte 0: No space left on device");
+  EXPECT_EQ(w.error(),
+            "/dev/full: error while writing the LCM log at byte 0: No space left on device");
   EXPECT_FALSE(w.Append("a", 1, data.data(), 100, 2));
   EXPECT_FALSE(w.Close());
   EXPECT_EQ(w.events(), 1);
