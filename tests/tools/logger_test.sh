@@ -45,7 +45,9 @@ PY
 logger=$!
 wait_for_line "$work/logger.log" "^augtask-logger: recording 5 channels" 10 "logger start" $logger
 expected=$(play "$work/ref.lcm")
-# Flushed every 0.1 s: wait (20 s at most, on any machine) until every byte is in the file.
+# Flushed every 0.1 s: wait (20 s at most, on any machine) until every byte is in the file. What
+# is played (about 4 MB of datagrams with the fragments) fits in the logger's receive buffer
+# (16 MB asked), so a slow or busy machine delays the log but loses nothing.
 for i in $(seq 200); do
   [ "$(stat -c %s "$work/new.lcm")" -ge "$expected" ] && break
   sleep 0.1
