@@ -4,7 +4,7 @@
 #     compiler refuses the file): scripts/run exits 1 within 2 s of the plant's exit, with the
 #     plant's message on its console, and leaves no process of its own running;
 #  2. Ctrl-C (SIGINT to scripts/run) while a realtime run goes on: exit 130 within 2 s, and the
-#     plant, the controller and lcm-logger it started are gone.
+#     plant, the controller and augtask-logger it started are gone.
 # usage: run_fails_fast_test.sh PORT
 source "$(dirname "$0")/lib.sh"
 url=$(url_for "$1")

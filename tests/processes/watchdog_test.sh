@@ -12,9 +12,10 @@
 source "$(dirname "$0")/lib.sh"
 scenario=$SRC/scenarios/puma7_kinematic.yaml
 url=$(url_for "$1")
-lcm-logger -q -f --lcm-url="$url&recv_buf_size=16777216" --channel="augtask/.*" "$work/log.lcm" &
+# The run's logger, as scripts/run starts it.
+"$BUILD/tools/augtask-logger" --lcm-url "$url" "$work/log.lcm" > "$work/logger.log" 2>&1 &
 logger=$!
-sleep 0.3
+wait_for_line "$work/logger.log" "^augtask-logger: recording" 10 "augtask-logger start" $logger
 "$BUILD/plant/augtask-plant" --scenario "$scenario" --lcm-url "$url" --mode realtime --servo pd \
   --forever --summary-json "$work/plant.json" > "$work/plant.log" &
 plant=$!
@@ -36,7 +37,7 @@ wait_for_line "$work/plant.log" "resuming" 30 "the plant's resume" $plant $((res
 wait_for_line "$work/controller2.log" "t = 1 s" 30 "a second of the restarted controller" $controller
 kill -INT $plant; wait $plant || fail "plant exited non-zero"
 kill -INT $controller; wait $controller || true
-sleep 0.2; kill -INT $logger; wait $logger || true
+sleep 0.2; kill -INT $logger; wait $logger || fail "augtask-logger exited $?: $(tail -2 "$work/logger.log")"
 "$BUILD/tools/augtask-log2csv" --scenario "$scenario" --log "$work/log.lcm" --csv "$work/run.csv" \
   --states-csv "$work/states.csv" --commands-csv "$work/commands.csv" > /dev/null
 grep -q "watchdog: no valid command" "$work/plant.log" || fail "plant did not report the hold"
