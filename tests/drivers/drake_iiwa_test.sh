@@ -7,7 +7,7 @@
 # one came, so no check depends on the machine's speed): after 0.5 s the tool stays within 2 mm
 # / 5 mrad of its reference, by Drake's kinematics of the status positions (check_iiwa_run.py);
 # no command outside the driver's limits less its margin; 0 protocol errors; the run logged by
-# lcm-logger, converted by augtask-log2csv (IIWA_STATUS and IIWA_COMMAND too), reported and
+# augtask-logger, converted by augtask-log2csv (IIWA_STATUS and IIWA_COMMAND too), reported and
 # rendered (a few frames).
 # Timing (a second run at Drake's real-time 200 Hz, logged): the status rate (the sim's, printed)
 # and the status-to-command latency (judged through TimingChecks: skip on a noisy machine); one
@@ -25,8 +25,14 @@ url=$(url_for "$1")
 ctl_args=(--scenario "$scenario" --lcm-url "$url" --no-mlock --rt-priority 0 --cpu -1)
 
 # 1. Lockstep, logged.
-lcm-logger -q -f --lcm-url="$url&recv_buf_size=16777216" "$work/log.lcm" > "$work/logger.log" 2>&1 &
-logger=$!
+# The logger as docs/real-arm.md starts it: the run's channels and the driver's two.
+start_iiwa_logger() {  # log name
+  "$BUILD/tools/augtask-logger" --lcm-url "$url" --channel-prefix augtask/ --channel IIWA_STATUS \
+    --channel IIWA_COMMAND "$work/$1.lcm" > "$work/$2.log" 2>&1 &
+  logger=$!
+  wait_for_line "$work/$2.log" "^augtask-logger: recording 7 channels" 10 "augtask-logger start" $logger
+}
+start_iiwa_logger log logger
 "$DRAKE_PY" "$SRC/tests/drivers/drake_iiwa_sim.py" --lcm-url "$url" --urdf "$urdf" --q0 "${q0[@]}" \
   --duration $((${duration%.*} + 3)) --pace lockstep --timeout 3 --report "$work/sim.json" \
   --positions "$work/positions.csv" > "$work/sim.log" 2>&1 &
@@ -70,7 +76,7 @@ assert loop == 0, f"{loop} allocations on the loop: {[(b, main[b]) for b in insi
 PY
 "$BUILD/tools/augtask-log2csv" --scenario "$scenario" --log "$work/log.lcm" --csv "$work/run.csv" \
   --states-csv "$work/states.csv" || fail "augtask-log2csv"
-# Every tick's row (lcm-logger is a third process on UDP: a busy machine may cost it a datagram
+# Every tick's row (the logger is a third process on UDP: a busy machine may cost it a datagram
 # or two, so 95 % at least; scripts/run re-runs a lockstep run instead).
 rows=$(( $(wc -l < "$work/run.csv") - 1 ))
 ticks=$($PY -c 'import json, sys; print(json.load(open(sys.argv[1]))["ticks"])' "$work/summary.json")
@@ -87,9 +93,8 @@ echo "augtask-render: $frames frames of the logged run"
 [ "$frames" -ge 12 ] || fail "augtask-render made $frames frames"
 
 # 2. Real time (Drake's realtime rate 1), logged: the status rate and the status-to-command
-# latency as a third process (lcm-logger) received them, from augtask-log2csv's CSVs.
-lcm-logger -q -f --lcm-url="$url&recv_buf_size=16777216" "$work/log_rt.lcm" > "$work/logger_rt.log" 2>&1 &
-logger=$!
+# latency as a third process (augtask-logger) received them, from augtask-log2csv's CSVs.
+start_iiwa_logger log_rt logger_rt
 start_stall_probe
 "$DRAKE_PY" "$SRC/tests/drivers/drake_iiwa_sim.py" --lcm-url "$url" --urdf "$urdf" --q0 "${q0[@]}" \
   --duration 3 --pace realtime --report "$work/sim_rt.json" > "$work/sim_rt.log" 2>&1 &
