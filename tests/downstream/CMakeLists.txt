@@ -10,12 +10,13 @@ if(AUGTASK_SANITIZE)
   set(python_env "LD_PRELOAD=${asan_rt} ${ubsan_rt};ASAN_OPTIONS=detect_leaks=0")
 endif()
 # The install and a downstream Release build of its own: packaging, not repeated in the
-# sanitizer build (docs/validation.md).
+# sanitizer build (docs/validation.md). 60 s on a quiet machine; the time-out is for a hang,
+# not for a machine running other builds (it timed out at 300 s under a load of 11).
 if(NOT AUGTASK_SANITIZE)
   add_test(NAME core_install_find_package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/downstream_test.sh)
   set_tests_properties(core_install_find_package PROPERTIES
     ENVIRONMENT "AUGTASK_SOURCE_DIR=${CMAKE_SOURCE_DIR};AUGTASK_BUILD=${CMAKE_BINARY_DIR}"
-    LABELS library TIMEOUT 300)
+    LABELS library TIMEOUT 900)
 endif()
 if(TARGET augtask_python)
   add_test(NAME python_solver_matches_cpp_tick
