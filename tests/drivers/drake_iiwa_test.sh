@@ -96,15 +96,17 @@ echo "augtask-render: $frames frames of the logged run"
 # latency as a third process (augtask-logger) received them, from augtask-log2csv's CSVs.
 start_iiwa_logger log_rt logger_rt
 start_stall_probe
-"$DRAKE_PY" "$SRC/tests/drivers/drake_iiwa_sim.py" --lcm-url "$url" --urdf "$urdf" --q0 "${q0[@]}" \
-  --duration 3 --pace realtime --report "$work/sim_rt.json" > "$work/sim_rt.log" 2>&1 &
-sim=$!
 # The controller as a real-time process (SCHED_FIFO 80 on CPU 1, the defaults), as the stall
 # probe that judges its latency is: a SCHED_OTHER controller waits behind whatever else the
-# machine runs, which no priority-99 baseline measures.
+# machine runs, which no priority-99 baseline measures. Up before the sim starts (a loaded
+# machine may take a while to start it; the sim's 3 s then cover its 0.3 s guard and 2 s).
 "$BUILD/controller/augtask-controller" --scenario "$scenario" --lcm-url "$url" --no-mlock --duration 2 \
   --summary-json "$work/summary_rt.json" > "$work/controller_rt.log" 2>&1 &
 ctl=$!
+wait_for_line "$work/controller_rt.log" "waiting for" 60 "controller (realtime) start" $ctl
+"$DRAKE_PY" "$SRC/tests/drivers/drake_iiwa_sim.py" --lcm-url "$url" --urdf "$urdf" --q0 "${q0[@]}" \
+  --duration 3 --pace realtime --report "$work/sim_rt.json" > "$work/sim_rt.log" 2>&1 &
+sim=$!
 wait $sim || fail "sim (realtime) exited $?: $(tail -5 "$work/sim_rt.log")"
 wait $ctl || fail "controller (realtime) exited $?: $(tail -5 "$work/controller_rt.log")"
 stop_stall_probe
