@@ -10,7 +10,8 @@ repetitions, else the median of that benchmark's runs. Ratios are of those media
 whose benchmark did not run (or failed) is "n/a".
 
 The issue's targets: the puma7 tick's median <= 1.0 µs (static, moving and the replayed run),
->= 8x faster than the KDL pipeline, near/far cost ratio <= 1.05 (puma7 and planar2). A missed
+>= 8x faster than the KDL pipeline, near/far cost ratio <= 1.05 (puma7 and planar2); the tick
+with its joint-limit stage <= 1.5x the tick without it, and binding / not binding <= 1.05. A missed
 target is reported (MISS), not an error: the exit code is 0, 1 with --require-all when a figure
 is n/a, 2 on unreadable input.
 """
@@ -25,6 +26,7 @@ NS_PER_UNIT = {"ns": 1.0, "us": 1e3, "ms": 1e6, "s": 1e9}
 TICK_TARGET_US = 1.0
 SPEEDUP_TARGET = 8.0
 NEAR_FAR_TARGET = 1.05
+LIMITS_TARGET = 1.5
 
 
 class InputError(Exception):
@@ -162,6 +164,20 @@ def rows(r):
     ratio("near/far planar2 tick, moving", div(p2_near_mov, p2_far_mov), NEAR_FAR_TARGET, False)
     line("near/far KDL pipeline (info)", div(kdl_near, kdl_far), "x")
     line("near/far Eigen SVD+LDLT (info)", div(eig_near, eig_far), "x")
+    section("joint limits: the tick with its limit stage / without (limits off)")
+    for what, name in (("far, static", "far"), ("near, static", "near"),
+                       ("far, moving", "far_moving"), ("near, moving", "near_moving")):
+        ratio(f"on/off, {what}", div(us(f"tick/puma7/{name}"),
+                                     us(f"tick/puma7/{name}/limits_off")), LIMITS_TARGET, False)
+    for what in ("far", "near"):
+        binding = f"tick/puma7/{what}_moving/limits_binding"
+        ratio(f"binding every tick / not binding, {what}, moving",
+              div(us(binding), us(f"tick/puma7/{what}_moving")), NEAR_FAR_TARGET, False)
+        out.append(("note", f"  ticks limited: {r.counter(binding, 'limited_fraction'):.0%} "
+                            f"binding, {r.counter(f'tick/puma7/{what}_moving', 'limited_fraction'):.0%} not"))
+    line("speed-up vs KDL, far / near, static, limits off",
+         div(kdl_far, us("tick/puma7/far/limits_off")), "x")
+    line("", div(kdl_near, us("tick/puma7/near/limits_off")), "x")
     section("other ticks")
     line("planar2, far / near, static", p2_far)
     line("", p2_near)

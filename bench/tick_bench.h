@@ -41,10 +41,16 @@ struct TickCase {
   Eigen::Quaterniond q_W0 = Eigen::Quaterniond::Identity();
 };
 
+/// The joint limits of a case: the scenario's (puma7_artificial: 100 rad/s, they never bind),
+/// none (StepLimitParams::enabled = false, the tick without its limit stage), or velocity
+/// limits so tight (1e-4 rad/s) that they bind every tick.
+enum class Limits { kScenario, kOff, kBinding };
+
 /// Solver of a shipped scenario, reset at q; the reference is the scenario's, started at the
 /// task values of q (as the ideal run does), sampled at t = 0.
 /// @throws std::runtime_error if q does not fit the scenario's chain (and what LoadScenario throws)
-std::unique_ptr<TickCase> MakeScenarioCase(const std::string& file, const std::vector<double>& q);
+std::unique_ptr<TickCase> MakeScenarioCase(const std::string& file, const std::vector<double>& q,
+                                           Limits limits = Limits::kScenario);
 
 /// A square task on a random chain of n = 2 or n ≥ 6 revolute joints (random origins within
 /// 0.3 m, any rotation, random axes): n = 2: x (end effector), y (constraint); n ≥ 6: the full
@@ -96,6 +102,13 @@ struct Cases {
   TickCase* puma_trajectory = nullptr;
   TickCase* puma_far_moving = nullptr;
   TickCase* puma_near_moving = nullptr;
+  /// The same puma7 ticks without the limit stage (limits off) and with limits binding.
+  TickCase* puma_far_off = nullptr;
+  TickCase* puma_near_off = nullptr;
+  TickCase* puma_far_moving_off = nullptr;
+  TickCase* puma_near_moving_off = nullptr;
+  TickCase* puma_far_moving_binding = nullptr;
+  TickCase* puma_near_moving_binding = nullptr;
   TickCase* planar_far = nullptr;
   TickCase* planar_near = nullptr;
   TickCase* planar_far_moving = nullptr;

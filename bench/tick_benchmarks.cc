@@ -52,12 +52,16 @@ void BM_TickMoving(benchmark::State& state, const std::vector<VectorQ>* qs, Tick
   VectorX x0;
   c->solver->Reset((*qs)[0], false, &x0);
   PingPong index(static_cast<int>(qs->size()));
+  double limited = 0.0, ticks = 0.0;
   for (auto _ : state) {
     c->solver->Tick((*qs)[static_cast<std::size_t>(index.Next())], c->sample, &c->result);
     benchmark::DoNotOptimize(c->result.dq.data());
     benchmark::ClobberMemory();
+    limited += c->result.status == TickStatus::kLimited ? 1.0 : 0.0;
+    ticks += 1.0;
   }
   SetTickCounters(state, c->result);
+  state.counters["limited_fraction"] = limited / ticks;
 }
 
 // Parts of the tick alone (puma7 size), each the solver's own call.
@@ -150,6 +154,18 @@ void RegisterTickBenchmarks(Cases* cases) {
                                c.puma_far_moving);
   benchmark::RegisterBenchmark("tick/puma7/near_moving", BM_TickMoving, &c.sweeps[1],
                                c.puma_near_moving);
+  // Limits on (above) / off / binding every tick: the limit stage's cost, and the same work
+  // whatever binds.
+  benchmark::RegisterBenchmark("tick/puma7/far/limits_off", BM_Tick, c.puma_far_off);
+  benchmark::RegisterBenchmark("tick/puma7/near/limits_off", BM_Tick, c.puma_near_off);
+  benchmark::RegisterBenchmark("tick/puma7/far_moving/limits_off", BM_TickMoving, &c.sweeps[0],
+                               c.puma_far_moving_off);
+  benchmark::RegisterBenchmark("tick/puma7/near_moving/limits_off", BM_TickMoving,
+                               &c.sweeps[1], c.puma_near_moving_off);
+  benchmark::RegisterBenchmark("tick/puma7/far_moving/limits_binding", BM_TickMoving,
+                               &c.sweeps[0], c.puma_far_moving_binding);
+  benchmark::RegisterBenchmark("tick/puma7/near_moving/limits_binding", BM_TickMoving,
+                               &c.sweeps[1], c.puma_near_moving_binding);
   benchmark::RegisterBenchmark("tick/planar2/far", BM_Tick, c.planar_far);
   benchmark::RegisterBenchmark("tick/planar2/near", BM_Tick, c.planar_near);
   benchmark::RegisterBenchmark("tick/planar2/far_moving", BM_TickMoving, &c.sweeps[2],

@@ -70,10 +70,16 @@ std::string ScenarioPath(const std::string& file) {
   return std::string(AUGTASK_SOURCE_DIR) + "/scenarios/" + file;
 }
 
-std::unique_ptr<TickCase> MakeScenarioCase(const std::string& file, const std::vector<double>& q) {
+std::unique_ptr<TickCase> MakeScenarioCase(const std::string& file, const std::vector<double>& q,
+                                           Limits limits) {
   const Scenario scenario = LoadScenario(ScenarioPath(file));
+  SolverSetup setup = scenario.solver_setup();
+  setup.params.limits.enabled = limits != Limits::kOff;
+  if (limits == Limits::kBinding) {
+    setup.params.limits.velocity.assign(scenario.initial_q.size(), 1e-4);
+  }
   auto c = std::make_unique<TickCase>();
-  c->solver = std::make_unique<AugmentedTaskSolver>(MakeSolver(scenario.solver_setup()));
+  c->solver = std::make_unique<AugmentedTaskSolver>(MakeSolver(setup));
   if (static_cast<int>(q.size()) != c->solver->num_joints()) {
     throw std::runtime_error(file + ": benchmark configuration has the wrong size");
   }
@@ -170,6 +176,13 @@ std::unique_ptr<Cases> MakeCases() {
   };
   c.puma_far = add(MakeScenarioCase("puma7_artificial.yaml", kPuma7Far));
   c.puma_near = add(MakeScenarioCase("puma7_artificial.yaml", kPuma7Near));
+  const std::string puma = "puma7_artificial.yaml";
+  c.puma_far_off = add(MakeScenarioCase(puma, kPuma7Far, Limits::kOff));
+  c.puma_near_off = add(MakeScenarioCase(puma, kPuma7Near, Limits::kOff));
+  c.puma_far_moving_off = add(MakeScenarioCase(puma, kPuma7Far, Limits::kOff));
+  c.puma_near_moving_off = add(MakeScenarioCase(puma, kPuma7Near, Limits::kOff));
+  c.puma_far_moving_binding = add(MakeScenarioCase(puma, kPuma7Far, Limits::kBinding));
+  c.puma_near_moving_binding = add(MakeScenarioCase(puma, kPuma7Near, Limits::kBinding));
   c.planar_far = add(MakeScenarioCase("planar2_line.yaml", kPlanar2Far));
   c.planar_near = add(MakeScenarioCase("planar2_line.yaml", kPlanar2Near));
   c.puma_trajectory = add(MakeScenarioCase("puma7_artificial.yaml", kPuma7Near));

@@ -129,8 +129,6 @@ TickStatus AugmentedTaskSolver::Tick(const Eigen::Ref<const VectorQ>& q, const R
       variant == SolverVariant::kTaskPriority
           ? task_priority_->Solve(J_, dx_, schedule.lambda, &out->dq)
           : wdls_.Solve(J_, task_.constraint_mask(), dx_, schedule.lambda, schedule.w, &out->dq);
-  const bool released = wdls_.Solve(J_, task_.constraint_mask(), dx_, schedule.lambda,
-                                    kReleasedWeight, &dq_released_);
   if (!solved) {
     out->dq.setZero();
     out->limit = LimitOutcome();
@@ -138,9 +136,20 @@ TickStatus AugmentedTaskSolver::Tick(const Eigen::Ref<const VectorQ>& q, const R
     out->status = TickStatus::kFailed;
     return out->status;
   }
-  if (!released) dq_released_.setZero();  // no released step: scale towards rest instead
-  // The limits: δq0 unchanged if it keeps them; else the rows give way, then α scales.
-  out->limit = limits_.Apply(q, out->dq, dq_released_, &out->dq);
+  out->limit = LimitOutcome();
+  if (params_.limits.enabled) {  // false only in tick_bench's limits-off pair
+    // The released step from the same factorisation (WdlsSolver::SolveReleased); the
+    // task-priority step has none of its own, so there it is a second solve.
+    const bool released =
+        variant == SolverVariant::kTaskPriority
+            ? wdls_.Solve(J_, task_.constraint_mask(), dx_, schedule.lambda, kReleasedWeight,
+                          &dq_released_)
+            : wdls_.SolveReleased(J_, task_.constraint_mask(), dx_, schedule.w,
+                                  kReleasedWeight, out->dq, &dq_released_);
+    if (!released) dq_released_.setZero();  // no released step: scale towards rest instead
+    // The limits: δq0 unchanged if it keeps them; else the rows give way, then α scales.
+    out->limit = limits_.Apply(q, out->dq, dq_released_, &out->dq);
+  }
   if (AUGTASK_SOLVER_FAULT(kNoDampingNoLimits)) {  // the step as solved (the limits' work is done)
     out->limit = LimitOutcome();
     wdls_.Solve(J_, task_.constraint_mask(), dx_, 0.0, schedule.w, &out->dq);

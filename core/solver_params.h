@@ -21,6 +21,9 @@ struct StepLimitParams {
   std::vector<double> velocity;
   /// Per joint, rad/s² (m/s²); empty: none (+infinity).
   std::vector<double> acceleration;
+  /// false: no limits at all, the step goes out as solved (no released step, no box). For
+  /// tick_bench's limits on/off pair only: no scenario key sets it, every run keeps the limits.
+  bool enabled = true;
 };
 
 /// Which solution the tick computes. kWdls is the paper's scheme; the others are ablations

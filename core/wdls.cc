@@ -25,6 +25,12 @@ WdlsSolver::WdlsSolver(int rows, int cols)
   // LLT leaves its info flag unset until the first compute(), and copying or moving a solver
   // before its first Solve() would read it (undefined behaviour; UBSan reports it).
   dyn_.llt.compute(dyn_.A + MatrixQ::Identity(cols, cols));
+  U_.setZero(cols, rows);
+  dx_c_.setZero(rows);
+  t_.setZero(rows);
+  S_.setIdentity(rows, rows);
+  llt_s_.compute(S_);
+  inv_diag_.setZero(cols);
   fixed7_buf_.llt.compute(fixed7_buf_.A + Eigen::Matrix<double, 7, 7>::Identity());
 }
 
@@ -64,7 +70,75 @@ bool WdlsSolver::Solve(const Eigen::Ref<const MatrixJ>& J,
     ok = SolveOn(J, is_constraint, dx, lambda, w, &dyn_, *dq);
   }
   if (!ok) dq->setZero(cols_);
+  solved_ = ok;
   return ok;
+}
+
+template <class MatL>
+bool WdlsSolver::ReleasedOn(const MatL& L, const Eigen::Ref<const MatrixJ>& J,
+                            const Eigen::Ref<const VectorX>& is_constraint,
+                            const Eigen::Ref<const VectorX>& dx, double gamma,
+                            const VectorQ& dq0, VectorQ* dq1) noexcept {
+  constexpr int kN = MatL::RowsAtCompileTime;
+  const int n = kN == Eigen::Dynamic ? cols_ : kN;  // 7: loops of fixed length
+  // J_Cᵀ (columns of U_), δx_C and J_C δq0 (into t_).
+  int m = 0;
+  for (int r = 0; r < J.rows(); ++r) {
+    if (is_constraint[r] == 0.0) continue;
+    U_.col(m).head(n) = J.row(r).transpose();
+    dx_c_[m] = dx[r];
+    t_[m] = J.row(r).dot(dq0);
+    ++m;
+  }
+  *dq1 = dq0;
+  if (m == 0) return true;
+  // Z = L⁻¹ J_Cᵀ (forward substitution by the reciprocals of L's diagonal); J_C A⁻¹ J_Cᵀ = ZᵀZ.
+  for (int i = 0; i < n; ++i) inv_diag_[i] = 1.0 / L(i, i);
+  for (int c = 0; c < m; ++c) {
+    for (int i = 0; i < n; ++i) {
+      double v = U_(i, c);
+      for (int k = 0; k < i; ++k) v -= L(i, k) * U_(k, c);
+      U_(i, c) = v * inv_diag_[i];
+    }
+  }
+  for (int a = 0; a < m; ++a) {
+    for (int c = 0; c <= a; ++c) {
+      S_(a, c) = S_(c, a) = (a == c ? 1.0 : 0.0) + gamma * U_.col(a).head(n).dot(U_.col(c).head(n));
+    }
+  }
+  // U = L⁻ᵀ Z = A⁻¹ J_Cᵀ (back substitution).
+  for (int c = 0; c < m; ++c) {
+    for (int i = n - 1; i >= 0; --i) {
+      double v = U_(i, c);
+      for (int k = i + 1; k < n; ++k) v -= L(k, i) * U_(k, c);
+      U_(i, c) = v * inv_diag_[i];
+    }
+  }
+  // J_C y = J_C δq0 + γ (J_C U) δx_C, with J_C U = (S − I)/γ: t += (S − I) δx_C.
+  auto S = S_.topLeftCorner(m, m);
+  auto t = t_.head(m);
+  auto dxc = dx_c_.head(m);
+  t += S * dxc - dxc;
+  llt_s_.compute(S);
+  if (llt_s_.info() != Eigen::Success) return false;
+  llt_s_.solveInPlace(t);
+  // δq1 = y − γ U S⁻¹ J_C y, y = δq0 + γ U δx_C.
+  dq1->head(n) += gamma * (U_.topLeftCorner(n, m) * (dxc - t));
+  return dq1->allFinite();
+}
+
+bool WdlsSolver::SolveReleased(const Eigen::Ref<const MatrixJ>& J,
+                               const Eigen::Ref<const VectorX>& is_constraint,
+                               const Eigen::Ref<const VectorX>& dx, double w, double w_released,
+                               const VectorQ& dq0, VectorQ* dq1) noexcept {
+  dq1->resize(cols_);
+  const double gamma = w_released * w_released - w * w;
+  const bool ok = fixed7_ ? ReleasedOn(fixed7_buf_.llt.matrixLLT(), J, is_constraint, dx, gamma,
+                                       dq0, dq1)
+                          : ReleasedOn(dyn_.llt.matrixLLT(), J, is_constraint, dx, gamma, dq0,
+                                       dq1);
+  if (!ok || !solved_) dq1->setZero(cols_);
+  return ok && solved_;
 }
 
 }  // namespace augtask

@@ -36,6 +36,21 @@ class WdlsSolver {
              const Eigen::Ref<const VectorX>& dx, double lambda, double w,
              VectorQ* dq) noexcept;
 
+  /// Right after a Solve with the same J, is_constraint, δx and λ: the step of eq. (12) with the
+  /// constraint rows' weight w_released instead of that Solve's w, from that Solve's
+  /// factorisation instead of a second one. With γ = w_released² − w² the released normal
+  /// equations are A₁ = A + γ J_Cᵀ J_C, b₁ = b + γ J_Cᵀ δx_C, so (Woodbury, m constraint rows)
+  ///   δq1 = y − γ U (I + γ J_C U)⁻¹ J_C y,   U = A⁻¹ J_Cᵀ,   y = δq0 + γ U δx_C:
+  /// m solves with the factor and an m×m Cholesky instead of an n×n product and factorisation.
+  /// Same work for every input; δq1 = δq0 when the task has no constraint row.
+  /// @param dq0  the Solve's result (size n)
+  /// @return false if that Solve failed, A₁ is not positive definite or the result is not
+  ///   finite; then dq1 is set to zero.
+  bool SolveReleased(const Eigen::Ref<const MatrixJ>& J,
+                     const Eigen::Ref<const VectorX>& is_constraint,
+                     const Eigen::Ref<const VectorX>& dx, double w, double w_released,
+                     const VectorQ& dq0, VectorQ* dq1) noexcept;
+
   /// True if this size runs on the compile-time 7×7 storage.
   bool fixed_size() const { return fixed7_; }
 
@@ -56,8 +71,26 @@ class WdlsSolver {
                       const Eigen::Ref<const VectorX>& dx, double lambda, double w, Buf* buf,
                       OutQ& dq) noexcept;
 
+  /// SolveReleased on the factor L of one size class (L Lᵀ = A).
+  template <class MatL>
+  bool ReleasedOn(const MatL& L, const Eigen::Ref<const MatrixJ>& J,
+                  const Eigen::Ref<const VectorX>& is_constraint,
+                  const Eigen::Ref<const VectorX>& dx, double gamma, const VectorQ& dq0,
+                  VectorQ* dq1) noexcept;
+
   int cols_;
   bool fixed7_;
+  bool solved_ = false;  // the last Solve succeeded (its factor is valid)
+  // SolveReleased's buffers: J_Cᵀ then U (n×m), δx_C, the m×m matrix I + γ J_C U, work vectors.
+  using MatrixQX = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxJoints,
+                                 kMaxTaskRows>;
+  using MatrixXX = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxTaskRows,
+                                 kMaxTaskRows>;
+  MatrixQX U_;
+  VectorX dx_c_, t_;
+  MatrixXX S_;
+  Eigen::LLT<MatrixXX> llt_s_;
+  VectorQ inv_diag_;
   Buffers<MatrixJ, VectorX, MatrixQ, VectorQ> dyn_;
   Buffers<Eigen::Matrix<double, 7, 7>, Eigen::Matrix<double, 7, 1>, Eigen::Matrix<double, 7, 7>,
           Eigen::Matrix<double, 7, 1>> fixed7_buf_;

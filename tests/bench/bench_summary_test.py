@@ -125,6 +125,20 @@ class SummaryTest(unittest.TestCase):
         self.assertEqual(line(table, "near/far planar2 tick, static")[1], "MISS")
         self.assertAlmostEqual(line(table, "speed-up vs KDL, far, tick moving")[0], 4.0)
 
+    def test_limit_stage_ratios(self):
+        ns = {"tick/puma7/far": 1500.0, "tick/puma7/far/limits_off": 1000.0,  # 1.5x: met
+              "tick/puma7/near": 1600.0, "tick/puma7/near/limits_off": 1000.0,  # 1.6x: missed
+              "tick/puma7/far_moving/limits_binding": 1050.0,  # 1.05: met
+              "tick/puma7/near_moving/limits_binding": 1060.0,  # 1.06: missed
+              "kdl_pipeline/puma7/far": 9000.0}
+        table = summary.rows(self.results(self.full(ns)))
+        self.assertEqual(line(table, "on/off, far, static"), (1.5, "PASS"))
+        self.assertEqual(line(table, "on/off, near, static")[1], "MISS")
+        self.assertEqual(line(table, "binding every tick / not binding, far, moving")[1], "PASS")
+        self.assertEqual(line(table, "binding every tick / not binding, near, moving")[1], "MISS")
+        self.assertAlmostEqual(line(table, "speed-up vs KDL, far / near, static, limits off")[0],
+                               9.0)
+
     def test_derived_figures(self):
         ns = {"auth/command/encode": 100.0, "auth/command/encode_sign": 1100.0,
               "auth/state/decode": 200.0, "auth/state/decode_verify": 1400.0,

@@ -28,6 +28,9 @@ grep -Eq "round-robin [0-9.]+e-[0-9]+, cyclic [0-9.]+e-[0-9]+" "$work/summary.tx
 # The experiment's estimator in the solver's order is the solver's estimator, bit for bit.
 grep -Eq "in the solver's order vs SigmaEstimator, max \|diff\| 0\.0e\+00" "$work/summary.txt" \
   || fail "the experiment's estimator in row order is not the solver's"
+# The binding case binds every tick, the scenario's limits (100 rad/s) never.
+grep -Eq "ticks limited: 100% binding, 0% not" "$work/summary.txt" \
+  || fail "the limits-binding case does not bind every tick (or the other one binds)"
 # With one benchmark filtered out, --require-all fails and names it.
 "$bench" --benchmark_filter='-^kdl_part/fk$' --benchmark_repetitions=1 \
   --benchmark_min_time=0.002 --benchmark_min_warmup_time=0 \

@@ -100,6 +100,46 @@ TEST(Wdls, FixedSizeSevenBySevenMatchesTheDynamicPath) {
   }
 }
 
+// The released step from the weighted solve's factor (Woodbury) is the direct solve with the
+// released weight: 7×7 (fixed storage) and 9×7, 5×4 (dynamic), with 0 to 3 constraint rows,
+// damped and undamped, at every w of the schedule's range.
+TEST(Wdls, ReleasedStepFromTheFactorEqualsTheDirectSolve) {
+  std::mt19937 rng(11);
+  struct Size { int rows, cols, constraints; };
+  for (const Size size : {Size{7, 7, 1}, Size{7, 7, 0}, Size{7, 7, 3}, Size{9, 7, 2},
+                          Size{5, 4, 1}}) {
+    WdlsSolver solver(size.rows, size.cols), direct(size.rows, size.cols);
+    for (int trial = 0; trial < 20; ++trial) {
+      const MatrixJ J = RandomMatrix(size.rows, size.cols, &rng);
+      const VectorX dx = RandomVector(size.rows, &rng);
+      VectorX mask = VectorX::Zero(size.rows);
+      mask.tail(size.constraints).setOnes();
+      const double lambda = trial % 2 == 0 ? 0.0 : 0.02 * trial;
+      const double w = 0.1 + 0.045 * trial, w_released = 1e-3;
+      if (lambda == 0.0 && size.rows - size.constraints < size.cols) continue;  // singular A₁
+      VectorQ dq0, dq1, expected;
+      ASSERT_TRUE(solver.Solve(J, mask, dx, lambda, w, &dq0));
+      ASSERT_TRUE(solver.SolveReleased(J, mask, dx, w, w_released, dq0, &dq1));
+      ASSERT_TRUE(direct.Solve(J, mask, dx, lambda, w_released, &expected));
+      EXPECT_LT((dq1 - expected).norm(), 1e-9 * (1.0 + expected.norm()))
+          << size.rows << "x" << size.cols << " m=" << size.constraints << " trial " << trial;
+    }
+  }
+}
+
+// Without a valid factor (the weighted solve failed) there is no released step either.
+TEST(Wdls, ReleasedStepAfterAFailedSolveIsZero) {
+  const MatrixJ J = MatrixJ::Zero(2, 2);
+  VectorX dx(2), mask(2);
+  dx << 1.0, 1.0;
+  mask << 0.0, 1.0;
+  WdlsSolver solver(2, 2);
+  VectorQ dq0, dq1 = VectorQ::Ones(2);
+  EXPECT_FALSE(solver.Solve(J, mask, dx, 0.0, 1.0, &dq0));
+  EXPECT_FALSE(solver.SolveReleased(J, mask, dx, 1.0, 1e-3, dq0, &dq1));
+  EXPECT_EQ(dq1, VectorQ::Zero(2));
+}
+
 TEST(Wdls, RectangularTasksAndZeroRowsAreHandled) {
   // A 6-row task of a 2-joint arm with four zero rows (planar arm's z, rx, ry rows): damped.
   MatrixJ J = MatrixJ::Zero(6, 2);
