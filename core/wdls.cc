@@ -115,6 +115,14 @@ bool WdlsSolver::ReleasedOn(const MatL& L, const Eigen::Ref<const MatrixJ>& J,
     }
   }
   // J_C y = J_C δq0 + γ (J_C U) δx_C, with J_C U = (S − I)/γ: t += (S − I) δx_C.
+  if (m == 1) {  // one constraint row (the paper's tasks): S and t are numbers
+    const double s = S_(0, 0);
+    if (!(s > 0.0)) return false;
+    const double t0 = (t_[0] + (s - 1.0) * dx_c_[0]) / s;
+    const double k = gamma * (dx_c_[0] - t0);
+    for (int i = 0; i < n; ++i) (*dq1)[i] += k * U_(i, 0);
+    return dq1->allFinite();
+  }
   auto S = S_.topLeftCorner(m, m);
   auto t = t_.head(m);
   auto dxc = dx_c_.head(m);
