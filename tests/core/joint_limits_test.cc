@@ -92,8 +92,10 @@ class JointLimits3Arms : public ::testing::TestWithParam<const char*> {};
 // (a) The tool 1 m further along x than it starts (beyond every one of these arms' reach) and
 // back: the arm stretches as far as its limits allow, never fails, and is within 1 mm / 1 mrad
 // again 2 s after the target is back where it started (t = 4 s). NOT the 0.5 s after
-// the target is back in reach: measured 0.65 to 1.2 s after t = 4 s (t_last_off, printed), the
-// acceleration limits (7.5 to 20 rad/s²) and the stretched arm's damped directions set it.
+// the target is back in reach: measured 0.65 to 1.2 s after t = 4 s (t_last_off, printed). The
+// cause is the feedback, not the damping: when the target stops, K e asks a joint moving at v
+// to decelerate at K v, beyond a_max for v > a_max / K (0.15 rad/s on the Panda's joint 2), so
+// it overshoots and rings about the goal at a_max (docs/design.md "Joint limits in the tick").
 TEST_P(JointLimits3Arms, OutOfReachAndBack) {
   Scenario s = LoadArm(GetParam());
   OutAndBack(&s, 0, 1.0);
