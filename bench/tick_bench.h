@@ -44,7 +44,9 @@ struct TickCase {
 /// Solver of a shipped scenario, reset at q; the reference is the scenario's, started at the
 /// task values of q (as the ideal run does), sampled at t = 0.
 /// @throws std::runtime_error if q does not fit the scenario's chain (and what LoadScenario throws)
-std::unique_ptr<TickCase> MakeScenarioCase(const std::string& file, const std::vector<double>& q);
+/// `joint_centring` (1/s): the scenario's solver with the joint-centring objective at that gain.
+std::unique_ptr<TickCase> MakeScenarioCase(const std::string& file, const std::vector<double>& q,
+                                           double joint_centring = 0.0);
 
 /// A square task on a random chain of n = 2 or n ≥ 6 revolute joints (random origins within
 /// 0.3 m, any rotation, random axes): n = 2: x (end effector), y (constraint); n ≥ 6: the full
@@ -96,6 +98,9 @@ struct Cases {
   TickCase* puma_trajectory = nullptr;
   TickCase* puma_far_moving = nullptr;
   TickCase* puma_near_moving = nullptr;
+  /// puma7_artificial with solver.joint_centring 2/s (docs/design.md "Joint centring").
+  TickCase* puma_far_centring = nullptr;
+  TickCase* puma_near_centring = nullptr;
   TickCase* planar_far = nullptr;
   TickCase* planar_near = nullptr;
   TickCase* planar_far_moving = nullptr;

@@ -144,6 +144,8 @@ void RegisterTickBenchmarks(Cases* cases) {
   Cases& c = *cases;
   benchmark::RegisterBenchmark("tick/puma7/far", BM_Tick, c.puma_far);
   benchmark::RegisterBenchmark("tick/puma7/near", BM_Tick, c.puma_near);
+  benchmark::RegisterBenchmark("tick/puma7/far_centring", BM_Tick, c.puma_far_centring);
+  benchmark::RegisterBenchmark("tick/puma7/near_centring", BM_Tick, c.puma_near_centring);
   benchmark::RegisterBenchmark("tick/puma7/trajectory", BM_TickTrajectory, &c.trajectory,
                                c.puma_trajectory);
   benchmark::RegisterBenchmark("tick/puma7/far_moving", BM_TickMoving, &c.sweeps[0],

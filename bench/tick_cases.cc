@@ -70,8 +70,10 @@ std::string ScenarioPath(const std::string& file) {
   return std::string(AUGTASK_SOURCE_DIR) + "/scenarios/" + file;
 }
 
-std::unique_ptr<TickCase> MakeScenarioCase(const std::string& file, const std::vector<double>& q) {
-  const Scenario scenario = LoadScenario(ScenarioPath(file));
+std::unique_ptr<TickCase> MakeScenarioCase(const std::string& file, const std::vector<double>& q,
+                                           double joint_centring) {
+  Scenario scenario = LoadScenario(ScenarioPath(file));
+  scenario.solver.joint_centring = joint_centring;
   auto c = std::make_unique<TickCase>();
   c->solver = std::make_unique<AugmentedTaskSolver>(MakeSolver(scenario.solver_setup()));
   if (static_cast<int>(q.size()) != c->solver->num_joints()) {
@@ -170,6 +172,8 @@ std::unique_ptr<Cases> MakeCases() {
   };
   c.puma_far = add(MakeScenarioCase("puma7_artificial.yaml", kPuma7Far));
   c.puma_near = add(MakeScenarioCase("puma7_artificial.yaml", kPuma7Near));
+  c.puma_far_centring = add(MakeScenarioCase("puma7_artificial.yaml", kPuma7Far, 2.0));
+  c.puma_near_centring = add(MakeScenarioCase("puma7_artificial.yaml", kPuma7Near, 2.0));
   c.planar_far = add(MakeScenarioCase("planar2_line.yaml", kPlanar2Far));
   c.planar_near = add(MakeScenarioCase("planar2_line.yaml", kPlanar2Near));
   c.puma_trajectory = add(MakeScenarioCase("puma7_artificial.yaml", kPuma7Near));

@@ -8,6 +8,7 @@ set(AUGTASK_CORE_SOURCES
   ${core_dir}/schedule.cc
   ${core_dir}/wdls.cc
   ${core_dir}/step_limits.cc
+  ${core_dir}/joint_centring.cc
   ${core_dir}/task_priority.cc
   ${core_dir}/reference.cc
   ${core_dir}/solver_params.cc
@@ -25,6 +26,7 @@ set(AUGTASK_CORE_HEADERS
   ${core_dir}/schedule.h
   ${core_dir}/wdls.h
   ${core_dir}/step_limits.h
+  ${core_dir}/joint_centring.h
   ${core_dir}/task_priority.h
   ${core_dir}/reference.h
   ${core_dir}/solver_params.h

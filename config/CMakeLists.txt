@@ -5,6 +5,7 @@ set(AUGTASK_CONFIG_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/scenario.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/scenario_bounds.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/scenario_driver.cc
+  ${CMAKE_CURRENT_SOURCE_DIR}/scenario_feasibility.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/scenario_modes.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/scenario_plant.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/scenario_reference.cc

@@ -6,6 +6,7 @@
 #include <sys/stat.h>
 
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 #include <stdexcept>
 
@@ -184,6 +185,7 @@ void CheckOnRobot(MapReader& top, Scenario* s) {
     }
   }
   CheckPlantOnChain(top, chain, s);
+  CheckFeasibility(top, chain, s);
 }
 
 Scenario ReadScenarioFile(const std::string& path) {
@@ -219,6 +221,10 @@ Scenario LoadScenario(const std::string& path) {
   } catch (const YAML::Exception& e) {
     throw std::runtime_error(path + ": cannot read the scenario: " + e.what());
   }
+}
+
+void PrintScenarioWarnings(const char* name, const Scenario& s) {
+  for (const std::string& w : s.warnings) std::fprintf(stderr, "%s: warning: %s\n", name, w.c_str());
 }
 
 long Scenario::num_ticks() const { return std::lround(duration / timing.period); }

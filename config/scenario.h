@@ -102,6 +102,10 @@ struct Scenario {
   /// reference_stream: task rows whose desired values come live from reference_t messages.
   ReferenceStreamSpec reference_stream;
   ScenarioBounds bounds;  ///< bounds: generic limits checked by augtask-report
+  /// What the load found doubtful but runnable, each "FILE: key 'K': PROBLEM" (fewer rows than
+  /// joints, a start inside the limits' margin: docs/scenario.md "Feasibility at load"). The
+  /// processes print them (PrintScenarioWarnings), the Python module warns.
+  std::vector<std::string> warnings;
 
   /// Number of ticks in the run: round(duration / timing.period).
   long num_ticks() const;
@@ -126,6 +130,9 @@ Scenario LoadScenario(const std::string& path);
 /// augtask-offline override them), spelled as ToString(SolverVariant) and ToString(SigmaOf).
 /// @throws std::invalid_argument "must be ... (value 'V')" naming the accepted values.
 void SetSolverVariant(const std::string& variant, const std::string& sigma_of, Scenario* s);
+
+/// Prints each of s.warnings as "NAME: warning: ..." on stderr.
+void PrintScenarioWarnings(const char* name, const Scenario& s);
 
 /// Checks that the solver the scenario describes can be built (the chain from the URDF, the task
 /// on it, the solver parameters: CheckSolverParams), without building it.

@@ -118,6 +118,8 @@ std::string ScenarioToJson(const Scenario& s) {
         {"w_min", s.solver.schedule.w_min},
         {"period", s.timing.period},
         {"estimator_sweeps", s.solver.estimator_sweeps},
+        {"position_margin", s.solver.limits.position_margin},
+        {"joint_centring", s.solver.joint_centring},
         {"variant", ToString(s.solver.variant)},
         {"sigma_of", ToString(s.solver.sigma_of)}}},
       {"duration", s.duration},

@@ -44,6 +44,13 @@ void ReadSolver(MapReader& top, Scenario* s);
 /// fit it (what MakeSolver(s.solver_setup()) checks, without building the solver).
 KinematicChain CheckedChain(const Scenario& s);
 
+// scenario_feasibility.cc: what would make the first ticks fully damped or failed (more rows
+// than joints, fewer without damping: errors; fewer rows than joints, a singular start, a start
+// inside the limits' margin: warnings into s->warnings; docs/scenario.md "Feasibility at load").
+/// σ below this (m or rad per rad) at initial_q: the start is singular for the task.
+inline constexpr double kSingularStart = 1e-6;
+void CheckFeasibility(MapReader& top, const KinematicChain& chain, Scenario* s);
+
 // scenario_plant.cc: plant (servo, gains, driver limits, watchdog); the per-joint checks
 // against the chain.
 void ReadPlant(MapReader& top, Scenario* s);

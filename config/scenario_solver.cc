@@ -79,6 +79,11 @@ void ReadSolver(MapReader& top, Scenario* s) {
   margin = solver.Number("position_margin", margin);
   Require(margin >= 0.0 && margin <= 1.0, solver, "position_margin", "must be in [0, 1] rad (m)",
           margin);
+  // The optional joint-centring objective (docs/scenario.md "Solver"): off unless given.
+  double& centring = s->solver.joint_centring;
+  centring = solver.Number("joint_centring", 0.0);
+  Require(centring >= 0.0 && centring * period < 1.0, solver, "joint_centring",
+          "must satisfy 0 <= joint_centring * period < 1 (1/s)", centring);
   ReadSolverVariant(solver, s);
   solver.CheckNoUnknownKeys();
 }

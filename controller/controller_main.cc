@@ -68,6 +68,7 @@ int main(int argc, char** argv) {
 
   augtask::Scenario s;
   if (!f.Load("augtask-controller", &s)) return 1;
+  augtask::PrintScenarioWarnings("augtask-controller", s);
   if (!augtask::OverrideSolverVariant("augtask-controller", variant, sigma_of, &s)) return 1;
   if (!driver.empty() && !OverrideDriver(driver, &s)) return 1;
   augtask::ControllerOptions o;

@@ -34,6 +34,7 @@ int main(int argc, char** argv) {
 
   try {
     augtask::Scenario scenario = augtask::LoadScenario(scenario_path);
+    augtask::PrintScenarioWarnings("augtask-offline", scenario);
     augtask::SetSolverVariant(
         variant.empty() ? augtask::ToString(scenario.solver.variant) : variant,
         sigma_of.empty() ? augtask::ToString(scenario.solver.sigma_of) : sigma_of, &scenario);

@@ -25,7 +25,8 @@ AugmentedTaskSolver::AugmentedTaskSolver(KinematicChain chain, AugmentedTask tas
       period_(period),
       estimator_(task_.num_rows(), chain_.num_joints(), params.estimator_sweeps),
       wdls_(task_.num_rows(), chain_.num_joints()),
-      limits_(chain_, params_.limits, period_) {
+      limits_(chain_, params_.limits, period_),
+      centring_(chain_, params_.joint_centring, period_) {
   AUGTASK_DEMAND(task_.num_joints() == chain_.num_joints(),
                  "the task is for " + std::to_string(task_.num_joints()) +
                      " joints but the chain has " + std::to_string(chain_.num_joints()));
@@ -41,6 +42,7 @@ AugmentedTaskSolver::AugmentedTaskSolver(KinematicChain chain, AugmentedTask tas
     task_priority_.emplace(task_.constraint_mask(), chain_.num_joints());
   }
   dq_released_.setZero(chain_.num_joints());
+  z_.setZero(chain_.num_joints());
 }
 
 TickResult AugmentedTaskSolver::MakeResult() const {
@@ -125,12 +127,18 @@ TickStatus AugmentedTaskSolver::Tick(const Eigen::Ref<const VectorQ>& q, const R
 
   // The step: eq. (12) (WDLS, DLS, and the pseudo-inverse at λ = 0, w = 1) or eq. (6); and,
   // every tick (fixed work), the same with the constraint rows released, for the limits.
+  // With joint centring on, both steps take its z as their damping term's target.
+  const VectorX& mask = task_.constraint_mask();
+  const bool centre = centring_.on() && variant != SolverVariant::kTaskPriority;
+  if (centre) centring_.Calc(q, &z_);
   const bool solved =
       variant == SolverVariant::kTaskPriority
           ? task_priority_->Solve(J_, dx_, schedule.lambda, &out->dq)
-          : wdls_.Solve(J_, task_.constraint_mask(), dx_, schedule.lambda, schedule.w, &out->dq);
-  const bool released = wdls_.Solve(J_, task_.constraint_mask(), dx_, schedule.lambda,
-                                    kReleasedWeight, &dq_released_);
+      : centre ? wdls_.Solve(J_, mask, dx_, schedule.lambda, schedule.w, z_, &out->dq)
+               : wdls_.Solve(J_, mask, dx_, schedule.lambda, schedule.w, &out->dq);
+  const bool released =
+      centre ? wdls_.Solve(J_, mask, dx_, schedule.lambda, kReleasedWeight, z_, &dq_released_)
+             : wdls_.Solve(J_, mask, dx_, schedule.lambda, kReleasedWeight, &dq_released_);
   if (!solved) {
     out->dq.setZero();
     out->limit = LimitOutcome();

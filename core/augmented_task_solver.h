@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "joint_centring.h"
 #include "kinematic_chain.h"
 #include "reference.h"
 #include "sigma_estimator.h"
@@ -119,6 +120,8 @@ class AugmentedTaskSolver {
   double w_previous_ = 1.0;
   StepLimits limits_;
   VectorQ dq_released_;  // δq1: the step with the constraint rows released
+  JointCentring centring_;  // the optional objective (params.joint_centring > 0)
+  VectorQ z_;               // its target step this tick
 };
 
 /// Builds the task and the solver of `setup` on its chain (parsed from its URDF with

@@ -60,6 +60,9 @@ void CheckSolverParams(const SolverParams& params, double period, const Augmente
                                   "' must satisfy 0 <= K * period < 1");
     }
   }
+  if (!(params.joint_centring >= 0.0 && params.joint_centring * period < 1.0)) {
+    throw std::invalid_argument("joint_centring must satisfy 0 <= joint_centring * period < 1");
+  }
   const StepLimitParams& lim = params.limits;
   if (!(lim.position_margin >= 0.0 && lim.position_margin <= 1.0)) {
     throw std::invalid_argument("limits: position_margin must be in [0, 1]");

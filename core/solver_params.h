@@ -56,6 +56,10 @@ struct SolverParams {
   /// StepLimits. A scenario fills the velocity and acceleration from its driver limits
   /// (plant.velocity_limit, plant.acceleration_limit; Scenario::solver_setup()).
   StepLimitParams limits;
+  /// k (1/s) of the optional joint-centring objective (JointCentring; docs/design.md "Joint
+  /// centring"), 0 ≤ k δt < 1; 0 (the default): off, the paper's step bit for bit. Acts in the
+  /// WDLS, DLS and pinv steps (at λ = 0 it has nothing to act on), not in task_priority.
+  double joint_centring = 0.0;
 };
 
 /// Scenario spellings: "wdls", "dls", "task_priority", "pinv"; "J", "WJ".
@@ -68,7 +72,7 @@ bool ParseSigmaOf(const std::string& text, SigmaOf* out);
 /// Checks parameters and the tick period δt (s) against a task exactly as the
 /// AugmentedTaskSolver constructor does (ε > 0, λ_max ≥ 0, w_min in (0, 1], period > 0, one gain
 /// per row with 0 ≤ K·period < 1, limits: position_margin ≥ 0 and each velocity and acceleration
-/// > 0, none or one per joint, and for kTaskPriority at least one end-effector and one
+/// > 0, none or one per joint, 0 ≤ joint_centring·period < 1, and for kTaskPriority at least one end-effector and one
 /// constraint row), without building it.
 /// @throws std::invalid_argument naming the parameter.
 void CheckSolverParams(const SolverParams& params, double period, const AugmentedTask& task);

@@ -31,8 +31,8 @@ WdlsSolver::WdlsSolver(int rows, int cols)
 template <class Buf, class OutQ>
 bool WdlsSolver::SolveOn(const Eigen::Ref<const MatrixJ>& J,
                          const Eigen::Ref<const VectorX>& is_constraint,
-                         const Eigen::Ref<const VectorX>& dx, double lambda, double w, Buf* buf,
-                         OutQ& dq) noexcept {
+                         const Eigen::Ref<const VectorX>& dx, double lambda, double w,
+                         const VectorQ* z, Buf* buf, OutQ& dq) noexcept {
   // Weighted rows: J̃ = W J and W δx, W = diag(1 or w), eqs. (8)–(10).
   for (int r = 0; r < buf->Jw.rows(); ++r) {
     const double weight = 1.0 + is_constraint[r] * (w - 1.0);
@@ -43,6 +43,7 @@ bool WdlsSolver::SolveOn(const Eigen::Ref<const MatrixJ>& J,
   buf->A.noalias() = buf->Jw.transpose().lazyProduct(buf->Jw);  // small sizes: no GEMM packing
   buf->A.diagonal().array() += lambda * lambda;
   buf->b.noalias() = buf->Jw.transpose() * buf->dxw;
+  if (z != nullptr) buf->b += (lambda * lambda) * *z;  // the damping term's target (JointCentring)
   // Cholesky solve, eq. (12).
   buf->llt.compute(buf->A);
   if (buf->llt.info() != Eigen::Success) return false;
@@ -55,13 +56,27 @@ bool WdlsSolver::Solve(const Eigen::Ref<const MatrixJ>& J,
                        const Eigen::Ref<const VectorX>& is_constraint,
                        const Eigen::Ref<const VectorX>& dx, double lambda, double w,
                        VectorQ* dq) noexcept {
+  return SolveWith(J, is_constraint, dx, lambda, w, nullptr, dq);
+}
+
+bool WdlsSolver::Solve(const Eigen::Ref<const MatrixJ>& J,
+                       const Eigen::Ref<const VectorX>& is_constraint,
+                       const Eigen::Ref<const VectorX>& dx, double lambda, double w,
+                       const VectorQ& z, VectorQ* dq) noexcept {
+  return SolveWith(J, is_constraint, dx, lambda, w, &z, dq);
+}
+
+bool WdlsSolver::SolveWith(const Eigen::Ref<const MatrixJ>& J,
+                           const Eigen::Ref<const VectorX>& is_constraint,
+                           const Eigen::Ref<const VectorX>& dx, double lambda, double w,
+                           const VectorQ* z, VectorQ* dq) noexcept {
   dq->resize(cols_);  // bounded storage: never allocates
   bool ok;
   if (fixed7_) {
     Eigen::Map<Eigen::Matrix<double, 7, 1>> dq7(dq->data());
-    ok = SolveOn(J, is_constraint, dx, lambda, w, &fixed7_buf_, dq7);
+    ok = SolveOn(J, is_constraint, dx, lambda, w, z, &fixed7_buf_, dq7);
   } else {
-    ok = SolveOn(J, is_constraint, dx, lambda, w, &dyn_, *dq);
+    ok = SolveOn(J, is_constraint, dx, lambda, w, z, &dyn_, *dq);
   }
   if (!ok) dq->setZero(cols_);
   return ok;

@@ -36,6 +36,12 @@ class WdlsSolver {
              const Eigen::Ref<const VectorX>& dx, double lambda, double w,
              VectorQ* dq) noexcept;
 
+  /// The same with a target z (size n) for the damping term: minimises
+  /// ‖W(δx − J δq)‖² + λ²‖δq − z‖², i.e. b += λ² z (JointCentring). z = 0 is eq. (12).
+  bool Solve(const Eigen::Ref<const MatrixJ>& J, const Eigen::Ref<const VectorX>& is_constraint,
+             const Eigen::Ref<const VectorX>& dx, double lambda, double w, const VectorQ& z,
+             VectorQ* dq) noexcept;
+
   /// True if this size runs on the compile-time 7×7 storage.
   bool fixed_size() const { return fixed7_; }
 
@@ -53,8 +59,11 @@ class WdlsSolver {
   template <class Buf, class OutQ>
   static bool SolveOn(const Eigen::Ref<const MatrixJ>& J,
                       const Eigen::Ref<const VectorX>& is_constraint,
-                      const Eigen::Ref<const VectorX>& dx, double lambda, double w, Buf* buf,
-                      OutQ& dq) noexcept;
+                      const Eigen::Ref<const VectorX>& dx, double lambda, double w,
+                      const VectorQ* z, Buf* buf, OutQ& dq) noexcept;
+  bool SolveWith(const Eigen::Ref<const MatrixJ>& J, const Eigen::Ref<const VectorX>& is_constraint,
+                 const Eigen::Ref<const VectorX>& dx, double lambda, double w, const VectorQ* z,
+                 VectorQ* dq) noexcept;
 
   int cols_;
   bool fixed7_;

@@ -157,6 +157,10 @@ class PyScenarioSolver {
         result_(solver_.MakeResult()) {
     sample_.value.resize(solver_.num_rows());
     sample_.rate.resize(solver_.num_rows());
+    // The load's warnings (docs/scenario.md "Feasibility at load") as Python warnings.
+    for (const std::string& w : scenario_.warnings) {
+      if (PyErr_WarnEx(PyExc_UserWarning, w.c_str(), 1) != 0) throw py::error_already_set();
+    }
   }
 
   Eigen::VectorXd initial_q() const {
@@ -280,6 +284,8 @@ PYBIND11_MODULE(augtask, m) {
       .def_property_readonly("duration",
                              [](const PyScenarioSolver& s) { return s.scenario().duration; })
       .def_property_readonly("name", [](const PyScenarioSolver& s) { return s.scenario().name; })
+      .def_property_readonly("warnings",
+                             [](const PyScenarioSolver& s) { return s.scenario().warnings; })
       .def_property_readonly("num_joints", &PyScenarioSolver::num_joints)
       .def_property_readonly("num_rows", &PyScenarioSolver::num_rows)
       .def_property_readonly("jacobian", &PyScenarioSolver::jacobian)

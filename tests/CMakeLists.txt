@@ -30,6 +30,10 @@ target_link_libraries(bounded_file_test PRIVATE augtask_core)
 augtask_test(wdls_test core/wdls_test.cc)
 target_link_libraries(wdls_test PRIVATE augtask_core)
 
+# The joint-centring objective and its ablation on the Panda (a scenario: the config layer).
+augtask_test(joint_centring_test core/joint_centring_test.cc)
+target_link_libraries(joint_centring_test PRIVATE augtask_ideal_run)
+
 foreach(name schedule task solver_params augmented_task_solver)
   augtask_test(${name}_test core/${name}_test.cc)
   target_link_libraries(${name}_test PRIVATE augtask_core)
@@ -84,6 +88,9 @@ target_link_libraries(yaml_hygiene_test PRIVATE augtask_config)
 
 augtask_test(scenario_solver_check_test config/scenario_solver_check_test.cc)
 target_link_libraries(scenario_solver_check_test PRIVATE augtask_config)
+
+augtask_test(scenario_feasibility_test config/scenario_feasibility_test.cc)
+target_link_libraries(scenario_feasibility_test PRIVATE augtask_config)
 
 augtask_test(reference_stream_test controller/reference_stream_test.cc)
 target_link_libraries(reference_stream_test PRIVATE augtask_controller_node)
@@ -145,6 +152,12 @@ if(NOT AUGTASK_SANITIZE)  # the malloc interposer and ASan both replace malloc
     target_compile_definitions(${node_test} PRIVATE AUGTASK_MALLOC_COUNTER)
   endforeach()
 endif()
+
+# augtask-offline refuses an infeasible scenario (exit 1) and warns of a doubtful one (no LCM).
+add_test(NAME offline_feasibility_test
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/controller/offline_feasibility_test.sh)
+set_tests_properties(offline_feasibility_test PROPERTIES LABELS unit TIMEOUT 60
+  ENVIRONMENT "AUGTASK_SOURCE_DIR=${CMAKE_SOURCE_DIR};AUGTASK_BUILD=${CMAKE_BINARY_DIR}")
 
 # controller/drivers/: the drake_iiwa adapter on the real node (LCM port 8261).
 augtask_test(drake_iiwa_driver_test controller/drivers/drake_iiwa_driver_test.cc)

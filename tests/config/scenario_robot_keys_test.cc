@@ -2,12 +2,10 @@
 // the scenario and the solver set-up, every bad value an error naming the key.
 #include <gtest/gtest.h>
 
-#include <fstream>
-#include <regex>
-#include <stdexcept>
 #include <string>
 
 #include "config/scenario.h"
+#include "tests/config/scenario_edit.h"
 
 namespace augtask {
 namespace {
@@ -16,25 +14,11 @@ const std::string kSource = AUGTASK_SOURCE_DIR;
 
 // A copy of the shipped puma7 scenario with one edit, its URDF path made absolute.
 std::string Edited(const std::string& name, const std::string& from, const std::string& to) {
-  std::ifstream in(kSource + "/scenarios/puma7_artificial.yaml");
-  std::string text((std::istreambuf_iterator<char>(in)), {});
-  const std::size_t at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  text.replace(at, from.size(), to);
-  text = std::regex_replace(text, std::regex("\\.\\./models/"), kSource + "/models/");
-  const std::string path = ::testing::TempDir() + "robot_keys_" + name + ".yaml";
-  std::ofstream(path) << text;
-  return path;
+  return testing_scenario::Edited("scenarios/puma7_artificial.yaml", "robot_keys", name,
+                                  {{from, to}});
 }
 
-std::string ErrorOf(const std::string& path) {
-  try {
-    LoadScenario(path);
-  } catch (const std::runtime_error& e) {
-    return e.what();
-  }
-  return "loaded";
-}
+std::string ErrorOf(const std::string& path) { return testing_scenario::LoadError(path); }
 
 TEST(ScenarioRobotKeys, TheXarm7sToolAndToolFrameRowsAreRead) {
   const Scenario s = LoadScenario(kSource + "/examples/published/xarm7.yaml");

@@ -23,6 +23,39 @@ namespace {
 using AllocCase = std::tuple<std::string, SolverVariant, SigmaOf>;
 class TickAlloc : public ::testing::TestWithParam<AllocCase> {};
 
+struct Counted {
+  int64_t allocations = 0;
+  long failed_in_scenario = 0;  // failed ticks within the scenario's own duration
+};
+
+// 10,000 ticks of `s` (from its start, q += δq) under the interposer and Eigen's guard.
+Counted CountTicks(const Scenario& s) {
+  AugmentedTaskSolver solver = MakeSolver(s.solver_setup());
+  Reference reference(s.TrajectorySpecs());
+  VectorQ q = Eigen::Map<const Eigen::VectorXd>(s.initial_q.data(), solver.num_joints());
+  TickResult out = solver.MakeResult();
+  ReferenceSample sample;
+  sample.value.setZero(solver.num_rows());
+  sample.rate.setZero(solver.num_rows());
+  VectorX x0(solver.num_rows());
+  Counted c;
+  {
+    Eigen::internal::set_is_malloc_allowed(false);
+    testing::MallocCounter counter;
+    solver.Reset(q, true, &x0);  // the reset (exact SVD) is allocation-free too
+    reference.SetInitialValues(x0);
+    for (int k = 0; k < 10000; ++k) {
+      reference.Sample(k * s.timing.period, &sample);
+      const TickStatus status = solver.Tick(q, sample, &out);
+      if (status == TickStatus::kFailed && k < s.num_ticks()) ++c.failed_in_scenario;
+      q += out.dq;
+    }
+    c.allocations = counter.count();
+    Eigen::internal::set_is_malloc_allowed(true);
+  }
+  return c;
+}
+
 TEST_P(TickAlloc, TenThousandTicksAllocateNothing) {
   const auto& [name, variant, sigma_of] = GetParam();
   // A name with a folder is a path from the source tree (a test scenario), else scenarios/NAME.
@@ -32,37 +65,31 @@ TEST_P(TickAlloc, TenThousandTicksAllocateNothing) {
   Scenario s = LoadScenario(file);
   s.solver.variant = variant;
   s.solver.sigma_of = sigma_of;
-  AugmentedTaskSolver solver = MakeSolver(s.solver_setup());
-  Reference reference(s.TrajectorySpecs());
-  VectorQ q = Eigen::Map<const Eigen::VectorXd>(s.initial_q.data(), solver.num_joints());
-  TickResult out = solver.MakeResult();
-  ReferenceSample sample;
-  sample.value.setZero(solver.num_rows());
-  sample.rate.setZero(solver.num_rows());
-  VectorX x0(solver.num_rows());
-
-  int64_t allocations = 0;
-  long failed_in_scenario = 0;  // failed ticks within the scenario's own duration
-  {
-    Eigen::internal::set_is_malloc_allowed(false);
-    testing::MallocCounter counter;
-    solver.Reset(q, true, &x0);  // the reset (exact SVD) is allocation-free too
-    reference.SetInitialValues(x0);
-    for (int k = 0; k < 10000; ++k) {
-      reference.Sample(k * s.timing.period, &sample);
-      const TickStatus status = solver.Tick(q, sample, &out);
-      if (status == TickStatus::kFailed && k < s.num_ticks()) ++failed_in_scenario;
-      q += out.dq;
-    }
-    allocations = counter.count();
-    Eigen::internal::set_is_malloc_allowed(true);
-  }
-  EXPECT_EQ(allocations, 0);
+  const Counted c = CountTicks(s);
+  EXPECT_EQ(c.allocations, 0);
   // The paper's scheme never fails within a case study. (The ablations may: that is what they
   // show. Beyond its 4 s, planar2_line's WDLS chatters across the edge of the singular region
   // and the step guard holds it at t = 4.943 s: docs/claims.md.)
   if (variant == SolverVariant::kWdls) {
-    EXPECT_EQ(failed_in_scenario, 0);
+    EXPECT_EQ(c.failed_in_scenario, 0);
+  }
+}
+
+// The joint-centring objective on (solver.joint_centring, docs/design.md "Joint centring"):
+// the Panda with six rows on seven joints (its ablation) and a paper case, every eq. (12) step.
+TEST(TickAllocCentring, TenThousandTicksWithJointCentringAllocateNothing) {
+  for (const char* name : {"tests/data/scenarios/centring_panda", "scenarios/puma7_artificial"}) {
+    for (const SolverVariant variant :
+         {SolverVariant::kWdls, SolverVariant::kDls, SolverVariant::kPinv}) {
+      Scenario s = LoadScenario(std::string(AUGTASK_SOURCE_DIR) + "/" + name + ".yaml");
+      s.solver.joint_centring = 2.0;
+      s.solver.variant = variant;
+      const Counted c = CountTicks(s);
+      EXPECT_EQ(c.allocations, 0) << name << " " << ToString(variant);
+      if (variant == SolverVariant::kWdls) {
+        EXPECT_EQ(c.failed_in_scenario, 0) << name;
+      }
+    }
   }
 }
 

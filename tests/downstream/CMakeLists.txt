@@ -23,6 +23,12 @@ if(TARGET augtask_python)
                    ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
   set_tests_properties(python_solver_matches_cpp_tick PROPERTIES LABELS library TIMEOUT 120
                        ENVIRONMENT "${python_env}")
+  # The scenario loader's feasibility checks reach Python (errors raise, warnings warn).
+  add_test(NAME python_scenario_feasibility
+           COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/python/scenario_feasibility_test.py
+                   ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
+  set_tests_properties(python_scenario_feasibility PROPERTIES LABELS library TIMEOUT 60
+                       ENVIRONMENT "${python_env}")
 endif()
 add_test(NAME python_lcm_types_decode_the_wire
          COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/python/lcm_types_test.py
