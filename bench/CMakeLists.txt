@@ -29,6 +29,15 @@ add_test(NAME bench_summary_reads_tick_bench
 set_tests_properties(bench_summary_reads_tick_bench PROPERTIES
   ENVIRONMENT "AUGTASK_SOURCE_DIR=${CMAKE_SOURCE_DIR}" LABELS bench TIMEOUT 300)
 
+# The mink comparison (bench/mink_compare): runs where its venv was made by hand, else skips.
+if(TARGET augtask_python)
+  add_test(NAME bench_mink_compare_runs
+           COMMAND bash ${CMAKE_SOURCE_DIR}/tests/bench/mink_compare_test.sh ${CMAKE_BINARY_DIR})
+  set_tests_properties(bench_mink_compare_runs PROPERTIES
+    ENVIRONMENT "AUGTASK_SOURCE_DIR=${CMAKE_SOURCE_DIR}" LABELS bench TIMEOUT 300
+    SKIP_RETURN_CODE 77)
+endif()
+
 # servo_bench: tracking error and lag of the plant's servos on a chirp and the case studies'
 # commands (prints its figures; see bench/servo_bench.cc).
 add_executable(servo_bench servo_bench.cc)
