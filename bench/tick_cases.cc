@@ -71,8 +71,9 @@ std::string ScenarioPath(const std::string& file) {
 }
 
 std::unique_ptr<TickCase> MakeScenarioCase(const std::string& file, const std::vector<double>& q,
-                                           Limits limits) {
-  const Scenario scenario = LoadScenario(ScenarioPath(file));
+                                           Limits limits, double joint_centring) {
+  Scenario scenario = LoadScenario(ScenarioPath(file));
+  scenario.solver.joint_centring = joint_centring;
   SolverSetup setup = scenario.solver_setup();
   setup.params.limits.enabled = limits != Limits::kOff;
   if (limits == Limits::kBinding) {
@@ -183,6 +184,8 @@ std::unique_ptr<Cases> MakeCases() {
   c.puma_near_moving_off = add(MakeScenarioCase(puma, kPuma7Near, Limits::kOff));
   c.puma_far_moving_binding = add(MakeScenarioCase(puma, kPuma7Far, Limits::kBinding));
   c.puma_near_moving_binding = add(MakeScenarioCase(puma, kPuma7Near, Limits::kBinding));
+  c.puma_far_centring = add(MakeScenarioCase(puma, kPuma7Far, Limits::kScenario, 2.0));
+  c.puma_near_centring = add(MakeScenarioCase(puma, kPuma7Near, Limits::kScenario, 2.0));
   c.planar_far = add(MakeScenarioCase("planar2_line.yaml", kPlanar2Far));
   c.planar_near = add(MakeScenarioCase("planar2_line.yaml", kPlanar2Near));
   c.puma_trajectory = add(MakeScenarioCase("puma7_artificial.yaml", kPuma7Near));

@@ -36,6 +36,12 @@ class WdlsSolver {
              const Eigen::Ref<const VectorX>& dx, double lambda, double w,
              VectorQ* dq) noexcept;
 
+  /// The same with a target z (size n) for the damping term: minimises
+  /// ‖W(δx − J δq)‖² + λ²‖δq − z‖², i.e. b += λ² z (JointCentring). z = 0 is eq. (12).
+  bool Solve(const Eigen::Ref<const MatrixJ>& J, const Eigen::Ref<const VectorX>& is_constraint,
+             const Eigen::Ref<const VectorX>& dx, double lambda, double w, const VectorQ& z,
+             VectorQ* dq) noexcept;
+
   /// Right after a Solve with the same J, is_constraint, δx and λ: the step of eq. (12) with the
   /// constraint rows' weight w_released instead of that Solve's w, from that Solve's
   /// factorisation instead of a second one. With γ = w_released² − w² the released normal
@@ -68,8 +74,11 @@ class WdlsSolver {
   template <class Buf, class OutQ>
   static bool SolveOn(const Eigen::Ref<const MatrixJ>& J,
                       const Eigen::Ref<const VectorX>& is_constraint,
-                      const Eigen::Ref<const VectorX>& dx, double lambda, double w, Buf* buf,
-                      OutQ& dq) noexcept;
+                      const Eigen::Ref<const VectorX>& dx, double lambda, double w,
+                      const VectorQ* z, Buf* buf, OutQ& dq) noexcept;
+  bool SolveWith(const Eigen::Ref<const MatrixJ>& J, const Eigen::Ref<const VectorX>& is_constraint,
+                 const Eigen::Ref<const VectorX>& dx, double lambda, double w, const VectorQ* z,
+                 VectorQ* dq) noexcept;
 
   /// SolveReleased on the factor L of one size class (L Lᵀ = A).
   template <class MatL>
