@@ -55,8 +55,8 @@ augtask_test(sigma_estimator_test core/sigma_estimator_test.cc)
 target_link_libraries(sigma_estimator_test PRIVATE augtask_core)
 
 # The joint limits on three published arms (.deps/robots, from scripts/setup).
-augtask_test(joint_limits_test core/joint_limits_test.cc)
-target_link_libraries(joint_limits_test PRIVATE augtask_ideal_run)
+augtask_test(step_limits_test core/step_limits_test.cc)
+target_link_libraries(step_limits_test PRIVATE augtask_ideal_run)
 
 augtask_test(case_studies_test core/case_studies_test.cc)
 target_link_libraries(case_studies_test PRIVATE augtask_ideal_run)
