@@ -5,7 +5,7 @@ function(augtask_fault_test name script)
   add_test(NAME ${name} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${script} ${ARGN})
   set_tests_properties(${name} PROPERTIES
     ENVIRONMENT "AUGTASK_SOURCE_DIR=${CMAKE_SOURCE_DIR};AUGTASK_BUILD=${CMAKE_BINARY_DIR}"
-    LABELS faults TIMEOUT 120 RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
+    LABELS faults TIMEOUT 240 RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
 endfunction()
 augtask_fault_test(fault_garbage_on_every_channel garbage_test.sh 7741)
 augtask_fault_test(fault_command_flood flood_test.sh 7742)

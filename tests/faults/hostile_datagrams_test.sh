@@ -18,15 +18,17 @@ url=$(url_for "$1")
 procs=()  # "name pid" of every process under attack
 start_logger "$url"; procs+=("logger $logger")
 "$BUILD/render/augtask-render" --scenario "$scenario" --lcm-url "$url" --out "$work/render" \
-  --width 64 --height 48 --fps 5 --until 31 --idle-timeout 5 --wait-timeout 20 --quiet \
+  --width 64 --height 48 --fps 5 --until 49 --idle-timeout 5 --wait-timeout 20 --quiet \
   > "$work/render.log" 2>&1 &
 render=$!; procs+=("render $render")
 start_stall_probe
-start_plant "$scenario" "$url" 32; procs+=("plant $plant")
+# 50 s: room for a slow start of the renderer (SCHED_IDLE) on a loaded machine before the attacks.
+start_plant "$scenario" "$url" 50; procs+=("plant $plant")
 plant_t0=$(date +%s.%N)
 start_controller "$scenario" "$url"; procs+=("controller $controller")
 sleep 1.5  # seconds 0..4 of the run: the quiet window, its last 2.5 s sampled as "before"
 wait_for_plant_control granted
+wait_for_frames "$work/render" 3 30  # the renderer's steady set comes with its first frames
 label=before
 for i in $(seq 10); do memory; sleep 0.25; done
 alive

@@ -122,6 +122,16 @@ udp_drops() {  # pid
   awk -v list="$inodes" 'BEGIN { n = split(list, a, " "); for (i = 1; i <= n; i++) want[a[i]] = 1 }
     NR > 1 && ($10 in want) { s += $13 } END { print s + 0 }' /proc/net/udp
 }
+# Waits until a live renderer wrote N frames into DIR (OSMesa's buffers come with the first
+# ones), up to S s, else fails.
+wait_for_frames() {  # dir n s
+  local i
+  for i in $(seq $(( $3 * 20 ))); do
+    [ "$(find "$1" -name 'frame_*.png' 2>/dev/null | wc -l)" -ge "$2" ] && return 0
+    sleep 0.05
+  done
+  fail "the renderer wrote fewer than $2 frames in $3 s: $(tail -3 "$work/render.log" 2>/dev/null)"
+}
 # The hostile-datagram tests (hostile_datagrams, memory_bombs): `procs` holds "name pid" of every
 # process under attack; memory() samples each (labelled $label) into memory.txt.
 memory() {  # label: one line per process, "label name VmRSS_kB VmLck_kB", into memory.txt

@@ -20,18 +20,14 @@ url=$(url_for "$1")
 procs=()
 start_logger "$url"; procs+=("logger $logger")
 "$BUILD/render/augtask-render" --scenario "$scenario" --lcm-url "$url" --out "$work/render" \
-  --width 64 --height 48 --fps 5 --until 40 --idle-timeout 5 --wait-timeout 20 --quiet \
+  --width 64 --height 48 --fps 5 --until 600 --idle-timeout 5 --wait-timeout 20 --quiet \
   > "$work/render.log" 2>&1 &
 render=$!; procs+=("render $render")
-start_plant "$scenario" "$url" 41; procs+=("plant $plant")
+# Runs until stopped below (a loaded machine may take long over the attacks).
+start_plant "$scenario" "$url" 600; procs+=("plant $plant")
 start_controller "$scenario" "$url"; procs+=("controller $controller")
 wait_for_plant_control granted
-# The renderer's steady set comes with its first frames (OSMesa's buffers): wait for a few.
-for i in $(seq 400); do
-  [ "$(find "$work/render" -name 'frame_*.png' 2>/dev/null | wc -l)" -ge 3 ] && break
-  sleep 0.05
-done
-[ "$(find "$work/render" -name 'frame_*.png' 2>/dev/null | wc -l)" -ge 3 ] || fail "the renderer wrote no frames in 20 s"
+wait_for_frames "$work/render" 3 60  # the renderer's steady set comes with its first frames
 label=before
 for i in $(seq 8); do memory; sleep 0.25; done
 alive
