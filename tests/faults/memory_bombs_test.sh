@@ -11,8 +11,8 @@
 # Functional only (plain asserts): every process alive after each attack and ending normally
 # on SIGINT (0 or 130);
 # VmRSS of the plant, the controller, the live renderer and augtask-logger at most 16 MB above
-# its own figure before the attacks (sampled every 0.25 s during each attack); the logger's in
-# the normal build only (ASan's quarantine holds freed buffers: its RSS is not the program's).
+# its own figure before the attacks (sampled every 0.25 s during each attack); the logger's and
+# the renderer's in the normal build only (ASan's quarantine holds the buffers they free).
 source "$(dirname "$0")/lib.sh"
 ATTACK=$BUILD/tools/augtask-attack
 scenario=$SRC/scenarios/puma7_kinematic.yaml
@@ -47,7 +47,10 @@ cat "$work/attack.log" "$work/logger.log"
 $PY - "$work" "${AUGTASK_TEST_LOGGER:-augtask-logger}" "$(sanitized_build)" <<'PY'
 import sys
 w, logger, sanitized = sys.argv[1], sys.argv[2], sys.argv[3] == "1"
-unbounded = {"logger"} if logger == "lcm-logger" or sanitized else set()
+# Printed, not bounded: LCM's lcm-logger (its growth is the "before" figure); under ASan the
+# logger and the renderer, which allocate and free as they go (the logger's writes, a frame's
+# PNG): ASan's quarantine keeps what they free (up to 256 MB), so their RSS is not theirs there.
+unbounded = ({"logger"} if logger == "lcm-logger" else set()) | ({"logger", "render"} if sanitized else set())
 mem = {}
 for line in open(f"{w}/memory.txt"):
     label, name, rss, _ = line.split()
