@@ -143,7 +143,12 @@ timing = TimingChecks.from_probe(f"{w}/stalls.hist")
 missing = [u for u in answered if u not in status_at]
 timing.check(not missing, f"{len(missing)} answered statuses missing from the logger's log")
 span = [u for u in status_at if answered[0] <= u <= answered[-1]]
-timing.check(len(span) == len(answered), f"{len(span)} statuses, {len(answered)} answered")
+# A status goes unanswered when the controller (or the logger) was held off for a status period:
+# no more of them than the probe's own late wake-ups in this run.
+unanswered = len(span) - len(answered)
+timing.check(unanswered <= timing.misses_allowed(),
+             f"{len(span)} statuses, {len(answered)} answered: {unanswered} unanswered > "
+             f"{timing.misses_allowed()} late wake-ups of the probe")
 timing.check(len(lat) >= 300, f"only {len(lat)} commands answered a logged status")
 timing.check(p99 <= 2.5, f"latency p99 {p99:.2f} ms > half a period")
 timing.finish()

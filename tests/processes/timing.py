@@ -102,6 +102,11 @@ class TimingChecks:
         return (f"baseline ({source}): {100 * self.rate:.3f}% of {self.samples} wake-ups >= 1 ms "
                 f"late ({per_cpu}; threshold {100 * self.threshold:.2f}%); {describe(self.stalls)}")
 
+    def misses_allowed(self):
+        """How many events a loop may miss and still hold the machine's baseline: as many as the
+        probe's wake-ups >= 1 ms late in this run (0 on a machine that kept every deadline)."""
+        return self.late
+
     def check(self, ok, what):
         """A timing figure: recorded, judged by finish()."""
         (self.held if ok else self.failed).append(what)
