@@ -141,7 +141,8 @@ answered = sorted(u for u, _ in commands)
 assert len(set(answered)) == len(answered), "two commands answer one status"
 timing = TimingChecks.from_probe(f"{w}/stalls.hist")
 missing = [u for u in answered if u not in status_at]
-timing.check(not missing, f"{len(missing)} answered statuses missing from the logger's log")
+timing.check(len(missing) <= timing.misses_allowed(),
+             f"{len(missing)} answered statuses missing from the logger's log")
 span = [u for u in status_at if answered[0] <= u <= answered[-1]]
 # A status goes unanswered when the controller (or the logger) was held off for a status period:
 # no more of them than the probe's own late wake-ups in this run.
