@@ -61,19 +61,31 @@ target_link_libraries(step_limits_test PRIVATE augtask_ideal_run)
 augtask_test(case_studies_test core/case_studies_test.cc)
 target_link_libraries(case_studies_test PRIVATE augtask_ideal_run)
 
-# The mutation test runs on its own copy of the core, config, analysis and ideal run, compiled
-# with the deliberate faults' branches (AUGTASK_SOLVER_FAULTS, core/testing/solver_fault.h);
-# the augtask_core that the processes link and users install has none. Not in the sanitizer
-# build (docs/validation.md, "What the sanitizer pass runs"): every test of the core runs there.
+# The mutation test and the allocation test run on one checked copy of the core, config, analysis,
+# ideal run and reference stream (augtask_checked, below), not on the augtask_core that the
+# processes link and users install. Not in the sanitizer build (docs/validation.md, "What the
+# sanitizer pass runs"): every test of the core runs there, and the interposer and ASan both
+# replace malloc.
 if(NOT AUGTASK_SANITIZE)
-augtask_test(paper_claims_mutation_test analysis/paper_claims_mutation_test.cc
-             ${AUGTASK_CORE_SOURCES} ${CMAKE_SOURCE_DIR}/core/testing/solver_fault.cc
-             ${AUGTASK_CONFIG_SOURCES} ${AUGTASK_ANALYSIS_SOURCES}
-             ${CMAKE_SOURCE_DIR}/controller/ideal_run.cc)
-target_compile_definitions(paper_claims_mutation_test PRIVATE AUGTASK_SOLVER_FAULTS)
-target_link_libraries(paper_claims_mutation_test PRIVATE augtask_transport augtask_iiwa_lcmtypes
-                      Eigen3::Eigen
+# The checked copy, compiled once for both (an OBJECT library: its objects go into each binary
+# whole, as its own sources did):
+# - AUGTASK_SOLVER_FAULTS: the deliberate faults' branches (core/testing/solver_fault.h), off
+#   unless a test sets one;
+# - EIGEN_RUNTIME_NO_MALLOC with assertions on (-UNDEBUG): Eigen's guard is an eigen_assert, which
+#   NDEBUG would compile out, so only this way does an Eigen heap allocation in a guarded tick
+#   abort. Every TU of these binaries that uses Eigen agrees on both (PUBLIC).
+add_library(augtask_checked OBJECT
+            ${AUGTASK_CORE_SOURCES} ${CMAKE_SOURCE_DIR}/core/testing/solver_fault.cc
+            ${AUGTASK_CONFIG_SOURCES} ${AUGTASK_ANALYSIS_SOURCES}
+            ${CMAKE_SOURCE_DIR}/controller/ideal_run.cc ${CMAKE_SOURCE_DIR}/controller/reference_stream.cc)
+target_include_directories(augtask_checked PUBLIC ${CMAKE_SOURCE_DIR})
+target_compile_definitions(augtask_checked PUBLIC AUGTASK_SOLVER_FAULTS EIGEN_RUNTIME_NO_MALLOC)
+target_compile_options(augtask_checked PUBLIC -UNDEBUG)
+target_link_libraries(augtask_checked PUBLIC augtask_transport augtask_iiwa_lcmtypes Eigen3::Eigen
                       ${urdfdom_LIBRARIES} yaml-cpp nlohmann_json::nlohmann_json)
+
+augtask_test(paper_claims_mutation_test analysis/paper_claims_mutation_test.cc)
+target_link_libraries(paper_claims_mutation_test PRIVATE augtask_checked)
 set_tests_properties(${paper_claims_mutation_test_TESTS} PROPERTIES TIMEOUT 600)
 endif()
 
@@ -178,16 +190,10 @@ target_link_libraries(joint_servo_test PRIVATE augtask_plant)
 augtask_test(command_limiter_test plant/command_limiter_test.cc)
 target_link_libraries(command_limiter_test PRIVATE augtask_plant)
 
-# The allocation test compiles the core with Eigen's EIGEN_RUNTIME_NO_MALLOC guard (every TU
-# that uses Eigen in this binary must agree on it), and links the malloc interposer.
-if(NOT AUGTASK_SANITIZE)  # the malloc interposer and ASan both replace malloc
-augtask_test(tick_alloc_test core/tick_alloc_test.cc
-             ${AUGTASK_CORE_SOURCES} ${AUGTASK_CONFIG_SOURCES} ${AUGTASK_ANALYSIS_SOURCES}
-             ${CMAKE_SOURCE_DIR}/controller/reference_stream.cc)
-target_compile_definitions(tick_alloc_test PRIVATE EIGEN_RUNTIME_NO_MALLOC)
-target_link_libraries(tick_alloc_test PRIVATE augtask_malloc_counter augtask_transport
-                      augtask_iiwa_lcmtypes Eigen3::Eigen
-                      ${urdfdom_LIBRARIES} yaml-cpp nlohmann_json::nlohmann_json)
+# The allocation test: the checked copy (Eigen's guard armed, above) and the malloc interposer.
+if(NOT AUGTASK_SANITIZE)
+augtask_test(tick_alloc_test core/tick_alloc_test.cc)
+target_link_libraries(tick_alloc_test PRIVATE augtask_checked augtask_malloc_counter)
 endif()
 add_subdirectory(layout)
 add_subdirectory(processes)

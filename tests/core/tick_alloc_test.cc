@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -54,6 +55,19 @@ Counted CountTicks(const Scenario& s) {
     Eigen::internal::set_is_malloc_allowed(true);
   }
   return c;
+}
+
+// The guard is armed in this binary: an Eigen heap allocation while it is up aborts (Eigen's
+// check is an eigen_assert, which a -DNDEBUG build compiles out; tests/CMakeLists.txt builds the
+// checked copy with -UNDEBUG).
+TEST(EigenGuard, AnEigenHeapAllocationUnderTheGuardAborts) {
+  EXPECT_DEATH(
+      {
+        Eigen::internal::set_is_malloc_allowed(false);
+        Eigen::VectorXd v = Eigen::VectorXd::Ones(64);
+        std::printf("%g\n", v.sum());
+      },
+      "heap allocation is forbidden");
 }
 
 TEST_P(TickAlloc, TenThousandTicksAllocateNothing) {
