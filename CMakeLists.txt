@@ -24,11 +24,17 @@ if(AUGTASK_STRICT)
   add_compile_options(-Werror)
 endif()
 if(AUGTASK_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  # UBSan without its null and alignment checks: in Eigen's templates those two are a third of
+  # the instrumented compile (sigma_estimator_test.cc: 42 s of CPU with them, 29 s without,
+  # 2026-12-20), and a null dereference still faults and is reported by ASan. The fuzzers
+  # (scripts/fuzz) keep the whole UBSan set on the message and log decoders, where a misaligned
+  # read of a datagram could hide.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize=alignment,null
+                      -fno-omit-frame-pointer -fno-sanitize-recover=all)
   # GCC 12 reports false -Wmaybe-uninitialized inside libstdc++ (std::function, std::regex)
   # when instrumenting; keep it out of -Werror for this build only.
   add_compile_options(-Wno-maybe-uninitialized)
-  add_link_options(-fsanitize=address,undefined)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize=alignment,null)
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
