@@ -43,6 +43,7 @@ AugmentedTaskSolver::AugmentedTaskSolver(KinematicChain chain, AugmentedTask tas
   }
   dq_released_.setZero(chain_.num_joints());
   z_.setZero(chain_.num_joints());
+  G_.setIdentity(chain_.num_joints(), chain_.num_joints());
 }
 
 TickResult AugmentedTaskSolver::MakeResult() const {
@@ -153,9 +154,12 @@ TickStatus AugmentedTaskSolver::Tick(const Eigen::Ref<const VectorQ>& q, const R
             ? wdls_.Solve(J_, mask, dx_, schedule.lambda, kReleasedWeight, &dq_released_)
             : wdls_.SolveReleased(J_, mask, dx_, schedule.w, kReleasedWeight, out->dq,
                                   &dq_released_);
-    if (!released) dq_released_.setZero();  // no released step: scale towards rest instead
-    // The limits: δq0 unchanged if it keeps them; else the rows give way, then α scales.
-    out->limit = limits_.Apply(q, out->dq, dq_released_, &out->dq);
+    if (!released) dq_released_.setZero();  // no released step: saturate from rest instead
+    // The inverse of the solve's normal matrix, for the saturation (fixed work; in the
+    // task-priority variant, of the released solve, the last one on wdls_).
+    wdls_.Inverse(&G_);
+    // The limits: δq0 unchanged if it keeps them; else the rows give way, then joints saturate.
+    out->limit = limits_.Apply(q, out->dq, dq_released_, &G_, J_, mask, dx_, &out->dq);
   }
   if (AUGTASK_SOLVER_FAULT(kNoDampingNoLimits)) {  // the step as solved (the limits' work is done)
     out->limit = LimitOutcome();

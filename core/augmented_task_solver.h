@@ -21,8 +21,8 @@ namespace augtask {
 enum class TickStatus : int8_t {
   kOk = 0,        ///< far from singularities: λ = 0, w = 1
   kDegraded = 1,  ///< damping active (σ̂ < ε): task errors are expected along weak directions
-  kLimited = 2,   ///< a joint limit bound: the constraint rows gave way, or the end-effector
-                  ///< motion was scaled by α < 1 (TickResult::limit); damping may be active too
+  kLimited = 2,   ///< a joint limit bound: the constraint rows gave way, or joints were
+                  ///< saturated at their bounds (TickResult::limit); damping may be active too
   kFailed = -1,   ///< non-finite input or a failed solve: δq = 0, nothing may move
 };
 
@@ -56,8 +56,9 @@ struct TickResult {
 /// Joint limits (every variant, docs/design.md "Joint limits in the tick"): the solved step δq0
 /// goes out unchanged when it keeps every joint's position (with a margin), velocity and
 /// acceleration limits (StepLimits). Otherwise the constraint rows give way first (towards the
-/// step δq1 solved with them released), then the end-effector motion is scaled by α ∈ [0, 1],
-/// its direction kept; the tick reports kLimited. Never a jump, never a refusal: a target out of
+/// step δq1 solved with them released), then the joints that would leave their box are
+/// saturated at their bounds and the others re-solve the task (saturation in the null space);
+/// the tick reports kLimited. Never a jump, never a refusal: a target out of
 /// reach stretches the arm as far as the limits allow, and it follows back when the target
 /// returns. kFailed only for non-finite input or a solve that fails (the undamped pinv ablation
 /// at an exact singularity); then δq = 0 and the controller holds.
@@ -120,6 +121,7 @@ class AugmentedTaskSolver {
   double w_previous_ = 1.0;
   StepLimits limits_;
   VectorQ dq_released_;  // δq1: the step with the constraint rows released
+  MatrixQ G_;            // the inverse of δq0's normal matrix (the saturation's work matrix)
   JointCentring centring_;  // the optional objective (params.joint_centring > 0)
   VectorQ z_;               // its target step this tick
 };

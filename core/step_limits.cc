@@ -52,7 +52,9 @@ StepLimits::StepLimits(const KinematicChain& chain, const StepLimitParams& p, do
   step_.setZero(n);
   lo_.setZero(n);
   hi_.setZero(n);
-  c_.setZero(n);
+  sns_.setZero(n);
+  g_.setZero(n);
+  saturated_.setZero(n);
 }
 
 void StepLimits::Reset(const Eigen::Ref<const VectorQ>& q) noexcept {
@@ -77,12 +79,76 @@ void StepLimits::CalcBox(const Eigen::Ref<const VectorQ>& q) noexcept {
     const double offset = target_[i] - q[i];
     lo_[i] = offset + lo;
     hi_[i] = offset + hi;
-    c_[i] = std::clamp(0.0, lo_[i], hi_[i]);
   }
 }
 
+template <int kN>
+int StepLimits::SaturateN(const VectorQ& dq0, MatrixQ* G) noexcept {
+  const int n = kN > 0 ? kN : static_cast<int>(dq0.size());  // 7: loops of fixed length
+  double* x = sns_.data();
+  double* g = g_.data();
+  double* m = G->data();  // column-major n×n
+  sns_ = dq0;
+  saturated_.setZero();
+  int first = -1;
+  for (int round = 0; round < n; ++round) {
+    // The free joint furthest outside its box.
+    int j = 0;
+    double worst = -kInf;  // stays below 0 once every joint is fixed
+    for (int i = 0; i < n; ++i) {
+      // (a fixed joint, saturated_ = 1, is never chosen again: branch-free)
+      const double outside = std::max(lo_[i] - x[i], x[i] - hi_[i]) - 1e300 * saturated_[i];
+      if (outside > worst) {
+        worst = outside;
+        j = i;
+      }
+    }
+    // Fix it at its bound; the free joints re-solve the task: x += g (s − x_j) / g_j, and
+    // G −= g gᵀ / g_j, g = G e_j (one pivot of the constrained solve). A round with no joint
+    // outside does the same work with a factor 0.
+    // G is symmetric and only its lower triangle is kept: g_i = G(max(i, j), min(i, j)).
+    const double pivot = m[j * n + j];
+    const bool fix = worst > 0.0 && pivot > 0.0;
+    if (fix && first < 0) first = j;
+    const double bound = std::clamp(x[j], lo_[j], hi_[j]);
+    const double k = fix ? 1.0 / pivot : 0.0;
+    for (int i = 0; i < j; ++i) g[i] = m[i * n + j];
+    for (int i = j; i < n; ++i) g[i] = m[j * n + i];
+    const double shift = k * (bound - x[j]);
+    for (int i = 0; i < n; ++i) x[i] += shift * g[i];
+    const int columns = round == n - 1 ? 0 : n;  // the last round's G is not used
+    for (int c = 0; c < columns; ++c) {
+      const double kc = k * g[c];
+      for (int i = c; i < n; ++i) m[c * n + i] -= kc * g[i];
+    }
+    if (worst > 0.0) {
+      saturated_[j] = 1.0;
+      x[j] = bound;
+    }
+  }
+  if (!sns_.allFinite()) sns_.setZero();  // a broken G: the box's point nearest rest instead
+  return first;
+}
+
+int StepLimits::Saturate(const VectorQ& dq0, MatrixQ* G) noexcept {
+  return dq0.size() == 7 ? SaturateN<7>(dq0, G) : SaturateN<0>(dq0, G);
+}
+
+double StepLimits::Share(const MatrixJ& J, const VectorX& is_constraint, const VectorX& dx,
+                         const VectorQ& dq) noexcept {
+  double along = 0.0, squared = 0.0;
+  for (int r = 0; r < J.rows(); ++r) {
+    const double e = is_constraint[r] == 0.0 ? dx[r] : 0.0;
+    along += e * J.row(r).dot(dq);
+    squared += e * e;
+  }
+  return squared > 0.0 ? std::clamp(along / squared, 0.0, 1.0) : 1.0;
+}
+
 LimitOutcome StepLimits::Apply(const Eigen::Ref<const VectorQ>& q, const VectorQ& dq0,
-                               const VectorQ& dq1, VectorQ* dq) noexcept {
+                               const VectorQ& dq1, MatrixQ* G, const MatrixJ& J,
+                               const VectorX& is_constraint, const VectorX& dx,
+                               VectorQ* dq) noexcept {
   CalcBox(q);
   const int n = static_cast<int>(q.size());
   LimitOutcome out;
@@ -90,9 +156,6 @@ LimitOutcome StepLimits::Apply(const Eigen::Ref<const VectorQ>& q, const VectorQ
   // β: dq0 + β (dq1 − dq0) inside [lo, hi], per joint an interval; the smallest common β.
   double beta_lo = 0.0, beta_hi = 1.0;
   int beta_joint = -1;
-  // α: c + α (dq1 − c) inside [lo, hi]; the largest common α.
-  double alpha = 1.0;
-  int alpha_joint = -1;
   for (int i = 0; i < n; ++i) {
     inside = inside && dq0[i] >= lo_[i] && dq0[i] <= hi_[i];
     const double a = dq0[i], b = dq1[i] - dq0[i];
@@ -111,12 +174,6 @@ LimitOutcome StepLimits::Apply(const Eigen::Ref<const VectorQ>& q, const VectorQ
       beta_joint = i;
     }
     beta_hi = std::min(beta_hi, to);
-    const double e = dq1[i] - c_[i];
-    const double fit = e > 0.0 ? (hi_[i] - c_[i]) / e : e < 0.0 ? (lo_[i] - c_[i]) / e : kInf;
-    if (fit < alpha) {
-      alpha = fit;
-      alpha_joint = i;
-    }
   }
   if (inside) {
     *dq = dq0;
@@ -125,12 +182,18 @@ LimitOutcome StepLimits::Apply(const Eigen::Ref<const VectorQ>& q, const VectorQ
     out.joint = beta_joint;
     out.beta = beta_lo;
     *dq = (dq0 + beta_lo * (dq1 - dq0)).cwiseMax(lo_).cwiseMin(hi_);
-  } else {
+  }
+  // Saturation in the null space (every tick, used at stage 2): from δq0, n rounds.
+  const int first = Saturate(dq0, G);
+  sns_ = sns_.cwiseMax(lo_).cwiseMin(hi_);
+  const double alpha = Share(J, is_constraint, dx, sns_);  // every tick: the same work
+  if (!inside && beta_lo > beta_hi) {
+    // Stage 2: the saturated step; α, the share of the end-effector motion it keeps.
     out.stage = 2;
-    out.joint = alpha_joint;
     out.beta = 1.0;
-    out.alpha = std::max(alpha, 0.0);
-    *dq = (c_ + out.alpha * (dq1 - c_)).cwiseMax(lo_).cwiseMin(hi_);
+    out.joint = first;
+    out.alpha = alpha;
+    *dq = sns_;
   }
   // Remember the commanded target and its step.
   for (int i = 0; i < n; ++i) {

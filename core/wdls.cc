@@ -1,6 +1,7 @@
 #include "core/wdls.h"
 
 #include <cmath>
+#include <type_traits>
 #include <stdexcept>
 #include <string>
 
@@ -162,6 +163,46 @@ bool WdlsSolver::SolveReleased(const Eigen::Ref<const MatrixJ>& J,
                                        dq1);
   if (!ok || !solved_) dq1->setZero(cols_);
   return ok && solved_;
+}
+
+template <class MatL>
+void WdlsSolver::InverseOn(const MatL& L, MatrixQ* G) noexcept {
+  constexpr int kN = MatL::RowsAtCompileTime;
+  const int n = kN == Eigen::Dynamic ? cols_ : kN;  // 7: loops of fixed length
+  // Fixed-size work for 7 joints (bounded storage otherwise: no allocation either way).
+  using Local = std::conditional_t<kN == Eigen::Dynamic, MatrixQ, Eigen::Matrix<double, 7, 7>>;
+  Local Li(n, n), Gl(n, n);
+  // L⁻¹ (lower triangular, column by column).
+  for (int i = 0; i < n; ++i) inv_diag_[i] = 1.0 / L(i, i);
+  for (int j = 0; j < n; ++j) {
+    Li(j, j) = inv_diag_[j];
+    for (int i = j + 1; i < n; ++i) {
+      double v = 0.0;
+      for (int k = j; k < i; ++k) v -= L(i, k) * Li(k, j);
+      Li(i, j) = v * inv_diag_[i];
+    }
+  }
+  // G = A⁻¹ = L⁻ᵀ L⁻¹, symmetric: its lower triangle, G_ij = Σ_{k ≥ i} L⁻¹_ki L⁻¹_kj, i ≥ j.
+  for (int j = 0; j < n; ++j) {
+    for (int i = j; i < n; ++i) {
+      double v = 0.0;
+      for (int k = i; k < n; ++k) v += Li(k, i) * Li(k, j);
+      Gl(i, j) = v;
+    }
+  }
+  *G = Gl;
+}
+
+bool WdlsSolver::Inverse(MatrixQ* G) noexcept {
+  const int n = cols_;
+  G->resize(n, n);  // bounded storage: never allocates
+  if (fixed7_) {
+    InverseOn(fixed7_buf_.llt.matrixLLT(), G);
+  } else {
+    InverseOn(dyn_.llt.matrixLLT(), G);
+  }
+  if (!solved_) G->setIdentity(n, n);
+  return solved_;
 }
 
 }  // namespace augtask

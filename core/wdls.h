@@ -57,6 +57,12 @@ class WdlsSolver {
                      const Eigen::Ref<const VectorX>& dx, double w, double w_released,
                      const VectorQ& dq0, VectorQ* dq1) noexcept;
 
+  /// Right after a Solve: the inverse G = A⁻¹ (n×n, symmetric: its LOWER triangle only; the
+  /// upper one is not set) of that Solve's normal matrix, from its factor (L⁻¹, then
+  /// L⁻ᵀ L⁻¹), for StepLimits' saturation in the null space. The same work for every input.
+  /// @return false if that Solve failed; then G is the identity.
+  bool Inverse(MatrixQ* G) noexcept;
+
   /// True if this size runs on the compile-time 7×7 storage.
   bool fixed_size() const { return fixed7_; }
 
@@ -86,6 +92,10 @@ class WdlsSolver {
                   const Eigen::Ref<const VectorX>& is_constraint,
                   const Eigen::Ref<const VectorX>& dx, double gamma, const VectorQ& dq0,
                   VectorQ* dq1) noexcept;
+
+  /// Inverse on the factor L of one size class.
+  template <class MatL>
+  void InverseOn(const MatL& L, MatrixQ* G) noexcept;
 
   int cols_;
   bool fixed7_;

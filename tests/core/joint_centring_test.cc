@@ -115,14 +115,17 @@ TEST(JointCentringAblation, ThePandaKeepsFartherFromItsLimitsAtEqualTracking) {
     EXPECT_LE(a->max_e_pos, 1e-3);
     EXPECT_LE(a->max_e_rot, 1e-3);
   }
-  // Further: without the objective q7 runs into the margin (0.1 rad) and the orientation gives
-  // way; with it the arm turns the tool with the other joints and keeps tracking.
+  // Further: without the objective q7 runs into the margin (0.1 rad) and is held there at its
+  // bound while the other joints keep the tool on track (saturation in the null space, the
+  // limits binding for hundreds of ticks); with it q7 keeps away and they bind far less.
   s.tasks[5].reference.values[0] = -2.5;
   const Ablation off_far = RunWithCentring(s, 0.0), on_far = RunWithCentring(s, kGain);
   Print("turn -2.5 rad", 0.0, off_far);
   Print("turn -2.5 rad", kGain, on_far);
   EXPECT_LE(off_far.min_distance, s.solver.limits.position_margin + 1e-9);
-  EXPECT_GT(off_far.max_e_rot, 1e-2);
+  EXPECT_GT(off_far.limited, 10 * on_far.limited);
+  EXPECT_LE(off_far.max_e_pos, 1e-3);
+  EXPECT_LE(off_far.max_e_rot, 1e-3);
   EXPECT_GT(on_far.min_distance, 0.3);
   EXPECT_LE(on_far.max_e_pos, 1e-3);
   EXPECT_LE(on_far.max_e_rot, 1e-3);

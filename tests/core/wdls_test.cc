@@ -166,5 +166,33 @@ TEST(Wdls, SingularUndampedSolveFailsSafelyWithZeroStep) {
   EXPECT_EQ(dq, VectorQ::Zero(2));
 }
 
+// The saturation's G (StepLimits): the lower triangle of A⁻¹, on the fixed 7×7 and the dynamic
+// storage, against Eigen's inverse of A = J̃ᵀJ̃ + λ²I.
+TEST(Wdls, InverseIsTheNormalMatrixsInverse) {
+  std::mt19937 rng(9);
+  for (int rows : {7, 6}) {
+    for (int trial = 0; trial < 10; ++trial) {
+      const MatrixJ J = RandomMatrix(rows, 7, &rng);
+      const VectorX dx = RandomVector(rows, &rng);
+      VectorX mask = VectorX::Zero(rows);
+      mask[rows - 1] = 1.0;
+      const double lambda = 0.05, w = 0.3;
+      WdlsSolver solver(rows, 7);
+      VectorQ dq;
+      ASSERT_TRUE(solver.Solve(J, mask, dx, lambda, w, &dq));
+      MatrixQ G;
+      ASSERT_TRUE(solver.Inverse(&G));
+      Eigen::MatrixXd Jw = J;
+      Jw.row(rows - 1) *= w;
+      const Eigen::MatrixXd A =
+          Jw.transpose() * Jw + lambda * lambda * Eigen::MatrixXd::Identity(7, 7);
+      const Eigen::MatrixXd expected = A.inverse();
+      for (int j = 0; j < 7; ++j) {
+        for (int i = j; i < 7; ++i) EXPECT_NEAR(G(i, j), expected(i, j), 1e-9 * expected.norm());
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace augtask
