@@ -50,7 +50,7 @@ py::dict ToDict(const TickResult& r) {
   d["lambda_"] = r.lambda;
   d["w"] = r.w;
   d["status"] = static_cast<int>(r.status);  // 2: limited (a joint limit bound)
-  d["limit_stage"] = r.limit.stage;           // 0 none, 1 constraint rows gave way, 2 α < 1
+  d["limit_stage"] = r.limit.stage;           // 0 none, 1 constraint rows gave way, 2 saturated
   d["limit_joint"] = r.limit.joint;           // 0-based, -1 none
   d["beta"] = r.limit.beta;
   d["alpha"] = r.limit.alpha;
