@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Joint limits on the physics plant (issue 21, (e)): the Panda as published on the
-# computed-torque servo with the URDF's efforts (no raised efforts), plant + controller in
+# Joint limits on the physics plant (issue 21, (e)): a published arm (the Panda, the iiwa14) on
+# the computed-torque servo with the URDF's efforts (no raised efforts), plant + controller in
 # lockstep. A 0.15 m triangle in x (its corners reverse the velocity at once): every joint's
 # speed, measured from the plant's states (states.csv, MuJoCo's qvel), stays within the URDF's
 # velocity limit. The same amplitude as a sine, a smooth reference within the limits: the tool
@@ -8,24 +8,28 @@
 # rest, which the acceleration limits spread over the first ~0.1 s). Both: no torque
 # saturation, the plant's limiter clamps nothing, no failed tick.
 # All checks are functional: lockstep has no deadlines.
-# usage: computed_torque_limits_test.sh PORT
+# usage: computed_torque_limits_test.sh SCENARIO PORT (SCENARIO: tests/data/scenarios/
+# SCENARIO.yaml, named ..._triangle; its sine is written beside the run, the URDF's path resolved)
 source "$(dirname "$0")/lib.sh"
-triangle=$SRC/tests/data/scenarios/computed_torque_panda_triangle.yaml
-sine=$work/computed_torque_panda_sine.yaml
-sed -e 's/type: triangle/type: sine/' -e 's/name: computed_torque_panda_triangle/name: computed_torque_panda_sine/' \
-  -e "s#urdf: \.\./\.\./\.\./#urdf: $SRC/#" "$triangle" > "$sine"
+scenarios=$SRC/tests/data/scenarios
+triangle=$scenarios/$1.yaml
+sine=$work/${1%_triangle}_sine.yaml
+[ -f "$triangle" ] && [ "${1%_triangle}" != "$1" ] || fail "no scenario $triangle named ..._triangle"
+sed -e 's/type: triangle/type: sine/' -e "s/name: $1/name: ${1%_triangle}_sine/" \
+  -e "s#urdf: \([^/]\)#urdf: $scenarios/\1#" "$triangle" > "$sine"
 grep -q "type: sine" "$sine" || fail "no sine variant"
 for s in "$triangle" "$sine"; do
   out=$work/$(basename "$s" .yaml)
-  "$SRC/scripts/run" "$s" --mode lockstep --lcm-url "$(url_for "$1")" --out "$out" --no-render --quiet
+  "$SRC/scripts/run" "$s" --mode lockstep --lcm-url "$(url_for "$2")" --out "$out" --no-render --quiet
   "$BUILD/tools/augtask-scenario" "$s" > "$out/scenario.json"
 done
-$PY - "$work/computed_torque_panda_triangle" "$work/computed_torque_panda_sine" <<'PY'
+$PY - "$work/$1" "$work/${1%_triangle}_sine" <<'PY'
 import csv, json, sys
 bad = []
 for d in sys.argv[1:]:
     name = d.rsplit("/", 1)[1]
-    v_max = json.load(open(f"{d}/scenario.json"))["plant"]["velocity_limit"]
+    # the URDF's (the maker's) limits, not the scenario's plant.velocity_limit, which may be lower
+    v_max = [j["velocity"] for j in json.load(open(f"{d}/scenario.json"))["robot"]["joints"]]
     states = list(csv.DictReader(open(f"{d}/states.csv")))
     ratio = [max(abs(float(r[f"v{i + 1}"])) for r in states) / v for i, v in enumerate(v_max)]
     rows = list(csv.DictReader(open(f"{d}/run.csv")))
