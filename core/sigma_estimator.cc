@@ -27,9 +27,11 @@ namespace {
 // commute. Every rotation does the same arithmetic on the same operands as in the row order
 // (the unit tests check bit equality); the chain of dependent angles shrinks from n(n−1)/2 to
 // 2n−3 (21 → 11 for n = 7).
-template <class MatB, class MatV>
-void Sweep(MatB& B, MatV& V) noexcept {
-  const int cols = static_cast<int>(V.cols());
+// The angles come from the columns of B; the rotations turn the columns of every matrix in
+// `turned` (B and V, or one matrix that stacks B over V, so that a rotation is one loop).
+template <class MatB, class... Mats>
+void Sweep(const MatB& B, Mats&... turned) noexcept {
+  const int cols = static_cast<int>(B.cols());
   for (int w = 1; w <= 2 * cols - 3; ++w) {
     const int first = w > cols - 1 ? w - (cols - 1) : 0;  // pairs (i, w − i), first ≤ i < w − i
     const int last = (w - 1) / 2;
@@ -41,27 +43,26 @@ void Sweep(MatB& B, MatV& V) noexcept {
                          &c[i - first], &s[i - first]);
     }
     for (int i = first; i <= last; ++i) {
-      RotateColumns(B, i, w - i, c[i - first], s[i - first]);
-      RotateColumns(V, i, w - i, c[i - first], s[i - first]);
+      (RotateColumns(turned, i, w - i, c[i - first], s[i - first]), ...);
     }
   }
 }
 
-// The warm-started update on B = J V: `sweeps` sweeps, then σ̂ = min_i ‖B_i‖/‖V_i‖ over all
-// columns, then V's columns back to unit length.
-template <class MatJ, class MatB, class MatV>
-double UpdateOn(const MatJ& J, int sweeps, MatB& B, MatV& V) noexcept {
+// The warm-started update on B = J V: `sweeps` sweeps (each rotation turning the columns of
+// every matrix in `turned`), then σ̂ = min_i ‖B_i‖/‖V_i‖ over all columns, then V's columns
+// back to unit length.
+template <class MatJ, class MatB, class MatV, class... Mats>
+double UpdateOn(const MatJ& J, int sweeps, MatB&& B, MatV&& V, Mats&... turned) noexcept {
   // Warm start: columns of B are J applied to last tick's right singular vectors.
   B.noalias() = J.lazyProduct(V);  // coefficient-based: small sizes, no GEMM packing
-  for (int s = 0; s < sweeps; ++s) Sweep(B, V);
+  for (int s = 0; s < sweeps; ++s) Sweep(B, turned...);
   double sigma = std::numeric_limits<double>::infinity();
   for (int i = 0; i < V.cols(); ++i) {
-    const double ratio = B.col(i).norm() / V.col(i).norm();
+    // Keep V's columns at unit length (rounding drift); rotations keep them orthogonal.
+    const double v_norm = V.col(i).norm();
+    const double ratio = B.col(i).norm() / v_norm;
     sigma = ratio < sigma ? ratio : sigma;
-  }
-  // Keep V's columns at unit length (rounding drift); rotations keep them orthogonal.
-  for (int i = 0; i < V.cols(); ++i) {
-    const double inv = 1.0 / V.col(i).norm();
+    const double inv = 1.0 / v_norm;
     V.col(i) *= inv;
     B.col(i) *= inv;
   }
@@ -78,8 +79,8 @@ SigmaEstimator::SigmaEstimator(int rows, int cols, int sweeps)
                      " cols=" + std::to_string(cols) + " sweeps=" + std::to_string(sweeps));
   V_.setIdentity(cols, cols);
   B_.setZero(rows, cols);
-  V7_.setIdentity();
-  B7_.setZero();
+  BV7_.topRows<7>().setZero();
+  BV7_.bottomRows<7>().setIdentity();
 }
 
 double SigmaEstimator::Reset(const Eigen::Ref<const MatrixJ>& J) noexcept {
@@ -88,8 +89,8 @@ double SigmaEstimator::Reset(const Eigen::Ref<const MatrixJ>& J) noexcept {
   V_ = svd.matrixV();
   B_.noalias() = J * V_;
   if (fixed7_) {
-    V7_ = V_;
-    B7_ = B_;
+    BV7_.topRows<7>() = B_;
+    BV7_.bottomRows<7>() = V_;
   }
   sigma_min_ = rows_ < cols_ ? 0.0 : svd.singularValues()(cols_ - 1);
   return sigma_min_;
@@ -100,9 +101,9 @@ double SigmaEstimator::Update(const Eigen::Ref<const MatrixJ>& J) noexcept {
     // J viewed as a compile-time 7×7 (no copy), so the products and sweeps unroll.
     const Eigen::Map<const Matrix7, 0, Eigen::OuterStride<>> J7(J.data(),
                                                                  Eigen::OuterStride<>(J.outerStride()));
-    sigma_min_ = UpdateOn(J7, sweeps_, B7_, V7_);
+    sigma_min_ = UpdateOn(J7, sweeps_, BV7_.topRows<7>(), BV7_.bottomRows<7>(), BV7_);
   } else {
-    sigma_min_ = UpdateOn(J, sweeps_, B_, V_);
+    sigma_min_ = UpdateOn(J, sweeps_, B_, V_, B_, V_);
   }
   return sigma_min_;
 }

@@ -99,8 +99,7 @@ class SigmaEstimator {
   bool fixed7_;
   MatrixQ V_;
   MatrixJ B_;
-  Matrix7 V7_;
-  Matrix7 B7_;
+  Eigen::Matrix<double, 14, 7> BV7_;  ///< B over V (7×7 each): one loop turns both
   double sigma_min_ = 0.0;
 };
 
