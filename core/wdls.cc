@@ -39,12 +39,14 @@ bool WdlsSolver::SolveOn(const Eigen::Ref<const MatrixJ>& J,
                          const Eigen::Ref<const VectorX>& is_constraint,
                          const Eigen::Ref<const VectorX>& dx, double lambda, double w,
                          const VectorQ* z, Buf* buf, OutQ& dq) noexcept {
-  // Weighted rows: J̃ = W J and W δx, W = diag(1 or w), eqs. (8)–(10).
-  for (int r = 0; r < buf->Jw.rows(); ++r) {
-    const double weight = 1.0 + is_constraint[r] * (w - 1.0);
-    buf->Jw.row(r) = weight * J.row(r);
-    buf->dxw[r] = weight * dx[r];
-  }
+  // Weighted rows: J̃ = W J and W δx, W = diag(1 or w), eqs. (8)–(10). J is viewed with the
+  // buffer's compile-time size (7×7: unrolled; each entry is the same one product either way).
+  using MatJ = decltype(buf->Jw);
+  const Eigen::Map<const MatJ, 0, Eigen::OuterStride<>> J_sized(
+      J.data(), J.rows(), J.cols(), Eigen::OuterStride<>(J.outerStride()));
+  for (int r = 0; r < buf->Jw.rows(); ++r) buf->dxw[r] = 1.0 + is_constraint[r] * (w - 1.0);
+  buf->Jw.noalias() = buf->dxw.asDiagonal() * J_sized;
+  buf->dxw.array() *= dx.array();
   // Normal equations of eq. (11): A = J̃ᵀJ̃ + λ²I, b = J̃ᵀ W δx.
   buf->A.noalias() = buf->Jw.transpose().lazyProduct(buf->Jw);  // small sizes: no GEMM packing
   buf->A.diagonal().array() += lambda * lambda;
