@@ -11,6 +11,12 @@ endif()
 
 function(augtask_test name)
   add_executable(${name} ${ARGN})
+  if(AUGTASK_SANITIZE)
+    # The test drivers under ASan alone; the code they test (the libraries) keeps UBSan too.
+    # UBSan in gtest's and Eigen's templates was half of these files' compile
+    # (sigma_estimator_test.cc: 42 s of CPU, 20 s without, 2026-12-20).
+    target_compile_options(${name} PRIVATE -fno-sanitize=undefined)
+  endif()
   target_link_libraries(${name} PRIVATE GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE AUGTASK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)

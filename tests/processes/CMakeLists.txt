@@ -28,17 +28,20 @@ augtask_process_test(own_robot_six_and_seven_joint_tasks own_robot_arms_test.sh 
 augtask_process_test(published_arms_as_shipped published_arms_test.sh 8280)
 set_tests_properties(published_arms_as_shipped PROPERTIES TIMEOUT 600)
 augtask_process_test(progress_line_says_the_last_second progress_line_test.sh 7945)
-# The computed-torque servo in the loop, efforts raised (tests/processes/lockstep_servo_test.sh).
-augtask_process_test(lockstep_servo_puma7_artificial lockstep_servo_test.sh puma7_artificial 7961)
-augtask_process_test(lockstep_servo_puma7_kinematic lockstep_servo_test.sh puma7_kinematic 7962)
 # The Panda and the iiwa14 on computed torque with the URDF's efforts: a triangle within the speed
 # limits (from the plant's states), a sine to 1 mm / 1 mrad (computed_torque_limits_test.sh).
 augtask_process_test(computed_torque_panda_within_limits computed_torque_limits_test.sh
                      computed_torque_panda_triangle 8314)
-augtask_process_test(computed_torque_iiwa14_within_limits computed_torque_limits_test.sh
-                     computed_torque_iiwa14_triangle 8340)
-set_tests_properties(computed_torque_panda_within_limits computed_torque_iiwa14_within_limits
-                     PROPERTIES TIMEOUT 600)
+set_tests_properties(computed_torque_panda_within_limits PROPERTIES TIMEOUT 600)
+# Not in the sanitizer build: the same processes and servo as the Panda's run there.
+if(NOT AUGTASK_SANITIZE)
+  # The computed-torque servo in the loop, efforts raised (lockstep_servo_test.sh).
+  augtask_process_test(lockstep_servo_puma7_artificial lockstep_servo_test.sh puma7_artificial 7961)
+  augtask_process_test(lockstep_servo_puma7_kinematic lockstep_servo_test.sh puma7_kinematic 7962)
+  augtask_process_test(computed_torque_iiwa14_within_limits computed_torque_limits_test.sh
+                       computed_torque_iiwa14_triangle 8340)
+  set_tests_properties(computed_torque_iiwa14_within_limits PROPERTIES TIMEOUT 600)
+endif()
 augtask_process_test(signals_sigpipe_sigint signals_test.sh 7920)
 # A live reference_t stream (examples/python/figure_eight.py) beside the realtime pair.
 augtask_process_test(reference_stream_figure_eight reference_stream_test.sh 8110)
