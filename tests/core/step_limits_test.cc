@@ -93,6 +93,21 @@ void ExpectWithinLimits(const RunStats& r) {
   EXPECT_LE(r.worst_position, 0.0);
 }
 
+// Row `row` out to `peak` and back (OutAndBack) on `arm`: every step within the limits, a limit
+// bound (`why` otherwise), and within 1 mm / 1 mrad from `t_settled` on.
+void ExpectBoundThenFollowed(const char* arm, int row, double peak, double t_settled,
+                             const char* why) {
+  Scenario s = LoadArm(arm);
+  OutAndBack(&s, row, peak);
+  const RunStats r = RunLimited(s, t_settled);
+  std::printf("%s: limited %ld ticks, within 1 mm / 1 mrad from t = %.3f s\n", arm, r.limited,
+              r.t_last_off);
+  ExpectWithinLimits(r);
+  EXPECT_GT(r.limited, 0) << why;
+  EXPECT_LT(r.max_e_pos_after, 1e-3);
+  EXPECT_LT(r.max_e_rot_after, 1e-3);
+}
+
 class JointLimits3Arms : public ::testing::TestWithParam<const char*> {};
 
 // (a) The tool 1 m further along x than it starts (beyond every one of these arms' reach) and
@@ -103,15 +118,7 @@ class JointLimits3Arms : public ::testing::TestWithParam<const char*> {};
 // a_max for v > a_max / K (0.15 rad/s on the Panda's joint 2), so it overshoots and rings
 // about the goal at a_max (docs/design.md "Joint limits in the tick").
 TEST_P(JointLimits3Arms, OutOfReachAndBack) {
-  Scenario s = LoadArm(GetParam());
-  OutAndBack(&s, 0, 1.0);
-  const RunStats r = RunLimited(s, 5.5);
-  std::printf("%s: limited %ld ticks, within 1 mm / 1 mrad from t = %.3f s\n", GetParam(),
-              r.limited, r.t_last_off);
-  ExpectWithinLimits(r);
-  EXPECT_GT(r.limited, 0) << "the limits must have bound out of reach";
-  EXPECT_LT(r.max_e_pos_after, 1e-3);
-  EXPECT_LT(r.max_e_rot_after, 1e-3);
+  ExpectBoundThenFollowed(GetParam(), 0, 1.0, 5.5, "the limits must have bound out of reach");
 }
 
 // (a) As the Why: the tool along x to 1.02 × its reach there and back in 4 s (out by
@@ -154,15 +161,7 @@ TEST_P(JointLimits3Arms, DISABLED_BackInReachFollowedWithinHalfASecond) {
 // (b) The tool turned 3.5 rad about z and back: a wrist joint meets its limit (margin) and
 // holds there; when the task turns back the arm follows (≤ 1 mm / 1 mrad 0.5 s after).
 TEST_P(JointLimits3Arms, JointAtItsLimitLeavesItWhenTheTaskTurnsBack) {
-  Scenario s = LoadArm(GetParam());
-  OutAndBack(&s, 5, 3.5);
-  const RunStats r = RunLimited(s, 4.5);
-  std::printf("%s: limited %ld ticks, within 1 mm / 1 mrad from t = %.3f s\n", GetParam(),
-              r.limited, r.t_last_off);
-  EXPECT_GT(r.limited, 0) << "a wrist joint must have met its limit";
-  ExpectWithinLimits(r);
-  EXPECT_LT(r.max_e_pos_after, 1e-3);
-  EXPECT_LT(r.max_e_rot_after, 1e-3);
+  ExpectBoundThenFollowed(GetParam(), 5, 3.5, 4.5, "a wrist joint must have met its limit");
 }
 
 // (c) At rest: nothing binds, nothing is limited.
